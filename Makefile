@@ -1,0 +1,44 @@
+# viscon: `make demo` and `make test` work on a fresh machine: each installs missing Debian
+# packages (scripts/install-deps.sh), configures, builds with -j2 and runs.
+BUILD     ?= build
+JOBS      ?= 2
+BUILD_TYPE ?= Release
+DEMO_OUT  ?= out/demo
+CMAKE_ARGS ?=
+
+.PHONY: all deps configure build test demo bench clean asan
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_ARGS)
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) --timeout 900
+
+demo: build
+	$(BUILD)/apps/viscon/viscon demo --out $(DEMO_OUT)
+
+bench: build
+	@for b in $(BUILD)/bench/viscon_bench_*; do \
+	  echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true || exit 1; \
+	done
+
+# Sanitizer build of all tests (AddressSanitizer + UndefinedBehaviorSanitizer).
+asan: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISCON_SANITIZE=ON \
+	      -DVISCON_BUILD_BENCH=OFF $(CMAKE_ARGS)
+	cmake --build build-asan -j$(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir build-asan --output-on-failure -j$(JOBS) --timeout 900
+
+clean:
+	rm -rf $(BUILD) build-asan out

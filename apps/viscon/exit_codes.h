@@ -1,0 +1,11 @@
+// Exit statuses of the viscon command line (documented in docs/CLI.md).
+#pragma once
+
+namespace viscon::app {
+
+inline constexpr int kExitOk = 0;        ///< success (for `plan`: a plan was found)
+inline constexpr int kExitInternal = 1;  ///< an internal error (a bug): please report it
+inline constexpr int kExitBadInput = 2;  ///< bad input or usage: the message says what
+inline constexpr int kExitNoPlan = 3;    ///< `plan`: no plan exists or none was found
+
+}  // namespace viscon::app

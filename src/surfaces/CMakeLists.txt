@@ -1,0 +1,1 @@
+viscon_add_module(surfaces SOURCES placeholder.cpp PUBLIC_DEPS viscon::camera)

@@ -1,0 +1,15 @@
+# Command-line behaviour: help, version, usage errors, and the demo's output.
+set(viscon_exe $<TARGET_FILE:viscon_app>)
+add_test(NAME app_help COMMAND ${viscon_exe} --help)
+set_tests_properties(app_help PROPERTIES PASS_REGULAR_EXPRESSION "demo")
+add_test(NAME app_version COMMAND ${viscon_exe} --version)
+set_tests_properties(app_version PROPERTIES PASS_REGULAR_EXPRESSION "^viscon ${PROJECT_VERSION}")
+add_test(NAME app_unknown_option COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DARGS=--no-such-option -DEXPECT_RC=2
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_unknown_subcommand COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DARGS=frobnicate -DEXPECT_RC=2
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_demo_fig1 COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/demo
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_demo.cmake)

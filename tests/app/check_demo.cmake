@@ -1,0 +1,18 @@
+# `viscon demo --out OUT` must exit 0 and write a non-trivial SVG whose samples all check.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${EXE} demo --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "demo failed (${rc}):\n${out}\n${err}")
+endif()
+if(NOT EXISTS ${OUT}/fig1.svg)
+  message(FATAL_ERROR "demo wrote no ${OUT}/fig1.svg\n${out}")
+endif()
+file(READ ${OUT}/fig1.svg svg)
+string(LENGTH "${svg}" n)
+if(n LESS 2000 OR NOT svg MATCHES "</svg>")
+  message(FATAL_ERROR "fig1.svg looks truncated (${n} bytes)")
+endif()
+if(NOT out MATCHES "all [0-9]+ samples project onto the edge's image")
+  message(FATAL_ERROR "demo did not report its projection check:\n${out}")
+endif()

@@ -1,0 +1,10 @@
+# Runs EXE with ARGS (a ;-list) and fails unless its exit status is EXPECT_RC and it printed
+# an error message.
+execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL EXPECT_RC)
+  message(FATAL_ERROR "expected exit ${EXPECT_RC}, got ${rc}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if("${out}${err}" STREQUAL "")
+  message(FATAL_ERROR "no message printed")
+endif()

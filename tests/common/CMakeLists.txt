@@ -1,0 +1,1 @@
+viscon_add_test(common_check_test SOURCES check_test.cpp LIBS viscon::common GTest::gmock)

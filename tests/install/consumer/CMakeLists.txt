@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(viscon_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(viscon 0.1 REQUIRED)
+add_executable(viscon_consumer main.cpp)
+target_link_libraries(viscon_consumer PRIVATE viscon::viscon)
