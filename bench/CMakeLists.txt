@@ -9,3 +9,5 @@ function(viscon_add_bench name)
 endfunction()
 
 viscon_add_bench(camera SOURCES camera_bench.cpp LIBS viscon::camera)
+viscon_add_bench(robot SOURCES robot_bench.cpp LIBS viscon::robot ${VISCON_KDL_LIBRARY})
+viscon_add_bench(geometry SOURCES geometry_bench.cpp LIBS viscon::geometry)

@@ -1,12 +1,25 @@
 # Modules in layer order; a module links only to those above it.
 viscon_add_module(common SOURCES common/error.cpp common/check.cpp
                   PUBLIC_DEPS Eigen3::Eigen)
+find_package(CGAL REQUIRED)
+viscon_add_module(geometry
+  SOURCES geometry/predicates.cpp geometry/box.cpp geometry/polygon.cpp
+          geometry/polygon_with_holes.cpp geometry/ray_shooting.cpp geometry/cspace.cpp
+          geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+  PUBLIC_DEPS viscon::common PRIVATE_DEPS CGAL::CGAL)
 viscon_add_module(camera SOURCES camera/sensor.cpp camera/camera.cpp camera/camera2d.cpp
                   PUBLIC_DEPS viscon::common)
 add_subdirectory(surfaces)
+add_subdirectory(robot)
+viscon_add_module(scene SOURCES scene/scene.cpp PUBLIC_DEPS viscon::common)
+find_package(yaml-cpp REQUIRED)
+viscon_add_module(io SOURCES io/scene_reader.cpp PUBLIC_DEPS viscon::scene
+                  PRIVATE_DEPS viscon::geometry viscon::camera yaml-cpp)
 
 # viscon::viscon: everything.
 add_library(viscon INTERFACE)
 add_library(viscon::viscon ALIAS viscon)
-target_link_libraries(viscon INTERFACE viscon::common viscon::camera viscon::surfaces)
+target_link_libraries(viscon INTERFACE viscon::common viscon::geometry viscon::camera
+                      viscon::surfaces
+                      viscon::robot viscon::scene viscon::io)
 install(TARGETS viscon EXPORT visconTargets)

@@ -10,6 +10,7 @@
 #include "svg_writer.h"
 #include "viscon/camera/camera.h"
 #include "viscon/common/error.h"
+#include "viscon/surfaces/visual_surface.h"
 
 namespace viscon::app {
 
@@ -28,25 +29,13 @@ struct Fig1Scene {
                              {0.35, 0.30, 0.30}, {-0.30, 0.25, 0.30}}};
 };
 
-// Eq. (2) for a segment; replaced by viscon::VisualSurface once the surfaces module lands.
-struct SegmentSurfaceShim {
-  SegmentSurfaceShim(const Camera& c, const Vec3& a, const Vec3& b) : cam(c), from(a), to(b) {}
-  Vec3 edgePoint(double tau) const { return from + tau * (to - from); }
-  Vec3 point(double tau, double lambda) const {
-    const Vec3 x = edgePoint(tau);
-    const Vec3 xp = cam.imagePoint(cam.projectOrThrow(x));
-    return x + lambda * (xp - x);
-  }
-  const Camera& cam;
-  Vec3 from, to;
-};
-
 }  // namespace
 
 int runFig1Demo(const std::string& out_dir, bool quiet) {
   const Fig1Scene scene;
   const Camera& cam = scene.camera;
-  const SegmentSurfaceShim surface(cam, scene.edge_from, scene.edge_to);
+  const VisualSurface surface(cam, SegmentFeature(scene.edge_from, scene.edge_to),
+                              SurfaceOptions{0.0, 1.0, "top front edge"});
 
   std::printf("viscon demo: the paper's Fig. 1 (eq. 1 and eq. 2)\n");
   std::printf("camera: centre c = (%.3f, %.3f, %.3f) m, d_f = %.3f m, %d x %d pixels\n",
@@ -68,7 +57,7 @@ int runFig1Demo(const std::string& out_dir, bool quiet) {
   std::vector<Vec3> points;
   for (int i = 0; i < n; ++i) {
     const double tau = double(i) / (n - 1);
-    const Vec2 target = *cam.projectToPixel(surface.edgePoint(tau));
+    const Vec2 target = *cam.projectToPixel(surface.featurePoint(tau));
     for (int j = 0; j < n; ++j) {
       const double lambda = double(j) / (n - 1);
       const Vec3 s = surface.point(tau, lambda);

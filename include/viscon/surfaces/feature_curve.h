@@ -28,9 +28,7 @@ class FeatureCurve {
   /// The held curve, or nullptr when it is of another kind.
   const SegmentFeature* segment() const { return std::get_if<SegmentFeature>(&curve_); }
   const PolylineFeature* polyline() const { return std::get_if<PolylineFeature>(&curve_); }
-  const EllipseArcFeature* ellipseArc() const {
-    return std::get_if<EllipseArcFeature>(&curve_);
-  }
+  const EllipseArcFeature* ellipseArc() const { return std::get_if<EllipseArcFeature>(&curve_); }
 
   /// The parameter range [tauMin(), tauMax()] of the feature (see each kind).
   double tauMin() const;

@@ -36,8 +36,7 @@ std::array<SegmentFeature, 2> cylinderOccludingContour(const Vec3& c, const Vec3
                                                        const Vec3& axis, double radius,
                                                        double length);
 /// As above with c = camera.centre().
-std::array<SegmentFeature, 2> cylinderOccludingContour(const Camera& camera,
-                                                       const Vec3& axis_point,
+std::array<SegmentFeature, 2> cylinderOccludingContour(const Camera& camera, const Vec3& axis_point,
                                                        const Vec3& axis, double radius,
                                                        double length);
 

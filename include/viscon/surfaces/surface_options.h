@@ -14,8 +14,8 @@ namespace viscon {
 /// feature away from the camera. The range must stay in front of the centre: every
 /// S(tau, lambda) needs depth > 0 (the surface constructors check this).
 struct SurfaceOptions {
-  double lambda_min = 0.0;  ///< lower end of the lambda range (dimensionless)
-  double lambda_max = 1.0;  ///< upper end of the lambda range, > lambda_min
+  double lambda_min = 0.0;       ///< lower end of the lambda range (dimensionless)
+  double lambda_max = 1.0;       ///< upper end of the lambda range, > lambda_min
   std::string name = "feature";  ///< names the surface's feature in error messages
 
   /// True when both ends are finite and lambda_min < lambda_max; otherwise false, with

@@ -137,7 +137,6 @@ class VisualSurface {
   Vec3 toWorld(const Vec3& q) const { return q - offset_; }
   Vec3 fromWorld(const Vec3& p) const { return p + offset_; }
   double lambdaOfDepth(double tau, double depth) const;
-  bool lambdaInRange(double lambda) const;
   void validate() const;
 
   Camera camera_;

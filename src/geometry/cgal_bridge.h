@@ -1,0 +1,67 @@
+// Module-internal bridge between viscon's polygon types and CGAL's exact kernel (Epeck).
+// Included only by the CGAL translation units of the geometry module.
+#pragma once
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <memory>
+#include <vector>
+
+#include "viscon/geometry/polygon_set.h"
+
+namespace viscon {
+
+namespace cg {
+// Epeck only: the inexact-construction kernel fails on unions of rotated squares and on
+// near-degenerate differences (DESIGN §10).
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Point = Kernel::Point_2;
+using Polygon = CGAL::Polygon_2<Kernel>;
+using PolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+using Set = CGAL::Polygon_set_2<Kernel>;
+
+inline Point toCgal(const Vec2& p) { return Point(p.x(), p.y()); }
+
+// Exact: doubles are rationals. A viscon Polygon is counter-clockwise, as CGAL wants.
+inline Polygon toCgal(const viscon::Polygon& polygon) {
+  Polygon out;
+  for (const Vec2& v : polygon.vertices()) out.push_back(toCgal(v));
+  return out;
+}
+
+// CGAL wants holes clockwise; viscon stores them counter-clockwise.
+inline PolygonWithHoles toCgal(const viscon::PolygonWithHoles& polygon) {
+  PolygonWithHoles out(toCgal(polygon.outer()));
+  for (const viscon::Polygon& h : polygon.holes()) {
+    Polygon hole = toCgal(h);
+    hole.reverse_orientation();
+    out.add_hole(hole);
+  }
+  return out;
+}
+
+// Nearest double of an exact number (forces the exact value, so long chains of lazy
+// constructions cannot widen the approximation).
+inline double toDouble(const Kernel::FT& x) { return CGAL::to_double(CGAL::exact(x)); }
+inline Vec2 toVec(const Point& p) { return Vec2(toDouble(p.x()), toDouble(p.y())); }
+
+// Rounds an exact ring to doubles, merging consecutive vertices that round together; the
+// result is counter-clockwise if `reverse` turns a clockwise ring around.
+std::vector<Vec2> roundRing(const Polygon& ring, bool reverse);
+
+}  // namespace cg
+
+struct PolygonSet::Impl {
+  cg::Set set;
+};
+
+inline PolygonSet wrap(cg::Set&& set) {
+  auto impl = std::make_shared<PolygonSet::Impl>();
+  impl->set = std::move(set);
+  return PolygonSet(std::shared_ptr<const PolygonSet::Impl>(std::move(impl)));
+}
+
+}  // namespace viscon

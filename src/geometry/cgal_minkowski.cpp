@@ -1,0 +1,92 @@
+// Minkowski sums, C-obstacles and disc dilation/erosion in CGAL's exact kernel. The second
+// CGAL translation unit of the module (minkowski_sum_2 is the heaviest header).
+#include <CGAL/minkowski_sum_2.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "cgal_bridge.h"
+#include "viscon/common/check.h"
+#include "viscon/common/error.h"
+#include "viscon/geometry/minkowski.h"
+
+namespace viscon {
+
+namespace {
+
+// Regular polygon circumscribing the disc of radius r: its edges are at distance
+// R cos(π/k) from the centre with R = r / cos(π/k), inflated by a few ulps so that the
+// rounded vertices still leave every edge at least r from the centre.
+cg::Polygon circumscribedDisc(double r, int sides, bool reflect) {
+  requirePositive(r, "disc radius");
+  if (sides < 3)
+    throw InputError("disc approximation: expected at least 3 sides, got " + std::to_string(sides));
+  const double big = r / std::cos(std::numbers::pi / sides) * (1.0 + 16.0 * 0x1p-53);
+  cg::Polygon disc;
+  for (int i = 0; i < sides; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / sides;
+    const double s = reflect ? -1.0 : 1.0;
+    disc.push_back(cg::Point(s * big * std::cos(a), s * big * std::sin(a)));
+  }
+  return disc;
+}
+
+cg::Set sumSet(const cg::Set& set, const cg::Polygon& b) {
+  std::vector<cg::PolygonWithHoles> sums;
+  std::vector<cg::PolygonWithHoles> in;
+  set.polygons_with_holes(std::back_inserter(in));
+  sums.reserve(in.size());
+  for (const cg::PolygonWithHoles& p : in) sums.push_back(CGAL::minkowski_sum_2(p, b));
+  cg::Set out;
+  std::vector<cg::Polygon> none;
+  out.join(none.begin(), none.end(), sums.begin(), sums.end());
+  return out;
+}
+
+cg::PolygonWithHoles cObstaclePiece(const Polygon& obstacle, const std::optional<Polygon>& robot) {
+  if (!robot) return cg::PolygonWithHoles(cg::toCgal(obstacle));
+  return CGAL::minkowski_sum_2(cg::toCgal(obstacle), cg::toCgal(robot->reflected()));
+}
+
+}  // namespace
+
+PolygonSet minkowskiSum(const Polygon& a, const Polygon& b) {
+  return wrap(cg::Set(CGAL::minkowski_sum_2(cg::toCgal(a), cg::toCgal(b))));
+}
+
+PolygonSet minkowskiSum(const PolygonSet& a, const Polygon& b) {
+  return wrap(sumSet(a.impl().set, cg::toCgal(b)));
+}
+
+PolygonSet cObstacle(const Polygon& obstacle, const std::optional<Polygon>& robot) {
+  return wrap(cg::Set(cObstaclePiece(obstacle, robot)));
+}
+
+PolygonSet cObstacleUnion(std::span<const Polygon> obstacles, const std::optional<Polygon>& robot) {
+  std::vector<cg::PolygonWithHoles> pieces;
+  pieces.reserve(obstacles.size());
+  for (const Polygon& o : obstacles) pieces.push_back(cObstaclePiece(o, robot));
+  cg::Set out;
+  std::vector<cg::Polygon> none;
+  out.join(none.begin(), none.end(), pieces.begin(), pieces.end());
+  return wrap(std::move(out));
+}
+
+PolygonSet PolygonSet::dilated(double r, int sides) const {
+  return wrap(sumSet(impl_->set, circumscribedDisc(r, sides, false)));
+}
+
+PolygonSet PolygonSet::eroded(double r, int sides) const {
+  // S ⊖ D = S \ ((B \ S) ⊕ (−D)) for any box B reaching more than the disc's size beyond S.
+  if (empty()) return *this;
+  const cg::Polygon reflected = circumscribedDisc(r, sides, true);
+  const double reach = 2.0 * r / std::cos(std::numbers::pi / sides);
+  const PolygonSet outside = complement(boundingBox().expanded(reach));
+  cg::Set grown = sumSet(outside.impl().set, reflected);
+  cg::Set set = impl_->set;
+  set.difference(grown);
+  return wrap(std::move(set));
+}
+
+}  // namespace viscon

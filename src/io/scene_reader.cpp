@@ -1,0 +1,358 @@
+#include "viscon/io/scene_reader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+
+#include "viscon/camera/camera2d.h"
+#include "viscon/common/error.h"
+#include "viscon/geometry/polygon.h"
+
+namespace viscon {
+
+namespace {
+
+// Reads one YAML document into a Scene, naming file, line, column and key in every
+// message. Keys are spelled as dotted paths ("uncertainty.control_cone_deg").
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  std::vector<std::string> warnings;
+
+  std::string where(const YAML::Node& node) const {
+    const YAML::Mark m = node.Mark();
+    if (m.line < 0) return source_;
+    return source_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
+                         const std::string& message) const {
+    throw InputError(where(node) + ": " + key + ": " + message);
+  }
+
+  void requireMap(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsMap()) fail(node, key, "expected a mapping of keys to values");
+  }
+
+  // Warns about keys of `node` not in `allowed`.
+  void checkKeys(const YAML::Node& node, const std::string& key,
+                 std::initializer_list<const char*> allowed) {
+    for (const auto& kv : node) {
+      const std::string name = kv.first.Scalar();
+      bool known = false;
+      for (const char* a : allowed) known = known || name == a;
+      if (!known) {
+        std::string list;
+        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        warnings.push_back(where(kv.first) + ": " + join(key, name) +
+                           ": unknown key (ignored); known keys here: " + list);
+      }
+    }
+  }
+
+  static std::string join(const std::string& parent, const std::string& child) {
+    return parent.empty() ? child : parent + "." + child;
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& parent, const char* name) const {
+    const YAML::Node n = map[name];
+    if (!n || n.IsNull()) fail(map, join(parent, name), "required key is missing");
+    return n;
+  }
+
+  double number(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, key, "expected a number");
+    double v = 0;
+    try {
+      v = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(node, key, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(node, key, "expected a finite number, got '" + node.Scalar() + "'");
+    return v;
+  }
+
+  double numberIn(const YAML::Node& node, const std::string& key, double lo, double hi,
+                  bool hi_open, const char* form) const {
+    const double v = number(node, key);
+    if (v < lo || v > hi || (hi_open && v == hi))
+      fail(node, key, "expected " + std::string(form) + ", got " + node.Scalar());
+    return v;
+  }
+
+  int integer(const YAML::Node& node, const std::string& key, int lo, int hi) const {
+    if (!node.IsScalar()) fail(node, key, "expected an integer");
+    long long v = 0;
+    try {
+      v = node.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(node, key, "expected an integer, got '" + node.Scalar() + "'");
+    }
+    if (v < lo || v > hi)
+      fail(node, key, "expected an integer in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "], got " + node.Scalar());
+    return static_cast<int>(v);
+  }
+
+  std::string string(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(node, key, "expected a non-empty string");
+    return node.Scalar();
+  }
+
+  Vec2 point(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence() || node.size() != 2) fail(node, key, "expected a point [x, y]");
+    return Vec2(number(node[0], key + "[0]"), number(node[1], key + "[1]"));
+  }
+
+  std::vector<Vec2> points(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence()) fail(node, key, "expected a list of points [[x, y], ...]");
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < node.size(); ++i)
+      out.push_back(point(node[i], key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  // A simple counter-clockwise polygon, validated exactly by viscon::Polygon.
+  std::vector<Vec2> polygon(const YAML::Node& node, const std::string& key) const {
+    std::vector<Vec2> pts = points(node, key);
+    try {
+      Polygon check(pts, key);
+    } catch (const InputError& e) {
+      throw InputError(where(node) + ": " + e.what() +
+                       "; expected a simple counter-clockwise polygon [[x, y], ...]");
+    }
+    return pts;
+  }
+
+  Scene read(const YAML::Node& root);
+
+ private:
+  void readWorld(const YAML::Node& node, Scene& scene);
+  void readRobot(const YAML::Node& node, Scene& scene);
+  void readCamera(const YAML::Node& node, Scene& scene);
+  void readFeatures(const YAML::Node& node, Scene& scene);
+  void readUncertainty(const YAML::Node& node, Scene& scene);
+  void readGoal(const YAML::Node& node, Scene& scene);
+  void readPlanner(const YAML::Node& node, Scene& scene);
+
+  std::string source_;
+};
+
+Scene Reader::read(const YAML::Node& root) {
+  if (!root || root.IsNull()) throw InputError(source_ + ": the file is empty; expected a scene mapping");
+  requireMap(root, "(top level)");
+  checkKeys(root, "", {"version", "name", "world", "robot", "camera", "features",
+                       "uncertainty", "goal", "planner"});
+  Scene scene;
+  scene.source = source_;
+  scene.version = integer(required(root, "", "version"), "version", 1, 1000);
+  if (scene.version != 1)
+    fail(root["version"], "version", "unsupported version " + std::to_string(scene.version) +
+                                         "; expected 1");
+  scene.name = string(required(root, "", "name"), "name");
+  readWorld(required(root, "", "world"), scene);
+  if (root["robot"]) readRobot(root["robot"], scene);
+  if (root["camera"] && !root["camera"].IsNull()) readCamera(root["camera"], scene);
+  if (root["features"] && !root["features"].IsNull()) readFeatures(root["features"], scene);
+  readUncertainty(required(root, "", "uncertainty"), scene);
+  readGoal(required(root, "", "goal"), scene);
+  if (root["planner"]) readPlanner(root["planner"], scene);
+  if (scene.planner.uses(Sensing::kVision) && !scene.camera)
+    fail(root, "planner.sensing", "lists 'vision' but the scene has no camera; add a camera "
+                                  "or use [force, position]");
+  return scene;
+}
+
+void Reader::readWorld(const YAML::Node& node, Scene& scene) {
+  requireMap(node, "world");
+  checkKeys(node, "world", {"bounds", "obstacles"});
+  const YAML::Node b = required(node, "world", "bounds");
+  if (!b.IsSequence() || b.size() != 4)
+    fail(b, "world.bounds", "expected [xmin, ymin, xmax, ymax]");
+  scene.bounds = SceneBounds{number(b[0], "world.bounds[0]"), number(b[1], "world.bounds[1]"),
+                             number(b[2], "world.bounds[2]"), number(b[3], "world.bounds[3]")};
+  if (!(scene.bounds.xmin < scene.bounds.xmax) || !(scene.bounds.ymin < scene.bounds.ymax))
+    fail(b, "world.bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+  const YAML::Node obs = node["obstacles"];
+  if (!obs || obs.IsNull()) return;
+  if (!obs.IsSequence()) fail(obs, "world.obstacles", "expected a list of {name, polygon}");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    const std::string key = "world.obstacles[" + std::to_string(i) + "]";
+    const YAML::Node o = obs[i];
+    requireMap(o, key);
+    checkKeys(o, key, {"name", "polygon"});
+    SceneObstacle ob;
+    ob.name = o["name"] ? string(o["name"], key + ".name") : "obstacle" + std::to_string(i);
+    if (!names.insert(ob.name).second)
+      fail(o, key + ".name", "duplicate obstacle name '" + ob.name + "'");
+    ob.polygon = polygon(required(o, key, "polygon"), key + ".polygon ('" + ob.name + "')");
+    scene.obstacles.push_back(std::move(ob));
+  }
+}
+
+void Reader::readRobot(const YAML::Node& node, Scene& scene) {
+  requireMap(node, "robot");
+  checkKeys(node, "robot", {"shape", "point"});
+  if (node["shape"] && !node["shape"].IsNull())
+    scene.robot.shape = polygon(node["shape"], "robot.shape");
+  if (node["point"]) scene.robot.point = point(node["point"], "robot.point");
+}
+
+void Reader::readCamera(const YAML::Node& node, Scene& scene) {
+  requireMap(node, "camera");
+  checkKeys(node, "camera", {"center", "look", "focal_length", "pixels", "width"});
+  SceneCamera cam;
+  cam.center = point(required(node, "camera", "center"), "camera.center");
+  cam.look = point(required(node, "camera", "look"), "camera.look");
+  if (!(cam.look.norm() > 0)) fail(node["look"], "camera.look", "expected a non-zero direction");
+  const YAML::Node f = required(node, "camera", "focal_length");
+  cam.focal_length = number(f, "camera.focal_length");
+  if (!(cam.focal_length > 0)) fail(f, "camera.focal_length", "expected a number > 0 (metres)");
+  cam.pixels = integer(required(node, "camera", "pixels"), "camera.pixels", 1, 1 << 24);
+  const YAML::Node w = required(node, "camera", "width");
+  cam.width = number(w, "camera.width");
+  if (!(cam.width > 0)) fail(w, "camera.width", "expected a sensor width > 0 (metres)");
+  scene.camera = cam;
+}
+
+void Reader::readFeatures(const YAML::Node& node, Scene& scene) {
+  if (!node.IsSequence()) fail(node, "features", "expected a list of {name, point}");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string key = "features[" + std::to_string(i) + "]";
+    const YAML::Node f = node[i];
+    requireMap(f, key);
+    checkKeys(f, key, {"name", "point"});
+    SceneFeature feat;
+    feat.name = string(required(f, key, "name"), key + ".name");
+    if (!names.insert(feat.name).second)
+      fail(f, key + ".name", "duplicate feature name '" + feat.name + "'");
+    feat.point = point(required(f, key, "point"), key + ".point");
+    if (!scene.camera)
+      fail(f, key, "feature '" + feat.name + "' needs a camera; add a 'camera' section");
+    const Camera2D cam = Camera2D::fromCentre(
+        scene.camera->center, scene.camera->look, scene.camera->focal_length,
+        LineSensor::fromSize(scene.camera->width, scene.camera->pixels));
+    const Projection p = cam.project(feat.point);
+    if (!p.ok())
+      fail(f["point"], key + ".point",
+           "feature '" + feat.name + "' is " + std::string(toString(p.status)) +
+               " of the camera; expected a point in front of it (depth > 0)");
+    scene.features.push_back(std::move(feat));
+  }
+}
+
+void Reader::readUncertainty(const YAML::Node& node, Scene& scene) {
+  requireMap(node, "uncertainty");
+  checkKeys(node, "uncertainty", {"start", "control_cone_deg", "position_sensing",
+                                  "force_normal_deg", "friction", "visual_px"});
+  SceneUncertainty& u = scene.uncertainty;
+  const YAML::Node start = required(node, "uncertainty", "start");
+  requireMap(start, "uncertainty.start");
+  checkKeys(start, "uncertainty.start", {"center", "radius"});
+  u.start_center = point(required(start, "uncertainty.start", "center"), "uncertainty.start.center");
+  u.start_radius = numberIn(required(start, "uncertainty.start", "radius"),
+                            "uncertainty.start.radius", 0, INFINITY, false, "a radius >= 0");
+  if (!scene.bounds.contains(u.start_center))
+    fail(start["center"], "uncertainty.start.center", "the start lies outside world.bounds");
+  u.control_cone_deg = numberIn(required(node, "uncertainty", "control_cone_deg"),
+                                "uncertainty.control_cone_deg", 0, 90, true,
+                                "an angle in degrees in [0, 90)");
+  if (node["position_sensing"])
+    u.position_sensing = numberIn(node["position_sensing"], "uncertainty.position_sensing", 0,
+                                  INFINITY, false, "a distance >= 0");
+  if (node["force_normal_deg"])
+    u.force_normal_deg = numberIn(node["force_normal_deg"], "uncertainty.force_normal_deg", 0,
+                                  90, true, "an angle in degrees in [0, 90)");
+  if (node["friction"])
+    u.friction = numberIn(node["friction"], "uncertainty.friction", 0, INFINITY, false,
+                          "a Coulomb coefficient >= 0");
+  if (node["visual_px"])
+    u.visual_px = numberIn(node["visual_px"], "uncertainty.visual_px", 0, INFINITY, false,
+                           "a number of pixels >= 0");
+}
+
+void Reader::readGoal(const YAML::Node& node, Scene& scene) {
+  requireMap(node, "goal");
+  checkKeys(node, "goal", {"edge", "region"});
+  const bool has_edge = node["edge"] && !node["edge"].IsNull();
+  const bool has_region = node["region"] && !node["region"].IsNull();
+  if (has_edge == has_region)
+    fail(node, "goal", "expected exactly one of 'edge: {from, to}' or 'region: [[x, y], ...]'");
+  SceneGoal& g = scene.goal;
+  if (has_edge) {
+    const YAML::Node e = node["edge"];
+    requireMap(e, "goal.edge");
+    checkKeys(e, "goal.edge", {"from", "to"});
+    g.kind = SceneGoal::Kind::kEdge;
+    g.from = point(required(e, "goal.edge", "from"), "goal.edge.from");
+    g.to = point(required(e, "goal.edge", "to"), "goal.edge.to");
+    if ((g.to - g.from).norm() <= 1e-12 * std::max(1.0, g.from.norm()))
+      fail(e, "goal.edge", "zero-length goal edge; expected distinct 'from' and 'to'");
+    if (!scene.bounds.contains(g.from) || !scene.bounds.contains(g.to))
+      fail(e, "goal.edge", "the goal edge leaves world.bounds");
+  } else {
+    g.kind = SceneGoal::Kind::kRegion;
+    g.region = polygon(node["region"], "goal.region");
+    for (const Vec2& p : g.region)
+      if (!scene.bounds.contains(p)) fail(node["region"], "goal.region", "the goal region leaves world.bounds");
+  }
+}
+
+void Reader::readPlanner(const YAML::Node& node, Scene& scene) {
+  requireMap(node, "planner");
+  checkKeys(node, "planner", {"sensing", "max_steps"});
+  if (node["sensing"]) {
+    const YAML::Node s = node["sensing"];
+    if (!s.IsSequence() || s.size() == 0)
+      fail(s, "planner.sensing", "expected a non-empty list drawn from [force, position, vision]");
+    scene.planner.sensing.clear();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const std::string key = "planner.sensing[" + std::to_string(i) + "]";
+      const std::optional<Sensing> v = parseSensing(string(s[i], key));
+      if (!v) fail(s[i], key, "unknown sensing '" + s[i].Scalar() + "'; expected force, position or vision");
+      if (scene.planner.uses(*v)) fail(s[i], key, "'" + s[i].Scalar() + "' is listed twice");
+      scene.planner.sensing.push_back(*v);
+    }
+  }
+  if (node["max_steps"]) scene.planner.max_steps = integer(node["max_steps"], "planner.max_steps", 1, 64);
+}
+
+}  // namespace
+
+SceneReadResult parseScene(std::string_view yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  Reader reader(source);
+  SceneReadResult out;
+  try {
+    out.scene = reader.read(root);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp reports structural surprises (e.g. a scalar where a map was indexed).
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed scene: " + e.msg);
+  }
+  out.warnings = std::move(reader.warnings);
+  return out;
+}
+
+SceneReadResult readSceneFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << f.rdbuf();
+  if (f.bad()) throw InputError(path + ": read error");
+  return parseScene(text.str(), path);
+}
+
+}  // namespace viscon

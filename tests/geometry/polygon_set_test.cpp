@@ -1,0 +1,236 @@
+#include "viscon/geometry/polygon_set.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <random>
+
+#include "geometry/random_polygons.h"
+#include "viscon/common/check.h"
+#include "viscon/common/error.h"
+
+namespace viscon {
+namespace {
+
+// Grid estimate of the area of {x in box : inside(x)} with n×n cell-centre samples.
+double sampledArea(const Box& box, int n, const std::function<bool(const Vec2&)>& inside) {
+  int hits = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      hits += inside(box.lo() + Vec2((i + 0.5) / n * box.width(), (j + 0.5) / n * box.height()));
+  return box.area() * hits / (double(n) * n);
+}
+
+// Every point of the exact set's rounded pieces agrees with PolygonSet::locate.
+void expectPiecesAgree(const PolygonSet& set, std::mt19937& rng, const Box& box) {
+  const auto pieces = set.polygons();
+  std::uniform_real_distribution<double> ux(box.lo().x(), box.hi().x()), uy(box.lo().y(), box.hi().y());
+  for (int k = 0; k < 500; ++k) {
+    const Vec2 q(ux(rng), uy(rng));
+    bool inPieces = false;
+    for (const auto& p : pieces) inPieces |= p.locate(q) != Containment::kOutside;
+    EXPECT_EQ(set.contains(q), inPieces) << format(q);
+  }
+}
+
+struct Pair {
+  std::vector<Vec2> a, b;
+};
+
+class BooleanOps : public ::testing::TestWithParam<int> {};
+
+TEST_P(BooleanOps, AreasAndContainmentMatchSampling) {
+  std::mt19937 rng(100 + GetParam());
+  const auto va = test::randomStar(rng, {0, 0}, 5 + GetParam() % 9, 0.4, 1.5);
+  const auto vb = test::randomStar(rng, {0.6, 0.3}, 4 + GetParam() % 7, 0.4, 1.5);
+  const Polygon a(va), b(vb);
+  const PolygonSet sa(a), sb(b);
+  const Box box({-2.5, -2.5}, {3.5, 3.5});
+  const int n = 500;
+  // A grid sample misclassifies at most the cells the boundaries cross: tolerance of
+  // (perimeter × cell size).
+  const double tol = (test::perimeter(va) + test::perimeter(vb)) * box.width() / n;
+  const auto in = [](const Polygon& p, const Vec2& q) { return p.contains(q); };
+  EXPECT_NEAR(sa.area(), test::shoelace(va), 1e-12);
+  EXPECT_NEAR(sa.unionWith(sb).area(),
+              sampledArea(box, n, [&](const Vec2& q) { return in(a, q) || in(b, q); }), tol);
+  EXPECT_NEAR(sa.intersection(sb).area(),
+              sampledArea(box, n, [&](const Vec2& q) { return in(a, q) && in(b, q); }), tol);
+  EXPECT_NEAR(sa.difference(sb).area(),
+              sampledArea(box, n, [&](const Vec2& q) { return in(a, q) && !in(b, q); }), tol);
+  // Inclusion–exclusion holds to rounding of the exact areas.
+  EXPECT_NEAR(sa.unionWith(sb).area() + sa.intersection(sb).area(), sa.area() + sb.area(), 1e-12);
+  EXPECT_NEAR(sa.complement(box).area(), box.area() - sa.area(), 1e-12);
+  // Point containment agrees with the booleans of the single polygons at random points.
+  std::uniform_real_distribution<double> u(-2.5, 3.5);
+  const PolygonSet uni = sa.unionWith(sb), inter = sa.intersection(sb), diff = sa.difference(sb);
+  for (int k = 0; k < 400; ++k) {
+    const Vec2 q(u(rng), u(rng));
+    EXPECT_EQ(uni.contains(q), in(a, q) || in(b, q));
+    EXPECT_EQ(inter.contains(q), in(a, q) && in(b, q));
+    EXPECT_EQ(diff.contains(q), in(a, q) && !in(b, q));
+  }
+  expectPiecesAgree(uni, rng, box);
+  expectPiecesAgree(diff, rng, box);
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomPairs, BooleanOps, ::testing::Range(0, 12));
+
+TEST(PolygonSet, ClosedFormsOfSquares) {
+  const PolygonSet a(Polygon::rectangle(Box({0, 0}, {2, 2})));
+  const PolygonSet b(Polygon::rectangle(Box({1, 1}, {3, 4})));
+  EXPECT_DOUBLE_EQ(a.unionWith(b).area(), 4.0 + 6.0 - 1.0);
+  EXPECT_DOUBLE_EQ(a.intersection(b).area(), 1.0);
+  EXPECT_DOUBLE_EQ(a.difference(b).area(), 3.0);
+  EXPECT_TRUE(a.difference(a).empty());
+  EXPECT_TRUE(PolygonSet().empty());
+  EXPECT_EQ(PolygonSet().area(), 0.0);
+  // Squares sharing an edge merge into one rectangle.
+  const PolygonSet c(Polygon::rectangle(Box({2, 0}, {3, 2})));
+  EXPECT_EQ(a.unionWith(c).size(), 1u);
+  EXPECT_DOUBLE_EQ(a.unionWith(c).area(), 6.0);
+  EXPECT_EQ(a.unionWith(c).locate({2, 1}), Containment::kInside);
+  EXPECT_EQ(a.locate({2, 1}), Containment::kBoundary);
+  // A frame: the difference has a hole, returned counter-clockwise.
+  const PolygonSet frame = PolygonSet(Box({-1, -1}, {3, 3})).difference(a);
+  const auto pieces = frame.polygons();
+  ASSERT_EQ(pieces.size(), 1u);
+  ASSERT_EQ(pieces[0].holes().size(), 1u);
+  EXPECT_GT(test::shoelace(pieces[0].holes()[0].vertices()), 0.0);
+  EXPECT_DOUBLE_EQ(pieces[0].area(), 12.0);
+  EXPECT_EQ(frame.locate({1, 1}), Containment::kOutside);
+  EXPECT_EQ(frame.boundingBox().lo(), Vec2(-1, -1));
+}
+
+// Inputs that break inexact-construction kernels: many rotated copies of a square about a
+// common centre (intersection points computed from rotated doubles), near-coincident
+// copies, and differences that leave slivers far below the input's scale.
+TEST(PolygonSetDegenerate, UnionOfRotatedSquares) {
+  for (int k : {2, 3, 7, 16}) {
+    std::vector<Polygon> squares;
+    for (int i = 0; i < k; ++i)
+      squares.emplace_back(test::square({0.3, -0.2}, 1.0, i * std::numbers::pi / (2 * k)));
+    const PolygonSet u = PolygonSet::unionOf(squares);
+    ASSERT_EQ(u.size(), 1u);
+    // The intersection of all k squares is the regular 4k-gon with inradius 1/2.
+    PolygonSet inter(squares[0]);
+    for (const Polygon& s : squares) inter = inter.intersection(PolygonSet(s));
+    EXPECT_NEAR(inter.area(), k * std::tan(std::numbers::pi / (4 * k)), 1e-12) << k;
+    // The union against sampling.
+    const Box box({-0.5, -1.0}, {1.1, 0.6});
+    const int n = 600;
+    const double sampled = sampledArea(box, n, [&](const Vec2& q) {
+      for (const Polygon& s : squares)
+        if (s.contains(q)) return true;
+      return false;
+    });
+    EXPECT_NEAR(u.area(), sampled, 4.0 * 2 * std::numbers::pi * 0.71 * box.width() / n) << k;
+  }
+  // k = 2 has a closed form: 2 − (octagon of inradius 1/2) = 2 − 2 tan(π/8).
+  const PolygonSet star = PolygonSet(Polygon(test::square({0, 0}, 1, 0)))
+                              .unionWith(PolygonSet(Polygon(test::square({0, 0}, 1, std::numbers::pi / 4))));
+  EXPECT_NEAR(star.area(), 2.0 - 2.0 * std::tan(std::numbers::pi / 8), 1e-12);
+}
+
+TEST(PolygonSetDegenerate, NearlyCoincidentCopies) {
+  const Polygon a(test::square({0.1, 0.7}, 1.0, 0.3));
+  for (double angle : {1e-9, 1e-13, 1e-15}) {
+    const Polygon b(test::square({0.1, 0.7}, 1.0, 0.3 + angle));
+    const PolygonSet u = PolygonSet(a).unionWith(PolygonSet(b));
+    const PolygonSet d = PolygonSet(a).difference(PolygonSet(b));
+    EXPECT_NEAR(u.area(), 1.0, 1e-8) << angle;
+    // Two slivers (four thin triangles) of total area ~ angle/4 · side²·…: tiny but exact.
+    EXPECT_LT(d.area(), 1e-8) << angle;
+    EXPECT_NEAR(u.area() - PolygonSet(a).intersection(PolygonSet(b)).area(),
+                d.area() + PolygonSet(b).difference(PolygonSet(a)).area(), 1e-12);
+  }
+  // A difference with a copy shifted by 2^-40: the exact area of the sliver is 2^-40.
+  const Polygon s = Polygon::rectangle(Box({0, 0}, {1, 1}));
+  const Polygon t = Polygon::rectangle(Box({std::ldexp(1.0, -40), 0}, {1 + std::ldexp(1.0, -40), 1}));
+  EXPECT_DOUBLE_EQ(PolygonSet(s).difference(PolygonSet(t)).area(), std::ldexp(1.0, -40));
+  // Chains of operations stay exact: (s ∪ t) \ t \ s is empty.
+  EXPECT_TRUE(PolygonSet(s).unionWith(PolygonSet(t)).difference(PolygonSet(t)).difference(PolygonSet(s)).empty());
+}
+
+TEST(PolygonSet, DilationIsConservative) {
+  const Polygon sq = Polygon::rectangle(Box({0, 0}, {1, 1}));
+  const double r = 0.25;
+  const int sides = 16;
+  const PolygonSet grown = PolygonSet(sq).dilated(r, sides);
+  const double big = r / std::cos(std::numbers::pi / sides);
+  // area(S ⊕ P) = area(S) + perimeter-support term + area(P) for this aligned k-gon.
+  EXPECT_NEAR(grown.area(), 1.0 + 4.0 * big + sides * r * r * std::tan(std::numbers::pi / sides), 1e-9);
+  EXPECT_GT(grown.area(), 1.0 + 4.0 * r + std::numbers::pi * r * r);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-0.6, 1.6);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 q(u(rng), u(rng));
+    const double dist = sq.contains(q) ? 0.0 : test::distanceToBoundary(sq.vertices(), q);
+    if (dist <= r) {
+      EXPECT_TRUE(grown.contains(q)) << format(q);
+    }
+    if (dist > big * (1 + 1e-9)) {
+      EXPECT_FALSE(grown.contains(q)) << format(q);
+    }
+  }
+  EXPECT_THROW(PolygonSet(sq).dilated(-1.0), InputError);
+  EXPECT_THROW(PolygonSet(sq).dilated(0.1, 2), InputError);
+}
+
+TEST(PolygonSet, ErosionIsConservative) {
+  const std::vector<Vec2> l{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const Polygon shape(l);
+  const double r = 0.2;
+  const int sides = 12;
+  const double big = r / std::cos(std::numbers::pi / sides);
+  const PolygonSet shrunk = PolygonSet(shape).eroded(r, sides);
+  EXPECT_GT(shrunk.area(), 0.0);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.5, 3.5);
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 q(u(rng), u(rng));
+    const double dist = shape.contains(q) ? test::distanceToBoundary(l, q) : -1.0;
+    if (dist < r) {
+      EXPECT_FALSE(shrunk.contains(q)) << format(q);
+    }
+    if (dist > big * (1 + 1e-9)) {
+      EXPECT_TRUE(shrunk.contains(q)) << format(q);
+    }
+  }
+  EXPECT_TRUE(PolygonSet(shape).eroded(0.6).empty());  // the arms are 1 wide
+}
+
+TEST(PolygonSet, ClassifySegment) {
+  const PolygonSet s(Polygon({{0, 0}, {4, 0}, {4, 4}, {2, 2}, {0, 4}}));  // notched square
+  EXPECT_EQ(s.classifySegment({1, 1}, {3, 1}), SegmentPlacement::kInside);
+  EXPECT_EQ(s.classifySegment({0, 0}, {4, 0}), SegmentPlacement::kInside);  // along an edge
+  EXPECT_EQ(s.classifySegment({1, 3}, {3, 3}), SegmentPlacement::kCrosses);  // through the notch
+  EXPECT_EQ(s.classifySegment({-1, -1}, {5, -1}), SegmentPlacement::kOutside);
+  EXPECT_EQ(s.classifySegment({-1, 1}, {1, -1}), SegmentPlacement::kCrosses);
+  EXPECT_EQ(s.classifySegment({-1, 0}, {-1, 4}), SegmentPlacement::kOutside);
+  EXPECT_EQ(s.classifySegment({2, 2}, {2, 5}), SegmentPlacement::kCrosses);  // touches at (2,2)
+  EXPECT_EQ(s.classifySegment({1, 3}, {3, 3.0000001}), SegmentPlacement::kCrosses);
+  EXPECT_EQ(s.classifySegment({0.5, 3.5}, {3.5, 3.5}), SegmentPlacement::kCrosses);
+  EXPECT_EQ(s.classifySegment({0.5, 0.5}, {3.5, 3.5}), SegmentPlacement::kInside);  // to the tip
+}
+
+TEST(PolygonWithHoles, AreaContainmentAndValidation) {
+  const Polygon outer = Polygon::rectangle(Box({0, 0}, {4, 4}));
+  const Polygon hole = Polygon::rectangle(Box({1, 1}, {2, 2}));
+  const PolygonWithHoles p(outer, {hole});
+  EXPECT_DOUBLE_EQ(p.area(), 15.0);
+  EXPECT_EQ(p.locate({1.5, 1.5}), Containment::kOutside);
+  EXPECT_EQ(p.locate({1, 1.5}), Containment::kBoundary);
+  EXPECT_EQ(p.locate({3, 3}), Containment::kInside);
+  EXPECT_DOUBLE_EQ(PolygonSet(p).area(), 15.0);
+  EXPECT_THAT([&] { (void)PolygonWithHoles(outer, {Polygon::rectangle(Box({3, 3}, {5, 5}))}); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("hole 0 is not inside")));
+  EXPECT_THAT([&] { (void)PolygonWithHoles(outer, {hole, Polygon::rectangle(Box({1.5, 1.5}, {3, 3}))}); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("hole 1")));
+}
+
+}  // namespace
+}  // namespace viscon
