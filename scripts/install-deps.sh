@@ -12,6 +12,7 @@ packages=(
   liborocos-kdl-dev
   libopencv-dev
   libvisp-dev
+  libcairo2-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev googletest libgmock-dev libbenchmark-dev
 )

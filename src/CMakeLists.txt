@@ -7,6 +7,9 @@ viscon_add_module(geometry
           geometry/polygon_with_holes.cpp geometry/ray_shooting.cpp geometry/cspace.cpp
           geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
   PUBLIC_DEPS viscon::common PRIVATE_DEPS CGAL::CGAL)
+# GCC 12 reports a false -Wmaybe-uninitialized inside CGAL's Epic_converter once inlined.
+set_source_files_properties(geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 viscon_add_module(camera SOURCES camera/sensor.cpp camera/camera.cpp camera/camera2d.cpp
                   PUBLIC_DEPS viscon::common)
 add_subdirectory(surfaces)

@@ -8,6 +8,7 @@
 #include "demo_fig1.h"
 #include "exit_codes.h"
 #include "viscon/common/error.h"
+#include "viscon/io/scene_reader.h"
 #include "viscon/version.h"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   demo->add_flag("-q,--quiet", quiet, "Print only the summary");
 
+  std::string validate_scene;
+  bool strict = false;
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Read and fully validate a scene file; print a summary and any warnings. "
+                  "Exit 0 when valid, 2 when not.");
+  validate->add_option("SCENE", validate_scene, "Scene file (YAML, docs/SCENE_FORMAT.md)")
+      ->required();
+  validate->add_flag("--strict", strict, "Treat warnings (e.g. unknown keys) as errors");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,6 +47,25 @@ int main(int argc, char** argv) {
 
   try {
     if (*demo) return runFig1Demo(demo_out, quiet);
+    if (*validate) {
+      const viscon::SceneReadResult r = viscon::readSceneFile(validate_scene);
+      for (const std::string& w : r.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
+      const viscon::Scene& s = r.scene;
+      std::printf("%s: scene '%s' is valid: %zu obstacle(s), %s robot, %s, %zu feature(s), "
+                  "goal %s, sensing",
+                  validate_scene.c_str(), s.name.c_str(), s.obstacles.size(),
+                  s.robot.isPoint() ? "point" : "polygonal", s.camera ? "camera" : "no camera",
+                  s.features.size(),
+                  s.goal.kind == viscon::SceneGoal::Kind::kEdge ? "edge" : "region");
+      for (viscon::Sensing m : s.planner.sensing)
+        std::printf(" %s", std::string(viscon::toString(m)).c_str());
+      std::printf("\n");
+      if (strict && !r.warnings.empty()) {
+        std::fprintf(stderr, "viscon: error: %zu warning(s) with --strict\n", r.warnings.size());
+        return kExitBadInput;
+      }
+      return kExitOk;
+    }
     std::fputs(app.help().c_str(), stdout);
     return kExitOk;
   } catch (const viscon::InputError& e) {

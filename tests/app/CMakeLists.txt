@@ -13,3 +13,11 @@ add_test(NAME app_unknown_subcommand COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe
 add_test(NAME app_demo_fig1 COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/demo
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_demo.cmake)
+add_test(NAME app_validate_ok COMMAND ${viscon_exe} validate ${PROJECT_SOURCE_DIR}/tests/io/data/peg_in_hole.yaml)
+set_tests_properties(app_validate_ok PROPERTIES PASS_REGULAR_EXPRESSION "scene 'peg_in_hole' is valid")
+add_test(NAME app_validate_missing COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DARGS=validate\;/nonexistent.yaml -DEXPECT_RC=2
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_validate_bad COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DARGS=validate\;${PROJECT_SOURCE_DIR}/tests/io/data/bad_cone.yaml -DEXPECT_RC=2
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
