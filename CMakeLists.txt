@@ -14,6 +14,7 @@ option(VISCON_BUILD_TESTS "Build the tests" ON)
 option(VISCON_BUILD_BENCH "Build the benchmarks" ON)
 option(VISCON_BUILD_APPS "Build the viscon command-line tool" ON)
 option(VISCON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VISCON_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VisconModule)
@@ -49,6 +50,10 @@ endif()
 
 if(VISCON_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(VISCON_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Installation: headers, libraries and a CMake package (find_package(viscon)).

@@ -14,15 +14,17 @@ viscon_add_module(camera SOURCES camera/sensor.cpp camera/camera.cpp camera/came
                   PUBLIC_DEPS viscon::common)
 add_subdirectory(surfaces)
 add_subdirectory(robot)
+add_subdirectory(control)
 viscon_add_module(scene SOURCES scene/scene.cpp PUBLIC_DEPS viscon::common)
 find_package(yaml-cpp REQUIRED)
 viscon_add_module(io SOURCES io/scene_reader.cpp PUBLIC_DEPS viscon::scene
                   PRIVATE_DEPS viscon::geometry viscon::camera yaml-cpp)
+add_subdirectory(viz)
 
 # viscon::viscon: everything.
 add_library(viscon INTERFACE)
 add_library(viscon::viscon ALIAS viscon)
 target_link_libraries(viscon INTERFACE viscon::common viscon::geometry viscon::camera
                       viscon::surfaces
-                      viscon::robot viscon::scene viscon::io)
+                      viscon::robot viscon::control viscon::scene viscon::io viscon::viz)
 install(TARGETS viscon EXPORT visconTargets)

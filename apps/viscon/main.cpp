@@ -7,6 +7,7 @@
 
 #include "demo_fig1.h"
 #include "exit_codes.h"
+#include "render_command.h"
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/version.h"
@@ -38,6 +39,19 @@ int main(int argc, char** argv) {
       ->required();
   validate->add_flag("--strict", strict, "Treat warnings (e.g. unknown keys) as errors");
 
+  RenderArgs render_args;
+  CLI::App* render = app.add_subcommand(
+      "render", "Draw a scene file: workspace, obstacles, camera, field of view, visual "
+                "constraint surfaces with their resolution bands, start ball and goal. "
+                "Writes SVG and/or PNG (default: SCENE's basename with .svg in the current "
+                "folder). Exit 0 when written, 2 on bad input.");
+  render->add_option("SCENE", render_args.scene, "Scene file (YAML, docs/SCENE_FORMAT.md)")
+      ->required();
+  render->add_option("--svg", render_args.svg, "Write the picture as SVG to this file");
+  render->add_option("--png", render_args.png, "Write the picture as PNG (144 dpi) to this file");
+  render->add_flag("--cspace", render_args.cspace,
+                   "Also draw the C-obstacles of the robot shape (configuration space)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,6 +61,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*demo) return runFig1Demo(demo_out, quiet);
+    if (*render) return runRender(render_args);
     if (*validate) {
       const viscon::SceneReadResult r = viscon::readSceneFile(validate_scene);
       for (const std::string& w : r.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());

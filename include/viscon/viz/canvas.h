@@ -83,6 +83,8 @@ class Canvas {
   /// Adds a legend line; a label already present is not repeated.
   void addLegendEntry(const LegendEntry& entry);
   const std::vector<LegendEntry>& legend() const;
+  /// Whether writeSvg()/writePng() draw the legend box (default true; entries are kept).
+  void setLegendVisible(bool on);
   /// Title printed in the top margin (empty: none).
   void setTitle(const std::string& title);
   /// Whether to draw the scale bar (default true).

@@ -48,8 +48,8 @@ void drawVelocityCones(Canvas& canvas, const std::vector<VelocityConeDrawing>& c
                        const ScenePalette& palette = {});
 
 /// Draws trajectories (layer::kMotion): successes in palette.success ending in a dot,
-/// failures in palette.failure ending in a cross; one legend entry each for successes
-/// and failures, with their counts.
+/// failures in palette.failure ending in a cross; one legend entry for successes and one
+/// for failures (when there are any).
 void drawTrajectories(Canvas& canvas, const std::vector<TrajectoryDrawing>& trajectories,
                       const ScenePalette& palette = {});
 

@@ -1,0 +1,36 @@
+#include "render_command.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "exit_codes.h"
+#include "viscon/io/scene_reader.h"
+#include "viscon/viz/scene_drawing.h"
+
+namespace viscon::app {
+
+int runRender(const RenderArgs& args) {
+  const SceneReadResult read = readSceneFile(args.scene);
+  for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
+
+  SceneDrawOptions options;
+  options.cspace = args.cspace;
+  SceneDrawReport report;
+  const Canvas canvas = renderScene(read.scene, options, &report);
+  for (const std::string& note : report.notes) std::fprintf(stderr, "viscon: note: %s\n", note.c_str());
+
+  std::string svg = args.svg;
+  if (svg.empty() && args.png.empty())
+    svg = std::filesystem::path(args.scene).stem().string() + ".svg";
+  if (!svg.empty()) {
+    canvas.writeSvg(svg);
+    std::printf("wrote %s\n", svg.c_str());
+  }
+  if (!args.png.empty()) {
+    canvas.writePng(args.png);
+    std::printf("wrote %s\n", args.png.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace viscon::app

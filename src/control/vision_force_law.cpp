@@ -1,0 +1,117 @@
+#include "viscon/control/vision_force_law.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "viscon/common/check.h"
+#include "viscon/common/error.h"
+
+namespace viscon {
+
+bool VisionForceOptions::isValid(std::string* why) const {
+  auto fail = [why](const char* text) {
+    if (why) *why = text;
+    return false;
+  };
+  if (!nominal.allFinite()) return fail("VisionForceOptions.nominal: expected finite m/s");
+  if (!std::isfinite(desired_force) || !(desired_force > 0))
+    return fail("VisionForceOptions.desired_force: expected a finite number > 0 (N)");
+  if (!std::isfinite(force_gain) || !(force_gain > 0))
+    return fail("VisionForceOptions.force_gain: expected a finite number > 0 ((m/s)/N)");
+  if (!std::isfinite(fade_px) || !(fade_px > 0))
+    return fail("VisionForceOptions.fade_px: expected a finite number > 0 (px)");
+  if (!std::isfinite(converged_px) || !(converged_px > 0))
+    return fail("VisionForceOptions.converged_px: expected a finite number > 0 (px)");
+  if (converged_frames < 1) return fail("VisionForceOptions.converged_frames: expected >= 1");
+  if (!std::isfinite(min_view_angle) || !(min_view_angle > 0) || !(min_view_angle < 1.5))
+    return fail("VisionForceOptions.min_view_angle: expected a number in (0, 1.5) rad");
+  return true;
+}
+
+VisionForceLaw::VisionForceLaw(CorrectionStep step, const ContactPlane& plane,
+                               const Vec2& goal_uv, const VisionForceOptions& options)
+    : step_(std::move(step)), ws_(step_.model()), plane_(plane), options_(options) {
+  plane_.validate();
+  requireFinite(goal_uv, "VisionForceLaw goal_uv");
+  std::string why;
+  if (!options_.isValid(&why)) throw InputError(why);
+  goal_xy_ = step_.camera().fromPixel(goal_uv);
+}
+
+Vec3 VisionForceLaw::lift(const Vec3& v, const Vec3& ray) const {
+  // v + μ r̂ with n·(v + μ r̂) = 0: the same image motion (r̂ does not move the image),
+  // now tangent to the plane.
+  return v - (plane_.normal.dot(v) / plane_.normal.dot(ray)) * ray;
+}
+
+double VisionForceLaw::viewSine(const JointVector& q) {
+  const PointEstimate est = step_.estimate(q, ws_);
+  const Vec3 ray = (est.point - step_.camera().centre()).normalized();
+  return std::abs(plane_.normal.dot(ray));
+}
+
+LawCommand VisionForceLaw::command(const ServoInput& input) {
+  LawCommand cmd;
+  const PointEstimate est = step_.estimate(input.q, ws_);
+  if (!est.ok() || (!input.image.valid && input.image.frame >= 0)) {
+    cmd.status = LawStatus::kNoImage;
+    return cmd;
+  }
+  const Camera& cam = step_.camera();
+  const Vec3& n = plane_.normal;
+  const Vec3 ray = (est.point - cam.centre()).normalized();
+  if (std::abs(n.dot(ray)) < std::sin(options_.min_view_angle)) {
+    // The plane (nearly) contains the viewing ray: it passes through the camera centre,
+    // and the image distance no longer determines the position on the plane.
+    cmd.status = LawStatus::kDegenerate;
+    return cmd;
+  }
+
+  // Force law along the normal: approach at k_f f_d in free space, settle at f = f_d.
+  Vec3 v = -n * (options_.force_gain * (options_.desired_force - input.contact.normal_force));
+
+  Vec2 error = Vec2::Zero();
+  Vec3 visual = Vec3::Zero();
+  if (input.image.valid) {
+    error = goal_xy_ - cam.fromPixel(input.image.pixel);
+    const double pw = cam.sensor().pixel_width;
+    const double dist = error.norm();
+    cmd.image_error_px = dist / pw;
+
+    // Visual servo of |Ĝ' − P̂'|, lifted into the plane.
+    visual = lift(cam.correction(est.projection.image, error, step_.options().gain), ray);
+    v += visual;
+
+    // Nominal, tangent to the plane, with its image-space part that would move P̂' away
+    // from Ĝ' removed, faded out near the goal.
+    Vec3 nominal = options_.nominal - n.dot(options_.nominal) * n;
+    if (dist > 0) {
+      const Vec2 towards = error / dist;
+      const Vec2 image_rate = cam.imageJacobian(est.point) * nominal;
+      const double radial = image_rate.dot(towards);
+      if (radial < 0)
+        nominal -= lift(cam.correction(est.projection.image, radial * towards, 1.0), ray);
+    }
+    v += std::min(1.0, cmd.image_error_px / options_.fade_px) * nominal;
+
+    if (input.image.frame != last_frame_) {
+      last_frame_ = input.image.frame;
+      const bool close = cmd.image_error_px < options_.converged_px && input.contact.in_contact;
+      converged_count_ = close ? converged_count_ + 1 : 0;
+    }
+  }
+  cmd.step.ok = true;
+  cmd.step.image_error = error;
+  cmd.step.depth = cam.depth(est.point);
+  step_.toJoints(est, v, cmd.step);
+  cmd.step.correction = visual;
+  cmd.qdot = cmd.step.qdot;
+  if (converged_count_ >= options_.converged_frames) {
+    cmd.status = LawStatus::kDone;
+    cmd.qdot.setZero();
+  }
+  return cmd;
+}
+
+}  // namespace viscon
