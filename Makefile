@@ -32,10 +32,11 @@ bench: build
 	  echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true || exit 1; \
 	done
 
-# Sanitizer build of all tests (AddressSanitizer + UndefinedBehaviorSanitizer).
+# Sanitizer build of all tests (AddressSanitizer + UndefinedBehaviorSanitizer), at -O1 with
+# line tables only: fast to build, readable stack traces.
 asan: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISCON_SANITIZE=ON \
-	      -DVISCON_BUILD_BENCH=OFF $(CMAKE_ARGS)
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
+	      -DVISCON_SANITIZE=ON -DVISCON_BUILD_BENCH=OFF $(CMAKE_ARGS)
 	cmake --build build-asan -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build-asan --output-on-failure -j$(JOBS) --timeout 900

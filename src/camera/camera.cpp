@@ -32,6 +32,13 @@ std::string_view toString(ProjectionStatus status) {
   return "unknown";
 }
 
+ProjectionStatus depthStatus(double depth, double focal_length) {
+  if (depth > kCentreTolerance * focal_length) return ProjectionStatus::kOk;
+  // NaN depth fails both comparisons and counts as having no image.
+  if (depth >= -kCentreTolerance * focal_length) return ProjectionStatus::kAtCentre;
+  return ProjectionStatus::kBehindCentre;
+}
+
 Mat3 PinholeModel::intrinsics() const {
   Mat3 k;
   k << fx, 0, cx, 0, fy, cy, 0, 0, 1;
@@ -144,16 +151,10 @@ Projection Camera::project(const Vec3& X) const {
   Projection out;
   const Vec3 local = toLocal(X);
   const double depth = df_ - local.z();
-  if (!(depth > kCentreTolerance * df_)) {
-    out.status = depth >= -kCentreTolerance * df_ ? ProjectionStatus::kAtCentre
-                                                  : ProjectionStatus::kBehindCentre;
-    // NaN input lands here too (comparisons fail); report it as having no image.
-    if (std::isnan(depth)) out.status = ProjectionStatus::kBehindCentre;
-    return out;
-  }
+  out.status = depthStatus(depth, df_);
+  if (!out.ok()) return out;
   // Eq. (1), written with the positive depth d_f - z = -(z - d_f).
   const double xk = df_ / depth;
-  out.status = ProjectionStatus::kOk;
   out.image = ImageCoords{local.x() * xk, local.y() * xk, xk};
   return out;
 }

@@ -10,7 +10,6 @@ namespace viscon {
 
 namespace {
 constexpr double kAxisTolerance = 1e-9;
-constexpr double kCentreTolerance = 1e-12;
 }  // namespace
 
 Camera2D::Camera2D(const Vec2& r0, const Vec2& I, double focal_length,
@@ -53,14 +52,9 @@ Projection Camera2D::project(const Vec2& X) const {
   Projection out;
   const Vec2 local = toLocal(X);
   const double depth = df_ - local.y();
-  if (!(depth > kCentreTolerance * df_)) {
-    out.status = depth >= -kCentreTolerance * df_ ? ProjectionStatus::kAtCentre
-                                                  : ProjectionStatus::kBehindCentre;
-    if (std::isnan(depth)) out.status = ProjectionStatus::kBehindCentre;
-    return out;
-  }
+  out.status = depthStatus(depth, df_);
+  if (!out.ok()) return out;
   const double xk = df_ / depth;
-  out.status = ProjectionStatus::kOk;
   out.image = ImageCoords{local.x() * xk, 0.0, xk};
   return out;
 }

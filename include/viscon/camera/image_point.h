@@ -14,6 +14,11 @@ enum class ProjectionStatus {
 
 std::string_view toString(ProjectionStatus status);
 
+/// Classifies a point by its depth in front of the centre of projection (metres, along -K)
+/// for focal length d_f > 0: kOk when depth > 1e-12 d_f, kAtCentre within that tolerance of
+/// zero, kBehindCentre below it or when depth is NaN.
+ProjectionStatus depthStatus(double depth, double focal_length);
+
 /// Image coordinates of eq. (1): (X'_I, X'_J) in metres on the image plane, measured from
 /// r0 along I and J, and X'_K = d_f / depth (dimensionless, > 0), where the depth is the
 /// distance from the point to the centre of projection measured along -K.

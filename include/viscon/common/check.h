@@ -16,6 +16,8 @@ void requireFinite(const Vec2& v, std::string_view what);
 void requireFinite(const Vec3& v, std::string_view what);
 /// Throws InputError unless `value` is finite and > 0.
 void requirePositive(double value, std::string_view what);
+/// Formats a number with 10 significant digits ("%.10g").
+std::string format(double v);
 /// Formats a vector as "(x, y[, z])" with enough digits to be read back.
 std::string format(const Vec2& v);
 std::string format(const Vec3& v);
