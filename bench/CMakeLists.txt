@@ -11,3 +11,15 @@ endfunction()
 viscon_add_bench(camera SOURCES camera_bench.cpp LIBS viscon::camera)
 viscon_add_bench(robot SOURCES robot_bench.cpp LIBS viscon::robot ${VISCON_KDL_LIBRARY})
 viscon_add_bench(geometry SOURCES geometry_bench.cpp LIBS viscon::geometry)
+
+# control: the correction step, with ViSP's vpServo as the baseline in the same run. ViSP's
+# headers build only as C++17 (and VISPConfig.cmake sets CMAKE_CXX_STANDARD 17 in this
+# directory from here on), so its benchmark is a C++17 object library.
+find_package(VISP REQUIRED COMPONENTS visp_core visp_visual_features visp_vs)
+add_library(control_bench_visp OBJECT control_bench_visp.cpp)
+set_target_properties(control_bench_visp PROPERTIES CXX_STANDARD 17)
+target_include_directories(control_bench_visp SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+target_link_libraries(control_bench_visp PRIVATE benchmark::benchmark viscon_build_flags)
+viscon_add_bench(control SOURCES control_bench.cpp
+                 LIBS viscon::control control_bench_visp ${VISP_LIBRARIES})
+set_target_properties(viscon_bench_control PROPERTIES CXX_STANDARD 20)

@@ -10,6 +10,12 @@ viscon_add_module(geometry
 # GCC 12 reports a false -Wmaybe-uninitialized inside CGAL's Epic_converter once inlined.
 set_source_files_properties(geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+if(VISCON_SANITIZE)
+  # CGAL's arrangement iterators static_cast DCEL records to their derived types, which
+  # UBSan's vptr check flags inside CGAL's headers; every other check stays on.
+  set_property(SOURCE geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+               APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 viscon_add_module(camera SOURCES camera/sensor.cpp camera/camera.cpp camera/camera2d.cpp
                   PUBLIC_DEPS viscon::common)
 add_subdirectory(surfaces)

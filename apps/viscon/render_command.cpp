@@ -11,13 +11,15 @@ namespace viscon::app {
 
 int runRender(const RenderArgs& args) {
   const SceneReadResult read = readSceneFile(args.scene);
-  for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
+  for (const std::string& w : read.warnings)
+    std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
 
   SceneDrawOptions options;
   options.cspace = args.cspace;
   SceneDrawReport report;
   const Canvas canvas = renderScene(read.scene, options, &report);
-  for (const std::string& note : report.notes) std::fprintf(stderr, "viscon: note: %s\n", note.c_str());
+  for (const std::string& note : report.notes)
+    std::fprintf(stderr, "viscon: note: %s\n", note.c_str());
 
   std::string svg = args.svg;
   if (svg.empty() && args.png.empty())

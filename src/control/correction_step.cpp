@@ -1,5 +1,6 @@
 #include "viscon/control/correction_step.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <utility>
 
@@ -52,11 +53,25 @@ void CorrectionStep::toJoints(const PointEstimate& estimate, const Vec3& velocit
   Vec3 v = velocity;
   const double speed = v.norm();
   if (speed > options_.max_speed) v *= options_.max_speed / speed;
-  const DlsResult r = dls_.solve(estimate.jacobian, v);
+  // The DLS of DampedLeastSquares::solve (same schedule, same result), through the 3×3
+  // J Jᵀ = U Σ² Uᵀ instead of the 3×6 SVD: q̇ = Σ_i Jᵀ u_i (u_iᵀ ṗ) / (σ_i² + λ²), which is
+  // Σ_i σ_i/(σ_i² + λ²) v_i u_iᵀ ṗ with v_i = Jᵀ u_i / σ_i. The closed-form 3×3 eigen
+  // solver is several times cheaper than the SVD, which dominated the step after KDL.
+  const Mat36& J = estimate.jacobian;
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(J * J.transpose());
+  const Vec3 sigma2 = eig.eigenvalues().cwiseMax(0.0);  // ascending
+  out.min_singular_value = std::sqrt(sigma2(0));
+  out.damping = dls_.dampingFor(out.min_singular_value);
+  const double lambda2 = out.damping * out.damping;
+  const Vec3 utv = eig.eigenvectors().transpose() * v;
+  Vec3 w = Vec3::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const double denom = sigma2(i) + lambda2;
+    if (denom > 0.0) w(i) = utv(i) / denom;
+  }
   out.velocity = v;
-  out.qdot = r.qdot;
-  out.damping = r.damping;
-  out.min_singular_value = r.min_singular_value;
+  out.qdot = J.transpose() * (eig.eigenvectors() * w);
 }
 
 CorrectionResult CorrectionStep::correct(const PointEstimate& estimate, const Vec2& error,
@@ -78,13 +93,10 @@ CorrectionResult CorrectionStep::compute(const JointVector& q, const Vec2& measu
   return correct(estimate(q, ws), desired_xy - measured_xy, nominal);
 }
 
-CorrectionResult CorrectionStep::computeFromPixels(const JointVector& q,
-                                                   const Vec2& measured_uv,
-                                                   const Vec2& desired_uv,
-                                                   const Vec3& nominal,
+CorrectionResult CorrectionStep::computeFromPixels(const JointVector& q, const Vec2& measured_uv,
+                                                   const Vec2& desired_uv, const Vec3& nominal,
                                                    KinematicsWorkspace& ws) const {
-  return compute(q, camera_.fromPixel(measured_uv), camera_.fromPixel(desired_uv), nominal,
-                 ws);
+  return compute(q, camera_.fromPixel(measured_uv), camera_.fromPixel(desired_uv), nominal, ws);
 }
 
 }  // namespace viscon

@@ -33,8 +33,8 @@ Vec3 randomUnit(std::mt19937_64& rng) {
 }
 }  // namespace
 
-DhChain perturbArm(const DhChain& arm, const PerturbationOptions& options,
-                   std::mt19937_64& rng, PerturbedModel* record) {
+DhChain perturbArm(const DhChain& arm, const PerturbationOptions& options, std::mt19937_64& rng,
+                   PerturbedModel* record) {
   std::bernoulli_distribution sign(0.5);
   std::uniform_real_distribution<double> offset(-options.joint_offset, options.joint_offset);
   std::array<DhLink, kArmJoints> links = arm.links();
@@ -53,20 +53,19 @@ DhChain perturbArm(const DhChain& arm, const PerturbationOptions& options,
   return DhChain(links, arm.limits(), arm.tool(), arm.name() + " (perturbed)");
 }
 
-Camera perturbCamera(const Camera& camera, const PerturbationOptions& options,
-                     std::mt19937_64& rng, PerturbedModel* record) {
+Camera perturbCamera(const Camera& camera, const PerturbationOptions& options, std::mt19937_64& rng,
+                     PerturbedModel* record) {
   const Vec3 shift = options.camera_position * randomUnit(rng);
   const Vec3 axis = randomUnit(rng);
   Mat3 orientation;
   orientation << camera.axisI(), camera.axisJ(), camera.axisK();
-  const Mat3 turned = Eigen::AngleAxisd(options.camera_angle, axis).toRotationMatrix() *
-                      orientation;
+  const Mat3 turned =
+      Eigen::AngleAxisd(options.camera_angle, axis).toRotationMatrix() * orientation;
   if (record) {
     record->camera_shift = shift;
     record->camera_axis = axis;
   }
-  return Camera::fromCentre(camera.centre() + shift, turned, camera.focalLength(),
-                            camera.sensor());
+  return Camera::fromCentre(camera.centre() + shift, turned, camera.focalLength(), camera.sensor());
 }
 
 PerturbedModel perturbedModel(const DhChain& arm, const Camera& camera,

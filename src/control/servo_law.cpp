@@ -4,10 +4,14 @@ namespace viscon {
 
 std::string_view toString(LawStatus status) {
   switch (status) {
-    case LawStatus::kRunning: return "running";
-    case LawStatus::kDone: return "done";
-    case LawStatus::kNoImage: return "no image";
-    case LawStatus::kDegenerate: return "degenerate";
+    case LawStatus::kRunning:
+      return "running";
+    case LawStatus::kDone:
+      return "done";
+    case LawStatus::kNoImage:
+      return "no image";
+    case LawStatus::kDegenerate:
+      return "degenerate";
   }
   return "unknown";
 }

@@ -36,28 +36,31 @@ bool SimulationOptions::isValid(std::string* why) const {
 
 std::string_view toString(SimulationStatus status) {
   switch (status) {
-    case SimulationStatus::kLawDone: return "law done";
-    case SimulationStatus::kTimeLimit: return "time limit";
-    case SimulationStatus::kJointLimit: return "joint limit";
-    case SimulationStatus::kNoImage: return "no image";
-    case SimulationStatus::kDegenerate: return "degenerate";
+    case SimulationStatus::kLawDone:
+      return "law done";
+    case SimulationStatus::kTimeLimit:
+      return "time limit";
+    case SimulationStatus::kJointLimit:
+      return "joint limit";
+    case SimulationStatus::kNoImage:
+      return "no image";
+    case SimulationStatus::kDegenerate:
+      return "degenerate";
   }
   return "unknown";
 }
 
 std::string SimulationResult::briefReport() const {
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "%s after %.4f s (%ld ticks, %ld frames); P̂ = (%.5f, %.5f, %.5f) m",
-                std::string(toString(status)).c_str(), time, ticks, frames, point.x(),
-                point.y(), point.z());
+  std::snprintf(
+      buf, sizeof buf, "%s after %.4f s (%ld ticks, %ld frames); P̂ = (%.5f, %.5f, %.5f) m",
+      std::string(toString(status)).c_str(), time, ticks, frames, point.x(), point.y(), point.z());
   return buf;
 }
 
 ServoSimulation::ServoSimulation(DhChain arm, Camera camera, const Vec3& point_in_tool,
                                  const SimulationOptions& options)
-    : arm_(std::move(arm)), camera_(std::move(camera)), point_(point_in_tool),
-      options_(options) {
+    : arm_(std::move(arm)), camera_(std::move(camera)), point_(point_in_tool), options_(options) {
   std::string why;
   if (!options_.isValid(&why)) throw InputError(why);
   requireFinite(point_in_tool, "ServoSimulation point_in_tool");

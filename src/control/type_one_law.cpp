@@ -1,5 +1,6 @@
 #include "viscon/control/type_one_law.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -33,8 +34,10 @@ TypeOneLaw::TypeOneLaw(CorrectionStep step, VisualSurface surface, double tau_st
 LawCommand TypeOneLaw::command(const ServoInput& input) {
   LawCommand cmd;
   const PointEstimate est = step_.estimate(input.q, ws_);
-  Vec2 error = Vec2::Zero();
-  if (input.image.valid) {
+  if (input.image.valid && input.image.frame != frame_) {
+    // A new frame: the nearest image-curve point and the normal error (computed once per
+    // frame; between frames the latest one is reused, the asynchronous correction).
+    frame_ = input.image.frame;
     const Vec2 p = step_.camera().fromPixel(input.image.pixel);
     tau_ = surface_.imageDistance(p).tau;
     const ImageCoords a = surface_.image(tau_);
@@ -46,9 +49,10 @@ LawCommand TypeOneLaw::command(const ServoInput& input) {
     const Vec2 tangent = Vec2(i1.xi - i0.xi, i1.xj - i0.xj).normalized();
     const Vec2 normal = rotateCcw90(tangent);
     // Only the error normal to the image curve is corrected (Type I).
-    error = (Vec2(a.xi, a.xj) - p).dot(normal) * normal;
-    cmd.image_error_px = error.norm() / step_.camera().sensor().pixel_width;
+    error_ = (Vec2(a.xi, a.xj) - p).dot(normal) * normal;
   }
+  const Vec2 error = input.image.valid ? error_ : Vec2::Zero();
+  cmd.image_error_px = error.norm() / step_.camera().sensor().pixel_width;
   const Vec3 tangent = surface_.feature().derivative(tau_).normalized();
   cmd.step = step_.correct(est, error, options_.speed * tangent);
   cmd.qdot = cmd.step.qdot;

@@ -29,8 +29,8 @@ bool VisionForceOptions::isValid(std::string* why) const {
   return true;
 }
 
-VisionForceLaw::VisionForceLaw(CorrectionStep step, const ContactPlane& plane,
-                               const Vec2& goal_uv, const VisionForceOptions& options)
+VisionForceLaw::VisionForceLaw(CorrectionStep step, const ContactPlane& plane, const Vec2& goal_uv,
+                               const VisionForceOptions& options)
     : step_(std::move(step)), ws_(step_.model()), plane_(plane), options_(options) {
   plane_.validate();
   requireFinite(goal_uv, "VisionForceLaw goal_uv");
@@ -45,10 +45,15 @@ Vec3 VisionForceLaw::lift(const Vec3& v, const Vec3& ray) const {
   return v - (plane_.normal.dot(v) / plane_.normal.dot(ray)) * ray;
 }
 
+double VisionForceLaw::viewSine(const PointEstimate& est) const {
+  // For P̂ on the plane this is |n·r̂|; it uses the camera centre's distance from the plane
+  // so that the model's error in P̂ (centimetres) does not mask a camera on the plane.
+  const Vec3& c = step_.camera().centre();
+  return std::abs(plane_.signedDistance(c)) / (est.point - c).norm();
+}
+
 double VisionForceLaw::viewSine(const JointVector& q) {
-  const PointEstimate est = step_.estimate(q, ws_);
-  const Vec3 ray = (est.point - step_.camera().centre()).normalized();
-  return std::abs(plane_.normal.dot(ray));
+  return viewSine(step_.estimate(q, ws_));
 }
 
 LawCommand VisionForceLaw::command(const ServoInput& input) {
@@ -61,7 +66,8 @@ LawCommand VisionForceLaw::command(const ServoInput& input) {
   const Camera& cam = step_.camera();
   const Vec3& n = plane_.normal;
   const Vec3 ray = (est.point - cam.centre()).normalized();
-  if (std::abs(n.dot(ray)) < std::sin(options_.min_view_angle)) {
+  if (viewSine(est) < std::sin(options_.min_view_angle) ||
+      std::abs(n.dot(ray)) < 0.5 * std::sin(options_.min_view_angle)) {
     // The plane (nearly) contains the viewing ray: it passes through the camera centre,
     // and the image distance no longer determines the position on the plane.
     cmd.status = LawStatus::kDegenerate;

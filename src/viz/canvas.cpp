@@ -45,9 +45,8 @@ void writeFile(const std::string& path, const std::string& bytes, const char* wh
 }  // namespace
 
 Canvas::Canvas(const PageTransform& transform)
-    : impl_(std::make_unique<Impl>(Impl{detail::CanvasContent{transform, {}, {}, true, {}, true,
-                                                              0.0},
-                                        layer::kRegions})) {
+    : impl_(std::make_unique<Impl>(
+          Impl{detail::CanvasContent{transform, {}, {}, true, {}, true, 0.0}, layer::kRegions})) {
   impl_->content.scale_bar_length = roundScaleLength(transform.world().width(), 0.1, 0.25);
 }
 
@@ -55,9 +54,15 @@ Canvas::~Canvas() = default;
 Canvas::Canvas(Canvas&&) noexcept = default;
 Canvas& Canvas::operator=(Canvas&&) noexcept = default;
 
-const PageTransform& Canvas::transform() const { return impl_->content.transform; }
-void Canvas::setLayer(int layer) { impl_->layer = layer; }
-int Canvas::currentLayer() const { return impl_->layer; }
+const PageTransform& Canvas::transform() const {
+  return impl_->content.transform;
+}
+void Canvas::setLayer(int layer) {
+  impl_->layer = layer;
+}
+int Canvas::currentLayer() const {
+  return impl_->layer;
+}
 
 void Canvas::line(const Vec2& a, const Vec2& b, const Style& style) {
   polyline({a, b}, style, false);
@@ -147,12 +152,24 @@ void Canvas::addLegendEntry(const LegendEntry& entry) {
   if (!present) legend.push_back(entry);
 }
 
-const std::vector<LegendEntry>& Canvas::legend() const { return impl_->content.legend; }
-void Canvas::setLegendVisible(bool on) { impl_->content.legend_visible = on; }
-void Canvas::setTitle(const std::string& title) { impl_->content.title = title; }
-void Canvas::setScaleBar(bool on) { impl_->content.scale_bar = on; }
-double Canvas::scaleBarLength() const { return impl_->content.scale_bar_length; }
-std::size_t Canvas::commandCount() const { return impl_->content.commands.size(); }
+const std::vector<LegendEntry>& Canvas::legend() const {
+  return impl_->content.legend;
+}
+void Canvas::setLegendVisible(bool on) {
+  impl_->content.legend_visible = on;
+}
+void Canvas::setTitle(const std::string& title) {
+  impl_->content.title = title;
+}
+void Canvas::setScaleBar(bool on) {
+  impl_->content.scale_bar = on;
+}
+double Canvas::scaleBarLength() const {
+  return impl_->content.scale_bar_length;
+}
+std::size_t Canvas::commandCount() const {
+  return impl_->content.commands.size();
+}
 
 void Canvas::writeSvg(const std::string& path) const {
   writeFile(path, detail::renderSvg(impl_->content), "SVG");

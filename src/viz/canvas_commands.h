@@ -18,11 +18,11 @@ struct CanvasCommand {
   enum class Kind { kPath, kDisc, kArrow, kText };
   Kind kind = Kind::kPath;
   int layer = 0;
-  std::vector<std::vector<Vec2>> rings;  ///< kPath: the subpaths
-  bool closed = false;                   ///< kPath: close every subpath
+  std::vector<std::vector<Vec2>> rings;     ///< kPath: the subpaths
+  bool closed = false;                      ///< kPath: close every subpath
   Vec2 p = Vec2::Zero(), q = Vec2::Zero();  ///< kDisc: centre p; kArrow: p → q; kText: anchor p
-  double radius = 0;                     ///< kDisc: radius, points
-  double head = 0;                       ///< kArrow: head length, points
+  double radius = 0;                        ///< kDisc: radius, points
+  double head = 0;                          ///< kArrow: head length, points
   Style style;
   TextStyle text_style;
   std::string text, subscript;

@@ -17,10 +17,12 @@ namespace viscon::detail {
 namespace {
 
 constexpr const char* kFontFamily = "DejaVu Sans";
-constexpr double kSubscriptScale = 0.72;   // subscript size relative to the text
-constexpr double kSubscriptDrop = 0.28;    // subscript baseline drop, em
+constexpr double kSubscriptScale = 0.72;  // subscript size relative to the text
+constexpr double kSubscriptDrop = 0.28;   // subscript baseline drop, em
 
-void setColor(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
+void setColor(cairo_t* cr, const Color& c) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
+}
 
 void appendRings(cairo_t* cr, const std::vector<std::vector<Vec2>>& rings, bool closed) {
   for (const std::vector<Vec2>& ring : rings) {
@@ -42,8 +44,10 @@ void paintPath(cairo_t* cr, const Style& s) {
   if (s.fill) {
     setColor(cr, *s.fill);
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-    if (s.stroke) cairo_fill_preserve(cr);
-    else cairo_fill(cr);
+    if (s.stroke)
+      cairo_fill_preserve(cr);
+    else
+      cairo_fill(cr);
   }
   if (s.stroke) {
     applyStroke(cr, s);
@@ -97,9 +101,14 @@ void paintText(cairo_t* cr, Vec2 at, const TextStyle& t, const std::string& text
   at += Vec2(t.dx, t.dy);
   double x = at.x(), baseline = at.y() + 0.5 * box.ascent;
   switch (t.anchor) {
-    case TextAnchor::kLeft: break;
-    case TextAnchor::kCentre: x -= 0.5 * box.width; break;
-    case TextAnchor::kRight: x -= box.width; break;
+    case TextAnchor::kLeft:
+      break;
+    case TextAnchor::kCentre:
+      x -= 0.5 * box.width;
+      break;
+    case TextAnchor::kRight:
+      x -= box.width;
+      break;
     case TextAnchor::kAbove:
       x -= 0.5 * box.width;
       baseline = at.y() - 0.6 * box.descent;
@@ -166,8 +175,12 @@ void paintCommand(cairo_t* cr, const CanvasCommand& c) {
       cairo_close_path(cr);
       paintPath(cr, c.style);
       break;
-    case CanvasCommand::Kind::kArrow: paintArrow(cr, c); break;
-    case CanvasCommand::Kind::kText: paintText(cr, c.p, c.text_style, c.text, c.subscript); break;
+    case CanvasCommand::Kind::kArrow:
+      paintArrow(cr, c);
+      break;
+    case CanvasCommand::Kind::kText:
+      paintText(cr, c.p, c.text_style, c.text, c.subscript);
+      break;
   }
 }
 
@@ -291,9 +304,8 @@ struct CairoTarget {
 std::string renderSvg(const CanvasContent& content) {
   std::string out;
   {
-    CairoTarget t(cairo_svg_surface_create_for_stream(appendToString, &out,
-                                                      content.transform.pageWidth(),
-                                                      content.transform.pageHeight()));
+    CairoTarget t(cairo_svg_surface_create_for_stream(
+        appendToString, &out, content.transform.pageWidth(), content.transform.pageHeight()));
     checkStatus(cairo_surface_status(t.surface), "create an SVG surface");
     cairo_svg_surface_set_document_unit(t.surface, CAIRO_SVG_UNIT_PT);
     paintPage(t.cr, content);
@@ -320,8 +332,7 @@ std::string renderPng(const CanvasContent& content, double pixels_per_point) {
   checkStatus(cairo_status(t.cr), "draw the PNG page");
   cairo_surface_flush(t.surface);
   std::string out;
-  checkStatus(cairo_surface_write_to_png_stream(t.surface, appendToString, &out),
-              "encode the PNG");
+  checkStatus(cairo_surface_write_to_png_stream(t.surface, appendToString, &out), "encode the PNG");
   return out;
 }
 

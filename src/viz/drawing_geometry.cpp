@@ -105,7 +105,8 @@ Vec2 labelPoint(const std::vector<Vec2>& ring) {
 }
 
 TextAnchor anchorToward(const Vec2& d) {
-  if (std::abs(d.x()) >= std::abs(d.y())) return d.x() >= 0 ? TextAnchor::kLeft : TextAnchor::kRight;
+  if (std::abs(d.x()) >= std::abs(d.y()))
+    return d.x() >= 0 ? TextAnchor::kLeft : TextAnchor::kRight;
   return d.y() >= 0 ? TextAnchor::kBelow : TextAnchor::kAbove;
 }
 

@@ -17,8 +17,7 @@ void requireDrawingArea(double page_width, double page_height, const Margins& m)
       throw InputError("page layout: page size and margins must be finite and >= 0");
   if (!(page_width - m.left - m.right > 0) || !(page_height - m.top - m.bottom > 0))
     throw InputError("page layout: the margins leave no drawing area on a page of " +
-                     std::to_string(page_width) + " x " + std::to_string(page_height) +
-                     " points");
+                     std::to_string(page_width) + " x " + std::to_string(page_height) + " points");
 }
 
 }  // namespace
@@ -53,6 +52,8 @@ Vec2 PageTransform::toWorld(const Vec2& p) const {
   return Vec2(world_.lo().x() + d.x(), world_.hi().y() - d.y());
 }
 
-Vec2 PageTransform::toPageVector(const Vec2& v) const { return scale_ * Vec2(v.x(), -v.y()); }
+Vec2 PageTransform::toPageVector(const Vec2& v) const {
+  return scale_ * Vec2(v.x(), -v.y());
+}
 
 }  // namespace viscon

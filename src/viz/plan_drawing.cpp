@@ -23,9 +23,13 @@ void drawPreimages(Canvas& canvas, const std::vector<PreimageDrawing>& preimages
       canvas.polygon(piece, style);
       if (piece.area() > largest->area()) largest = &piece;
     }
-    const std::string label = p.label.empty() ? "P" + std::to_string(p.step) : p.label;
-    canvas.addLegendEntry({"preimage of step " + std::to_string(p.step), style,
-                           LegendSymbol::kSwatch});
+    // Appending (rather than "literal" + string) avoids a GCC 12 -Wrestrict false positive.
+    const std::string step = std::to_string(p.step);
+    std::string label = p.label;
+    if (label.empty()) label.append("P").append(step);
+    std::string legend = "preimage of step ";
+    legend.append(step);
+    canvas.addLegendEntry({legend, style, LegendSymbol::kSwatch});
     canvas.setLayer(layer::kLabels);
     TextStyle t;
     t.size = 10;
@@ -85,11 +89,11 @@ void drawTrajectories(Canvas& canvas, const std::vector<TrajectoryDrawing>& traj
     }
   }
   if (successes > 0)
-    canvas.addLegendEntry({"trajectory: success",
-                           Style::stroked(palette.success, 1.5), LegendSymbol::kLine});
+    canvas.addLegendEntry(
+        {"trajectory: success", Style::stroked(palette.success, 1.5), LegendSymbol::kLine});
   if (failures > 0)
-    canvas.addLegendEntry({"trajectory: failure",
-                           Style::stroked(palette.failure, 1.5), LegendSymbol::kLine});
+    canvas.addLegendEntry(
+        {"trajectory: failure", Style::stroked(palette.failure, 1.5), LegendSymbol::kLine});
 }
 
 }  // namespace viscon

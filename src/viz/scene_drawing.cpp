@@ -8,6 +8,7 @@
 
 #include "drawing_geometry.h"
 #include "viscon/camera/camera2d.h"
+#include "viscon/common/error.h"
 #include "viscon/geometry/minkowski.h"
 #include "viscon/geometry/polygon_set.h"
 #include "viscon/surfaces/point_surface2d.h"
@@ -55,9 +56,9 @@ void drawWorld(Canvas& canvas, const Scene& scene, const SceneDrawOptions& o,
   const ScenePalette& pal = o.palette;
   const Box bounds = boundsBox(scene);
   canvas.setLayer(layer::kBackground);
-  canvas.polygon(std::vector<std::vector<Vec2>>{rectangle(canvas.transform().world()),
-                                                rectangle(bounds)},
-                 Style::filled(pal.outside_bounds));
+  canvas.polygon(
+      std::vector<std::vector<Vec2>>{rectangle(canvas.transform().world()), rectangle(bounds)},
+      Style::filled(pal.outside_bounds));
   canvas.polygon(rectangle(bounds), Style::stroked(pal.bounds, 1.0));
   canvas.addLegendEntry({"workspace bounds", Style::outlined(pal.background, pal.bounds, 1.0),
                          LegendSymbol::kSwatch});
@@ -108,8 +109,8 @@ void drawCSpace(Canvas& canvas, const Scene& scene, const SceneDrawOptions& o,
   }
 }
 
-void drawCamera(Canvas& canvas, const Scene& scene, const Camera2D& cam,
-                const SceneDrawOptions& o, SceneDrawReport& report) {
+void drawCamera(Canvas& canvas, const Scene& scene, const Camera2D& cam, const SceneDrawOptions& o,
+                SceneDrawReport& report) {
   const ScenePalette& pal = o.palette;
   const Box bounds = boundsBox(scene);
   const Box& view = canvas.transform().world();
@@ -119,8 +120,8 @@ void drawCamera(Canvas& canvas, const Scene& scene, const Camera2D& cam,
 
   // The field of view: the wedge between the rays through the sensor's ends, in the bounds.
   const double reach = 4 * ((view.hi() - view.lo()).norm() + (c - view.lo()).norm());
-  const std::vector<Vec2> wedge = detail::clipConvex({c, c + reach * d_lo, c + reach * d_hi},
-                                                     bounds);
+  const std::vector<Vec2> wedge =
+      detail::clipConvex({c, c + reach * d_lo, c + reach * d_hi}, bounds);
   canvas.setLayer(layer::kBackground + 1);
   const Style fov = Style::filled(pal.fov_fill);
   if (!wedge.empty()) canvas.polygon(wedge, fov);
@@ -131,8 +132,8 @@ void drawCamera(Canvas& canvas, const Scene& scene, const Camera2D& cam,
     const double t1 = span ? span->second : (span_view ? span_view->second : 0.0);
     if (t1 > 0) canvas.line(c, c + t1 * d, ray);
   }
-  canvas.addLegendEntry({"field of view", Style{pal.fov_stroke, pal.fov_fill, 0.9, {5, 3}},
-                         LegendSymbol::kSwatch});
+  canvas.addLegendEntry(
+      {"field of view", Style{pal.fov_stroke, pal.fov_fill, 0.9, {5, 3}}, LegendSymbol::kSwatch});
 
   canvas.setLayer(layer::kMarkers);
   const Style sensor = Style::stroked(pal.camera, 3.0);
@@ -160,7 +161,16 @@ void drawSurfaces(Canvas& canvas, const Scene& scene, const Camera2D& cam,
 
   for (std::size_t i = 0; i < scene.features.size(); ++i) {
     const SceneFeature& f = scene.features[i];
-    const PointSurface2D surface(cam, f.point, SurfaceOptions{0.0, 1.0, f.name});
+    std::optional<PointSurface2D> built;
+    try {
+      built.emplace(cam, f.point, SurfaceOptions{0.0, 1.0, f.name});
+    } catch (const InputError& e) {
+      // A scene read from a file never gets here (the reader rejects features behind the
+      // camera); a scene built in code may.
+      report.notes.push_back(std::string("visual surface not drawn: ") + e.what());
+      continue;
+    }
+    const PointSurface2D& surface = *built;
     const bool in_view = surface.inFieldOfView();
     const Color hue = in_view ? pal.surface(i) : pal.out_of_view;
     canvas.setLayer(layer::kSurfaces);
@@ -181,8 +191,8 @@ void drawSurfaces(Canvas& canvas, const Scene& scene, const Camera2D& cam,
     if (in_view) ++report.surfaces_in_view;
     if (o.labels) {
       // Beside the feature, on the side of its ray away from the other features.
-      const Vec2 toward_camera = canvas.transform().toPageVector(
-          surface.generatingLine().direction).normalized();
+      const Vec2 toward_camera =
+          canvas.transform().toPageVector(surface.generatingLine().direction).normalized();
       Vec2 side(-toward_camera.y(), toward_camera.x());
       const Vec2 away = canvas.transform().toPageVector(f.point - mean);
       if (side.dot(away) < 0 || (away.norm() == 0 && side.x() > 0)) side = -side;
@@ -199,14 +209,15 @@ void drawSurfaces(Canvas& canvas, const Scene& scene, const Camera2D& cam,
                            Style::stroked(pal.surface(0), 1.3), LegendSymbol::kLine});
     char buf[64];
     std::snprintf(buf, sizeof buf, "resolution band \u00b1%g px", visual_px);
-    canvas.addLegendEntry({buf, Style::filled(pal.surface(0).withAlpha(pal.band_alpha)),
-                           LegendSymbol::kSwatch});
+    canvas.addLegendEntry(
+        {buf, Style::filled(pal.surface(0).withAlpha(pal.band_alpha)), LegendSymbol::kSwatch});
   }
   if (report.surfaces_in_view < report.surfaces)
-    canvas.addLegendEntry({"surface out of view", Style::stroked(pal.out_of_view, 1.3).dashed({3, 3}),
+    canvas.addLegendEntry({"surface out of view",
+                           Style::stroked(pal.out_of_view, 1.3).dashed({3, 3}),
                            LegendSymbol::kLine});
   if (cspace_copy)
-    canvas.addLegendEntry({"surface in C-space (\u2212P\u0302)",
+    canvas.addLegendEntry({"surface in C-space (shifted by \u2212point)",
                            Style::stroked(pal.surface(0), 1.0).dashed({2, 2}),
                            LegendSymbol::kLine});
 }
@@ -223,14 +234,14 @@ void drawStartAndGoal(Canvas& canvas, const Scene& scene, const SceneDrawOptions
     const Style robot = Style::outlined(pal.robot_fill, pal.robot_stroke, 1.0);
     canvas.polygon(shape, robot);
     canvas.dot(u.start_center + scene.robot.point, 2.2, Style::filled(pal.robot_stroke));
-    canvas.addLegendEntry({"robot at c*init (dot: P\u0302)", robot, LegendSymbol::kSwatch});
+    canvas.addLegendEntry({"robot at the start (dot: its point)", robot, LegendSymbol::kSwatch});
   }
 
   canvas.setLayer(layer::kMarkers);
   const Style ball = Style::outlined(pal.start_fill, pal.start_stroke, 1.2);
   canvas.circle(u.start_center, u.start_radius, ball);
   canvas.dot(u.start_center, 1.8, Style::filled(pal.start_stroke));
-  canvas.addLegendEntry({"start ball (c*init, \u03c1)", ball, LegendSymbol::kSwatch});
+  canvas.addLegendEntry({"start ball c*init, radius \u03c1", ball, LegendSymbol::kSwatch});
 
   const SceneGoal& g = scene.goal;
   Vec2 goal_label_at;
@@ -245,8 +256,9 @@ void drawStartAndGoal(Canvas& canvas, const Scene& scene, const SceneDrawOptions
     Vec2 n(-t.y(), t.x());
     const double probe = 4.0 / tf.scale();
     const auto blocked = [&](const Vec2& p) {
-      return std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
-                         [&](const SceneObstacle& ob) { return detail::insidePolygon(p, ob.polygon); });
+      return std::any_of(
+          scene.obstacles.begin(), scene.obstacles.end(),
+          [&](const SceneObstacle& ob) { return detail::insidePolygon(p, ob.polygon); });
     };
     if (blocked(goal_label_at + probe * n) && !blocked(goal_label_at - probe * n)) n = -n;
     goal_label_dir = tf.toPageVector(n).normalized();
@@ -271,8 +283,8 @@ void drawStartAndGoal(Canvas& canvas, const Scene& scene, const SceneDrawOptions
     TextStyle s = labelStyle(pal, 11);
     s.color = pal.start_stroke;
     s.bold = true;
-    labelToward(canvas, u.start_center, Vec2(1, 0), tf.toPageLength(u.start_radius) + 4, "c*",
-                s, "init");
+    labelToward(canvas, u.start_center, Vec2(1, 0), tf.toPageLength(u.start_radius) + 4, "c*", s,
+                "init");
   }
 }
 

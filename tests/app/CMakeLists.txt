@@ -21,3 +21,16 @@ add_test(NAME app_validate_missing COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
 add_test(NAME app_validate_bad COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          -DARGS=validate\;${PROJECT_SOURCE_DIR}/tests/io/data/bad_cone.yaml -DEXPECT_RC=2
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# `viscon render`: both files from the example scene, the default output, and bad input.
+add_test(NAME app_render COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DSCENE=${PROJECT_SOURCE_DIR}/tests/io/data/peg_in_hole.yaml
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render.cmake)
+add_test(NAME app_render_malformed COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=render;${CMAKE_CURRENT_SOURCE_DIR}/data/malformed_scene.yaml"
+         -DEXPECT_RC=2 -DEXPECT_MESSAGE=malformed_scene.yaml
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_render_missing_scene COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=render;${CMAKE_CURRENT_BINARY_DIR}/no_such_scene.yaml" -DEXPECT_RC=2
+         -DEXPECT_MESSAGE=no_such_scene.yaml
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

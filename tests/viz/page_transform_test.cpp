@@ -20,11 +20,11 @@ TEST(PageTransform, WorldCornersMapToDrawingAreaCornersWithYFlipped) {
   const Box world(Vec2(-1, 0.5), Vec2(3, 2.5));
   const PageTransform tf(world, 500, 300, Margins{20, 80, 40, 60});
   EXPECT_NEAR(tf.scale(), 100, kTol);
-  expectNear(tf.toPage(Vec2(-1, 2.5)), Vec2(20, 40));    // top-left
-  expectNear(tf.toPage(Vec2(3, 2.5)), Vec2(420, 40));    // top-right
-  expectNear(tf.toPage(Vec2(-1, 0.5)), Vec2(20, 240));   // bottom-left: y grows down
-  expectNear(tf.toPage(Vec2(3, 0.5)), Vec2(420, 240));   // bottom-right
-  expectNear(tf.toPage(Vec2(1, 1.5)), Vec2(220, 140));   // centre
+  expectNear(tf.toPage(Vec2(-1, 2.5)), Vec2(20, 40));   // top-left
+  expectNear(tf.toPage(Vec2(3, 2.5)), Vec2(420, 40));   // top-right
+  expectNear(tf.toPage(Vec2(-1, 0.5)), Vec2(20, 240));  // bottom-left: y grows down
+  expectNear(tf.toPage(Vec2(3, 0.5)), Vec2(420, 240));  // bottom-right
+  expectNear(tf.toPage(Vec2(1, 1.5)), Vec2(220, 140));  // centre
   expectNear(tf.worldTopLeft(), Vec2(20, 40));
   expectNear(tf.worldSize(), Vec2(400, 200));
 }

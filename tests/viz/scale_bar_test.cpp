@@ -16,10 +16,10 @@ bool isRound(double x) {
 }
 
 TEST(ScaleBar, PicksTheLargestRoundLengthInTheRange) {
-  EXPECT_DOUBLE_EQ(roundScaleLength(2.0, 0.1, 0.25), 0.5);    // [0.2, 0.5]
-  EXPECT_DOUBLE_EQ(roundScaleLength(1.0, 0.1, 0.25), 0.2);    // [0.1, 0.25]
-  EXPECT_DOUBLE_EQ(roundScaleLength(7.0, 0.1, 0.25), 1.0);    // [0.7, 1.75]
-  EXPECT_DOUBLE_EQ(roundScaleLength(30.0, 0.1, 0.25), 5.0);   // [3, 7.5]
+  EXPECT_DOUBLE_EQ(roundScaleLength(2.0, 0.1, 0.25), 0.5);      // [0.2, 0.5]
+  EXPECT_DOUBLE_EQ(roundScaleLength(1.0, 0.1, 0.25), 0.2);      // [0.1, 0.25]
+  EXPECT_DOUBLE_EQ(roundScaleLength(7.0, 0.1, 0.25), 1.0);      // [0.7, 1.75]
+  EXPECT_DOUBLE_EQ(roundScaleLength(30.0, 0.1, 0.25), 5.0);     // [3, 7.5]
   EXPECT_DOUBLE_EQ(roundScaleLength(0.013, 0.1, 0.25), 0.002);  // [1.3, 3.25] mm
   EXPECT_DOUBLE_EQ(roundScaleLength(4000.0, 0.1, 0.25), 1000.0);
 }

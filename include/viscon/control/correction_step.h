@@ -27,9 +27,9 @@ struct CorrectionOptions {
 /// controller's camera (which gives X'_K, i.e. the depth that J_v⁻¹ needs; the image
 /// itself is measured, not predicted).
 struct PointEstimate {
-  Vec3 point = Vec3::Zero();      ///< model P̂, world metres
-  Mat36 jacobian = Mat36::Zero(); ///< ∂P̂/∂q of the model, m/rad
-  Projection projection;          ///< model P̂ in the controller's camera, eq. (1)
+  Vec3 point = Vec3::Zero();       ///< model P̂, world metres
+  Mat36 jacobian = Mat36::Zero();  ///< ∂P̂/∂q of the model, m/rad
+  Projection projection;           ///< model P̂ in the controller's camera, eq. (1)
   bool ok() const { return projection.ok(); }
 };
 
@@ -42,9 +42,9 @@ struct CorrectionResult {
   Vec3 correction = Vec3::Zero();   ///< ṗ = k J_v⁻¹ e along I, J (world, m/s), ⊥ K
   Vec3 velocity = Vec3::Zero();     ///< v* + ṗ after the speed cap (world, m/s)
   JointVector qdot = JointVector::Zero();  ///< J_m⁺ (v* + ṗ), damped (rad/s)
-  double damping = 0.0;             ///< DLS λ used (m/rad); 0 away from singularities
-  double min_singular_value = 0.0;  ///< σ_min of J_m (m/rad)
-  double depth = 0.0;               ///< model depth of P̂ from the camera centre (m)
+  double damping = 0.0;                    ///< DLS λ used (m/rad); 0 away from singularities
+  double min_singular_value = 0.0;         ///< σ_min of J_m (m/rad)
+  double depth = 0.0;                      ///< model depth of P̂ from the camera centre (m)
 };
 
 /// One step of the visual servo of paper §3 (Fig. 2, eq. 3), for an eye-to-hand camera:
@@ -71,9 +71,8 @@ class CorrectionStep {
 
   /// The full step: estimate(q), then the correction of `measured_xy` toward `desired_xy`
   /// (image-plane metres, (X'_I, X'_J)), added to `nominal` (world m/s), mapped to joints.
-  CorrectionResult compute(const JointVector& q, const Vec2& measured_xy,
-                           const Vec2& desired_xy, const Vec3& nominal,
-                           KinematicsWorkspace& ws) const;
+  CorrectionResult compute(const JointVector& q, const Vec2& measured_xy, const Vec2& desired_xy,
+                           const Vec3& nominal, KinematicsWorkspace& ws) const;
   /// As compute(), with both image points in pixels (u, v) of the controller's camera.
   CorrectionResult computeFromPixels(const JointVector& q, const Vec2& measured_uv,
                                      const Vec2& desired_uv, const Vec3& nominal,
@@ -86,9 +85,11 @@ class CorrectionStep {
   CorrectionResult correct(const PointEstimate& estimate, const Vec2& error,
                            const Vec3& nominal) const;
   /// Maps a Cartesian velocity of P̂ (world m/s) to joints: caps |velocity| at max_speed,
-  /// then DLS with J_m. Fills velocity, qdot, damping and min_singular_value of `out`.
-  void toJoints(const PointEstimate& estimate, const Vec3& velocity,
-                CorrectionResult& out) const;
+  /// then the damped least squares of solver() (its schedule, its result to rounding) with
+  /// J_m, computed through the 3×3 eigen-decomposition J_m J_mᵀ = U Σ² Uᵀ:
+  ///   q̇ = J_mᵀ U (Σ² + λ² I)⁻¹ Uᵀ ṗ.
+  /// Fills velocity, qdot, damping and min_singular_value of `out`.
+  void toJoints(const PointEstimate& estimate, const Vec3& velocity, CorrectionResult& out) const;
 
  private:
   DhChain model_;

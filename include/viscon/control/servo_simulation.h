@@ -16,16 +16,16 @@ namespace viscon {
 
 /// Rates, latency, image quality and the environment of a simulation.
 struct SimulationOptions {
-  double servo_rate = 1000.0;   ///< joint loop, Hz (> 0)
-  double camera_rate = 50.0;    ///< frames per second (> 0, <= servo_rate)
-  int latency_frames = 1;       ///< a frame exposed at t is delivered at t + latency/rate (>= 0)
-  double quantisation_px = 1.0; ///< the image of P̂ is rounded to this step (px, 0 = off)
-  double noise_px = 0.0;        ///< Gaussian noise on (u, v) before rounding (px, >= 0)
-  std::uint64_t seed = 1;       ///< noise seed
-  double duration = 5.0;        ///< time limit, seconds (> 0)
+  double servo_rate = 1000.0;    ///< joint loop, Hz (> 0)
+  double camera_rate = 50.0;     ///< frames per second (> 0, <= servo_rate)
+  int latency_frames = 1;        ///< a frame exposed at t is delivered at t + latency/rate (>= 0)
+  double quantisation_px = 1.0;  ///< the image of P̂ is rounded to this step (px, 0 = off)
+  double noise_px = 0.0;         ///< Gaussian noise on (u, v) before rounding (px, >= 0)
+  std::uint64_t seed = 1;        ///< noise seed
+  double duration = 5.0;         ///< time limit, seconds (> 0)
   std::optional<ContactPlane> table;  ///< a physical plane P̂ may touch
-  double table_stiffness = 2e4;  ///< N/m: sensed force = stiffness × penetration (> 0)
-  bool record_trace = true;      ///< keep one TraceSample per servo tick
+  double table_stiffness = 2e4;       ///< N/m: sensed force = stiffness × penetration (> 0)
+  bool record_trace = true;           ///< keep one TraceSample per servo tick
 
   bool isValid(std::string* why = nullptr) const;
 };

@@ -10,8 +10,8 @@ namespace viscon {
 
 /// Options of a Type I motion.
 struct TypeOneOptions {
-  double speed = 0.05;  ///< nominal speed along the feature (m/s); > 0 moves toward tau_end
-  double tau_end = 1.0; ///< the motion is done when the measured image reaches this tau
+  double speed = 0.05;   ///< nominal speed along the feature (m/s); > 0 moves toward tau_end
+  double tau_end = 1.0;  ///< the motion is done when the measured image reaches this tau
 
   bool isValid(std::string* why = nullptr) const;
 };
@@ -49,6 +49,8 @@ class TypeOneLaw final : public ServoLaw {
   VisualSurface surface_;
   TypeOneOptions options_;
   double tau_;
+  Vec2 error_ = Vec2::Zero();
+  long frame_ = -1;
 };
 
 }  // namespace viscon

@@ -10,8 +10,8 @@ namespace viscon {
 
 /// Options of a Type II motion.
 struct TypeTwoOptions {
-  double speed = 0.05;   ///< nominal speed (m/s): > 0 toward the camera, < 0 away from it
-  double travel = 0.1;   ///< done after the model's depth of P̂ has changed by this (m, > 0)
+  double speed = 0.05;  ///< nominal speed (m/s): > 0 toward the camera, < 0 away from it
+  double travel = 0.1;  ///< done after the model's depth of P̂ has changed by this (m, > 0)
 
   bool isValid(std::string* why = nullptr) const;
 };
@@ -40,7 +40,7 @@ class TypeTwoLaw final : public ServoLaw {
   KinematicsWorkspace ws_;
   TypeTwoOptions options_;
   Vec2 target_;
-  Vec3 direction_;       // unit, toward the camera, along the controller's ray
+  Vec3 direction_;  // unit, toward the camera, along the controller's ray
   double start_depth_ = -1.0;
 };
 

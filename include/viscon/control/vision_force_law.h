@@ -10,13 +10,13 @@ namespace viscon {
 
 /// Gains and thresholds of VisionForceLaw.
 struct VisionForceOptions {
-  Vec3 nominal = Vec3::Zero();  ///< planner's nominal velocity v* (world m/s); its part
-                                ///< normal to the plane is dropped
-  double desired_force = 2.0;   ///< f_d, newtons (> 0): push into the plane this hard
-  double force_gain = 0.005;    ///< k_f, (m/s)/N (> 0): v_n = k_f (f_d − f) into the plane
-  double fade_px = 5.0;         ///< the nominal fades out linearly inside this image distance
-  double converged_px = 0.3;    ///< done when |Ĝ' − P̂'| < this (pixels) ...
-  int converged_frames = 5;     ///< ... for this many consecutive frames, in contact
+  Vec3 nominal = Vec3::Zero();    ///< planner's nominal velocity v* (world m/s); its part
+                                  ///< normal to the plane is dropped
+  double desired_force = 2.0;     ///< f_d, newtons (> 0): push into the plane this hard
+  double force_gain = 0.005;      ///< k_f, (m/s)/N (> 0): v_n = k_f (f_d − f) into the plane
+  double fade_px = 5.0;           ///< the nominal fades out linearly inside this image distance
+  double converged_px = 0.3;      ///< done when |Ĝ' − P̂'| < this (pixels) ...
+  int converged_frames = 5;       ///< ... for this many consecutive frames, in contact
   double min_view_angle = 0.035;  ///< rad; a smaller angle between the viewing ray and the
                                   ///< plane is the degenerate case (plane through c)
 
@@ -32,10 +32,12 @@ struct VisionForceOptions {
 ///   v_c = c − (n·c)/(n·r̂) r̂                    the same image motion, lifted along the
 ///                                              viewing ray into the plane (a motion
 ///                                              along r̂ does not move the image)
-///   v_t = fade · lift(v*_t − radial part that moves P̂' away from Ĝ')
+///   v_t = fade · (v*_t − lift(J_v⁻¹ of the part of v*_t's image rate that moves P̂'
+///         away from Ĝ')),  v*_t = v* without its normal part,  fade = min(1, |e|/fade_px)
 ///   q̇  = J_m⁺ (v_n + v_c + v_t).
 /// Image distance then decreases monotonically whatever v* is. The lift divides by n·r̂:
-/// when |n·r̂| < sin(min_view_angle) the plane (nearly) passes through the camera centre,
+/// when viewSine() = dist(c, plane)/|P̂ − c| < sin(min_view_angle) the plane (nearly)
+/// passes through the camera centre c,
 /// image distance no longer fixes the position on the plane, and the law stops with
 /// kDegenerate. Done after converged_frames frames within converged_px, in contact.
 /// Allocation-free per command.
@@ -48,11 +50,13 @@ class VisionForceLaw final : public ServoLaw {
 
   LawCommand command(const ServoInput& input) override;
 
-  /// |n·r̂| for the model's P̂ at q: the sine of the angle between the viewing ray and the
-  /// plane (0 when the plane passes through the camera centre).
+  /// The sine of the angle under which the controller's camera sees the plane at the
+  /// model's P̂ (for P̂ on the plane, |n·r̂|): dist(c, plane) / |P̂ − c|. 0 when the plane
+  /// passes through the camera centre c.
   double viewSine(const JointVector& q);
 
  private:
+  double viewSine(const PointEstimate& estimate) const;
   Vec3 lift(const Vec3& v, const Vec3& ray) const;
 
   CorrectionStep step_;

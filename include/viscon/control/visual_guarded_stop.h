@@ -11,13 +11,13 @@ namespace viscon {
 
 /// Where the guarded motion met the surface, localised between two camera frames.
 struct VisualCrossing {
-  double time = 0;              ///< interpolated exposure time of the crossing, seconds
+  double time = 0;                      ///< interpolated exposure time of the crossing, seconds
   JointVector q = JointVector::Zero();  ///< interpolated joint angles at the crossing
-  double fraction = 0;          ///< s in [0, 1] between the two frames: w0 + s (w1 − w0) = 0
-  double witness_before = 0;    ///< witness of the frame before (image-plane metres)
-  double witness_after = 0;     ///< witness of the frame after
-  double tau = 0;               ///< generating line of the crossing (witness tau)
-  long frame = -1;              ///< the frame that showed the crossing
+  double fraction = 0;        ///< s in [0, 1] between the two frames: w0 + s (w1 − w0) = 0
+  double witness_before = 0;  ///< witness of the frame before (image-plane metres)
+  double witness_after = 0;   ///< witness of the frame after
+  double tau = 0;             ///< generating line of the crossing (witness tau)
+  long frame = -1;            ///< the frame that showed the crossing
 };
 
 /// Visual guarded stop (paper §4; DESIGN §4): move P̂ at the nominal velocity v*

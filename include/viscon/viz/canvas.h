@@ -18,13 +18,13 @@ namespace viscon {
 /// within a layer, in call order. The named values are the ones the scene pictures use
 /// (viz/scene_drawing.h, viz/plan_drawing.h); any int works.
 namespace layer {
-inline constexpr int kBackground = 0;   ///< outside of the bounds, field of view
-inline constexpr int kRegions = 10;     ///< preimages, C-obstacles, goal regions
-inline constexpr int kObstacles = 20;   ///< workspace obstacles
-inline constexpr int kSurfaces = 30;    ///< visual constraint surfaces and their bands
-inline constexpr int kMotion = 40;      ///< velocity cones and trajectories
-inline constexpr int kMarkers = 50;     ///< camera, start ball, goal, robot
-inline constexpr int kLabels = 60;      ///< text
+inline constexpr int kBackground = 0;  ///< outside of the bounds, field of view
+inline constexpr int kRegions = 10;    ///< preimages, C-obstacles, goal regions
+inline constexpr int kObstacles = 20;  ///< workspace obstacles
+inline constexpr int kSurfaces = 30;   ///< visual constraint surfaces and their bands
+inline constexpr int kMotion = 40;     ///< velocity cones and trajectories
+inline constexpr int kMarkers = 50;    ///< camera, start ball, goal, robot
+inline constexpr int kLabels = 60;     ///< text
 }  // namespace layer
 
 /// A picture of a planar world: a list of drawing commands in world coordinates (metres,

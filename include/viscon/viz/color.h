@@ -12,15 +12,13 @@ struct Color {
 
   /// From 0xRRGGBB (opaque), e.g. Color::hex(0x264653).
   static constexpr Color hex(std::uint32_t rgb, double alpha = 1.0) {
-    return {((rgb >> 16) & 0xff) / 255.0, ((rgb >> 8) & 0xff) / 255.0, (rgb & 0xff) / 255.0,
-            alpha};
+    return {((rgb >> 16) & 0xff) / 255.0, ((rgb >> 8) & 0xff) / 255.0, (rgb & 0xff) / 255.0, alpha};
   }
   /// The same colour with opacity `alpha`.
   constexpr Color withAlpha(double alpha) const { return {r, g, b, alpha}; }
   /// This colour composited over the opaque colour `below` (source-over), opaque result.
   constexpr Color over(const Color& below) const {
-    return {a * r + (1 - a) * below.r, a * g + (1 - a) * below.g, a * b + (1 - a) * below.b,
-            1.0};
+    return {a * r + (1 - a) * below.r, a * g + (1 - a) * below.g, a * b + (1 - a) * below.b, 1.0};
   }
 };
 

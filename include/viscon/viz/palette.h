@@ -12,9 +12,9 @@ namespace viscon {
 /// their opacity; the defaults are what `viscon render` uses.
 struct ScenePalette {
   Color background = Color::hex(0xffffff);
-  Color outside_bounds = Color::hex(0xeef0f3);       ///< the view box outside the bounds
+  Color outside_bounds = Color::hex(0xeef0f3);  ///< the view box outside the bounds
   Color bounds = Color::hex(0x6c757d);
-  Color obstacle_fill = Color::hex(0xadb5bd);        ///< opaque
+  Color obstacle_fill = Color::hex(0xadb5bd);  ///< opaque
   Color obstacle_stroke = Color::hex(0x495057);
   Color cobstacle_fill = Color::hex(0xe9c46a, 0.35);  ///< C-obstacles (C-space view)
   Color cobstacle_stroke = Color::hex(0xb08900);
@@ -22,11 +22,10 @@ struct ScenePalette {
   Color fov_fill = Color::hex(0xa8c5e6, 0.22);
   Color fov_stroke = Color::hex(0x457b9d);
   /// Visual surfaces cycle through these hues; the band uses the hue at band_alpha.
-  std::array<Color, 5> surfaces = {Color::hex(0x7b2cbf), Color::hex(0x0f8b8d),
-                                   Color::hex(0xc9184a), Color::hex(0x6a994e),
-                                   Color::hex(0xbc6c25)};
+  std::array<Color, 5> surfaces = {Color::hex(0x7b2cbf), Color::hex(0x0f8b8d), Color::hex(0xc9184a),
+                                   Color::hex(0x6a994e), Color::hex(0xbc6c25)};
   double band_alpha = 0.35;
-  Color out_of_view = Color::hex(0x9aa0a6);          ///< a surface whose image is off the sensor
+  Color out_of_view = Color::hex(0x9aa0a6);  ///< a surface whose image is off the sensor
   Color start_fill = Color::hex(0x2a9d8f, 0.30);
   Color start_stroke = Color::hex(0x1b6f65);
   Color goal = Color::hex(0xd62828);

@@ -24,11 +24,11 @@ struct PreimageDrawing {
 /// A commanded velocity with its control uncertainty cone (DESIGN §4): every actual
 /// velocity lies within `half_angle` of `velocity`.
 struct VelocityConeDrawing {
-  Vec2 apex = Vec2::Zero();      ///< where the cone is drawn from, metres
-  Vec2 velocity = Vec2::UnitX(); ///< commanded direction v*, non-zero (length ignored)
-  double half_angle = 0;         ///< θ, radians, in [0, π/2)
-  double length = 0.1;           ///< drawn radius of the cone, metres, > 0
-  std::string label;             ///< e.g. "v*1"; empty: none
+  Vec2 apex = Vec2::Zero();       ///< where the cone is drawn from, metres
+  Vec2 velocity = Vec2::UnitX();  ///< commanded direction v*, non-zero (length ignored)
+  double half_angle = 0;          ///< θ, radians, in [0, π/2)
+  double length = 0.1;            ///< drawn radius of the cone, metres, > 0
+  std::string label;              ///< e.g. "v*1"; empty: none
 };
 
 /// One simulated run: the positions visited, in order, and whether it succeeded.

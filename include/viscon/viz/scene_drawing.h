@@ -18,9 +18,9 @@ struct SceneDrawOptions {
   /// Draw the C-obstacles O ⊕ (−R) of the robot shape (DESIGN §6) under the obstacles,
   /// and the visual surfaces in configuration coordinates (translated by −P̂).
   bool cspace = false;
-  bool labels = true;       ///< feature names, G, c*_init, obstacle names, camera
+  bool labels = true;  ///< feature names, G, c*_init, obstacle names, camera
   bool legend = true;
-  bool title = true;        ///< the scene's name in the top margin
+  bool title = true;  ///< the scene's name in the top margin
   ScenePalette palette;
 };
 
@@ -34,11 +34,11 @@ Canvas makeSceneCanvas(const Scene& scene, const SceneDrawOptions& options = {})
 
 /// What drawScene() drew, for messages and tests.
 struct SceneDrawReport {
-  int obstacles = 0;      ///< obstacle polygons
-  int cobstacles = 0;     ///< C-obstacle pieces (with options.cspace)
-  int surfaces = 0;       ///< visual surfaces (features)
+  int obstacles = 0;   ///< obstacle polygons
+  int cobstacles = 0;  ///< C-obstacle pieces (with options.cspace)
+  int surfaces = 0;    ///< visual surfaces (features)
   int surfaces_in_view = 0;
-  bool camera = false;    ///< camera, sensor and field of view drawn
+  bool camera = false;  ///< camera, sensor and field of view drawn
   /// Things left out, each a sentence (e.g. the C-space when it could not be built).
   std::vector<std::string> notes;
 };
@@ -54,8 +54,9 @@ struct SceneDrawReport {
 ///   the bounds;
 /// - per feature, its visual constraint surface (the projection-ray segment S(λ),
 ///   λ in [0, 1], from the feature to its image on the image line) and its resolution
-///   band (PointSurface2D::bandPolygon(uncertainty.visual_px), DESIGN §3); a surface whose
-///   image is off the sensor is drawn grey and dashed;
+///   band (PointSurface2D::bandPolygon(uncertainty.visual_px), DESIGN §3, drawn to scale);
+///   a surface whose image is off the sensor is drawn grey and dashed; a feature with no
+///   surface (at or behind the camera centre) is skipped with a note;
 /// - the start ball (centre c*_init, radius ρ) and the goal edge or region (label G).
 /// Start, goal and C-obstacles are configuration coordinates (positions of the robot
 /// frame's origin); obstacles and camera are world coordinates.

@@ -18,7 +18,9 @@ struct Style {
   std::vector<double> dash;     ///< on/off lengths in points; empty: solid
   bool round_caps = false;      ///< round line caps and joins (else butt caps, miter joins)
 
-  static Style stroked(const Color& c, double width = 1.0) { return {c, std::nullopt, width, {}, false}; }
+  static Style stroked(const Color& c, double width = 1.0) {
+    return {c, std::nullopt, width, {}, false};
+  }
   static Style filled(const Color& c) { return {std::nullopt, c, 1.0, {}, false}; }
   static Style outlined(const Color& fill, const Color& stroke, double width = 1.0) {
     return {stroke, fill, width, {}, false};
@@ -46,10 +48,10 @@ enum class TextAnchor {
 
 /// Paint of a text label. Sizes and offsets are page points.
 struct TextStyle {
-  double size = 10.0;                   ///< font size, points, > 0
-  Color color = Color::hex(0x212529);   ///< glyph colour
+  double size = 10.0;                  ///< font size, points, > 0
+  Color color = Color::hex(0x212529);  ///< glyph colour
   TextAnchor anchor = TextAnchor::kLeft;
-  double dx = 0, dy = 0;                ///< offset of the anchor, points, page axes (y down)
+  double dx = 0, dy = 0;  ///< offset of the anchor, points, page axes (y down)
   bool bold = false;
   bool italic = false;
   /// A white outline of this width (points) behind the glyphs keeps labels readable over
