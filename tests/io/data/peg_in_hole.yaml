@@ -1,4 +1,4 @@
-# A small valid scene: a point robot above a block with a hole (units: metres).
+# A small valid scene: a point robot above a block with a hole in its top (metres).
 version: 1
 name: peg_in_hole
 world:
@@ -6,8 +6,8 @@ world:
   obstacles:
     - {name: table, polygon: [[-1.0, -0.2], [1.0, -0.2], [1.0, 0.0], [-1.0, 0.0]]}
     - name: block
-      polygon: [[-0.5, 0.0], [-0.05, 0.0], [-0.05, 0.2], [0.05, 0.2], [0.05, 0.0],
-                [0.5, 0.0], [0.5, 0.4], [-0.5, 0.4]]
+      polygon: [[-0.5, 0.0], [0.5, 0.0], [0.5, 0.4], [0.05, 0.4], [0.05, 0.2],
+                [-0.05, 0.2], [-0.05, 0.4], [-0.5, 0.4]]
 robot:
   point: [0.0, 0.0]
 camera:
