@@ -88,8 +88,12 @@ void rayShooting(benchmark::State& state) {
   }
   state.counters["boundary_edges"] = static_cast<double>(segs.size());
 }
-void BM_RayShootGrid(benchmark::State& state) { rayShooting<true>(state); }
-void BM_RayShootLinear(benchmark::State& state) { rayShooting<false>(state); }
+void BM_RayShootGrid(benchmark::State& state) {
+  rayShooting<true>(state);
+}
+void BM_RayShootLinear(benchmark::State& state) {
+  rayShooting<false>(state);
+}
 BENCHMARK(BM_RayShootGrid)->Arg(100)->Arg(1000)->Arg(4000);
 BENCHMARK(BM_RayShootLinear)->Arg(100)->Arg(1000)->Arg(4000);
 

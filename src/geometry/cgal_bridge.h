@@ -23,7 +23,9 @@ using Polygon = CGAL::Polygon_2<Kernel>;
 using PolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
 using Set = CGAL::Polygon_set_2<Kernel>;
 
-inline Point toCgal(const Vec2& p) { return Point(p.x(), p.y()); }
+inline Point toCgal(const Vec2& p) {
+  return Point(p.x(), p.y());
+}
 
 // Exact: doubles are rationals. A viscon Polygon is counter-clockwise, as CGAL wants.
 inline Polygon toCgal(const viscon::Polygon& polygon) {
@@ -45,8 +47,12 @@ inline PolygonWithHoles toCgal(const viscon::PolygonWithHoles& polygon) {
 
 // Nearest double of an exact number (forces the exact value, so long chains of lazy
 // constructions cannot widen the approximation).
-inline double toDouble(const Kernel::FT& x) { return CGAL::to_double(CGAL::exact(x)); }
-inline Vec2 toVec(const Point& p) { return Vec2(toDouble(p.x()), toDouble(p.y())); }
+inline double toDouble(const Kernel::FT& x) {
+  return CGAL::to_double(CGAL::exact(x));
+}
+inline Vec2 toVec(const Point& p) {
+  return Vec2(toDouble(p.x()), toDouble(p.y()));
+}
 
 // Rounds an exact ring to doubles, merging consecutive vertices that round together; the
 // result is counter-clockwise if `reverse` turns a clockwise ring around.

@@ -77,7 +77,8 @@ SegmentIntersection intersectSegments(const Vec2& a0, const Vec2& a1, const Vec2
     throw InputError("intersectSegments: expected segments with distinct end points");
   SegmentIntersection out;
   if (!segmentsIntersect(a0, a1, b0, b1)) return out;
-  const cg::Kernel::Segment_2 sa(cg::toCgal(a0), cg::toCgal(a1)), sb(cg::toCgal(b0), cg::toCgal(b1));
+  const cg::Kernel::Segment_2 sa(cg::toCgal(a0), cg::toCgal(a1)),
+      sb(cg::toCgal(b0), cg::toCgal(b1));
   const auto result = CGAL::intersection(sa, sb);
   VISCON_CHECK(result.has_value(), "segments that intersect have an intersection");
   if (const cg::Point* p = boost::get<cg::Point>(&*result)) {
@@ -147,9 +148,13 @@ PolygonSet PolygonSet::complement(const Box& bounds) const {
   return PolygonSet(bounds).difference(*this);
 }
 
-bool PolygonSet::empty() const { return impl_->set.is_empty(); }
+bool PolygonSet::empty() const {
+  return impl_->set.is_empty();
+}
 
-std::size_t PolygonSet::size() const { return impl_->set.number_of_polygons_with_holes(); }
+std::size_t PolygonSet::size() const {
+  return impl_->set.number_of_polygons_with_holes();
+}
 
 double PolygonSet::area() const {
   cg::Kernel::FT total = 0;
@@ -175,8 +180,7 @@ SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const
   requireFinite(a, "segment start");
   requireFinite(b, "segment end");
   const cg::Point pa = cg::toCgal(a), pb = cg::toCgal(b);
-  if (a == b)
-    return contains(a) ? SegmentPlacement::kInside : SegmentPlacement::kOutside;
+  if (a == b) return contains(a) ? SegmentPlacement::kInside : SegmentPlacement::kOutside;
   // Break the segment at every exact intersection with the boundary; each open piece in
   // between is then wholly inside or wholly outside, and its midpoint says which.
   const cg::Kernel::Segment_2 seg(pa, pb);
@@ -229,8 +233,8 @@ std::vector<PolygonWithHoles> PolygonSet::polygons() const {
       std::vector<Vec2> hole = cg::roundRing(*h, true);
       if (hole.size() >= 3) holes.push_back(detail::PolygonAccess::trusted(std::move(hole)));
     }
-    out.push_back(detail::PolygonAccess::trusted(
-        detail::PolygonAccess::trusted(std::move(outer)), std::move(holes)));
+    out.push_back(detail::PolygonAccess::trusted(detail::PolygonAccess::trusted(std::move(outer)),
+                                                 std::move(holes)));
   }
   return out;
 }

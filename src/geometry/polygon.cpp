@@ -29,8 +29,7 @@ Orientation validateSimple(const std::vector<Vec2>& v, std::string_view what) {
                      std::to_string(n) + ")");
   for (std::size_t i = 0; i < n; ++i) {
     if (!v[i].allFinite())
-      throw InputError(w + ": vertex " + std::to_string(i) + " " + format(v[i]) +
-                       " is not finite");
+      throw InputError(w + ": vertex " + std::to_string(i) + " " + format(v[i]) + " is not finite");
   }
   // Repeated vertices, consecutive or not: sort indices lexicographically.
   std::vector<std::size_t> order(n);
@@ -92,17 +91,17 @@ Polygon Polygon::anyOrientation(std::vector<Vec2> vertices, std::string_view wha
 
 Polygon Polygon::rectangle(const Box& box) {
   VISCON_CHECK(box.width() > 0 && box.height() > 0, "rectangle of a degenerate box");
-  return Polygon({box.lo(), Vec2(box.hi().x(), box.lo().y()), box.hi(),
-                  Vec2(box.lo().x(), box.hi().y())},
-                 Trusted{});
+  return Polygon(
+      {box.lo(), Vec2(box.hi().x(), box.lo().y()), box.hi(), Vec2(box.lo().x(), box.hi().y())},
+      Trusted{});
 }
 
 Polygon Polygon::regular(const Vec2& centre, double radius, int k, double phase) {
   requireFinite(centre, "regular polygon centre");
   requirePositive(radius, "regular polygon radius");
   requireFinite(phase, "regular polygon phase");
-  if (k < 3) throw InputError("regular polygon: expected at least 3 sides, got " +
-                              std::to_string(k));
+  if (k < 3)
+    throw InputError("regular polygon: expected at least 3 sides, got " + std::to_string(k));
   std::vector<Vec2> v;
   v.reserve(static_cast<std::size_t>(k));
   for (int i = 0; i < k; ++i) {
@@ -114,8 +113,7 @@ Polygon Polygon::regular(const Vec2& centre, double radius, int k, double phase)
 
 double Polygon::signedArea(std::span<const Vec2> v) {
   double twice = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    twice += cross2(v[i], v[(i + 1) % v.size()]);
+  for (std::size_t i = 0; i < v.size(); ++i) twice += cross2(v[i], v[(i + 1) % v.size()]);
   return 0.5 * twice;
 }
 
@@ -144,7 +142,9 @@ Containment Polygon::locate(const Vec2& p) const {
   return inside ? Containment::kInside : Containment::kOutside;
 }
 
-Box Polygon::boundingBox() const { return Box::around(v_, "polygon"); }
+Box Polygon::boundingBox() const {
+  return Box::around(v_, "polygon");
+}
 
 bool Polygon::isConvex() const {
   const std::size_t n = v_.size();

@@ -38,8 +38,7 @@ bool anySample(const Polygon& ring, const Polygon& region, Containment bad) {
 
 PolygonWithHoles::PolygonWithHoles(Polygon outer) : outer_(std::move(outer)) {}
 
-PolygonWithHoles::PolygonWithHoles(Polygon outer, std::vector<Polygon> holes,
-                                   std::string_view what)
+PolygonWithHoles::PolygonWithHoles(Polygon outer, std::vector<Polygon> holes, std::string_view what)
     : outer_(std::move(outer)), holes_(std::move(holes)) {
   const std::string w(what);
   for (std::size_t h = 0; h < holes_.size(); ++h) {

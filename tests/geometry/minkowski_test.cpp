@@ -19,7 +19,9 @@ std::vector<Vec2> convexHull(std::vector<Vec2> p) {
   });
   std::vector<Vec2> h(2 * p.size());
   std::size_t k = 0;
-  const auto turn = [](const Vec2& o, const Vec2& a, const Vec2& b) { return cross2(a - o, b - o); };
+  const auto turn = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return cross2(a - o, b - o);
+  };
   for (std::size_t i = 0; i < p.size(); ++i) {
     while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
     h[k++] = p[i];
@@ -93,8 +95,18 @@ TEST(Minkowski, SumOfNonConvexPolygonsKeepsHoles) {
   EXPECT_NEAR(minkowskiSum(u, cap).area(), 3.4 * 3.4 - 0.6 * 2.0, 1e-12);
   // A cavity [1, 3]^2 reached through a slit 0.2 wide: the cap closes the slit, so the sum
   // has one hole, the cavity shrunk to [1.2, 2.8]^2.
-  const Polygon c({{0, 0}, {4, 0}, {4, 4}, {2.1, 4}, {2.1, 3}, {3, 3}, {3, 1}, {1, 1}, {1, 3},
-                   {1.9, 3}, {1.9, 4}, {0, 4}});
+  const Polygon c({{0, 0},
+                   {4, 0},
+                   {4, 4},
+                   {2.1, 4},
+                   {2.1, 3},
+                   {3, 3},
+                   {3, 1},
+                   {1, 1},
+                   {1, 3},
+                   {1.9, 3},
+                   {1.9, 4},
+                   {0, 4}});
   const PolygonSet sum = minkowskiSum(c, cap);
   const auto pieces = sum.polygons();
   ASSERT_EQ(pieces.size(), 1u);

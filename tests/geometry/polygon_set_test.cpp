@@ -27,7 +27,8 @@ double sampledArea(const Box& box, int n, const std::function<bool(const Vec2&)>
 // Every point of the exact set's rounded pieces agrees with PolygonSet::locate.
 void expectPiecesAgree(const PolygonSet& set, std::mt19937& rng, const Box& box) {
   const auto pieces = set.polygons();
-  std::uniform_real_distribution<double> ux(box.lo().x(), box.hi().x()), uy(box.lo().y(), box.hi().y());
+  std::uniform_real_distribution<double> ux(box.lo().x(), box.hi().x()),
+      uy(box.lo().y(), box.hi().y());
   for (int k = 0; k < 500; ++k) {
     const Vec2 q(ux(rng), uy(rng));
     bool inPieces = false;
@@ -130,8 +131,9 @@ TEST(PolygonSetDegenerate, UnionOfRotatedSquares) {
     EXPECT_NEAR(u.area(), sampled, 4.0 * 2 * std::numbers::pi * 0.71 * box.width() / n) << k;
   }
   // k = 2 has a closed form: 2 − (octagon of inradius 1/2) = 2 − 2 tan(π/8).
-  const PolygonSet star = PolygonSet(Polygon(test::square({0, 0}, 1, 0)))
-                              .unionWith(PolygonSet(Polygon(test::square({0, 0}, 1, std::numbers::pi / 4))));
+  const PolygonSet star =
+      PolygonSet(Polygon(test::square({0, 0}, 1, 0)))
+          .unionWith(PolygonSet(Polygon(test::square({0, 0}, 1, std::numbers::pi / 4))));
   EXPECT_NEAR(star.area(), 2.0 - 2.0 * std::tan(std::numbers::pi / 8), 1e-12);
 }
 
@@ -149,10 +151,15 @@ TEST(PolygonSetDegenerate, NearlyCoincidentCopies) {
   }
   // A difference with a copy shifted by 2^-40: the exact area of the sliver is 2^-40.
   const Polygon s = Polygon::rectangle(Box({0, 0}, {1, 1}));
-  const Polygon t = Polygon::rectangle(Box({std::ldexp(1.0, -40), 0}, {1 + std::ldexp(1.0, -40), 1}));
+  const Polygon t =
+      Polygon::rectangle(Box({std::ldexp(1.0, -40), 0}, {1 + std::ldexp(1.0, -40), 1}));
   EXPECT_DOUBLE_EQ(PolygonSet(s).difference(PolygonSet(t)).area(), std::ldexp(1.0, -40));
   // Chains of operations stay exact: (s ∪ t) \ t \ s is empty.
-  EXPECT_TRUE(PolygonSet(s).unionWith(PolygonSet(t)).difference(PolygonSet(t)).difference(PolygonSet(s)).empty());
+  EXPECT_TRUE(PolygonSet(s)
+                  .unionWith(PolygonSet(t))
+                  .difference(PolygonSet(t))
+                  .difference(PolygonSet(s))
+                  .empty());
 }
 
 TEST(PolygonSet, DilationIsConservative) {
@@ -162,7 +169,8 @@ TEST(PolygonSet, DilationIsConservative) {
   const PolygonSet grown = PolygonSet(sq).dilated(r, sides);
   const double big = r / std::cos(std::numbers::pi / sides);
   // area(S ⊕ P) = area(S) + perimeter-support term + area(P) for this aligned k-gon.
-  EXPECT_NEAR(grown.area(), 1.0 + 4.0 * big + sides * r * r * std::tan(std::numbers::pi / sides), 1e-9);
+  EXPECT_NEAR(grown.area(), 1.0 + 4.0 * big + sides * r * r * std::tan(std::numbers::pi / sides),
+              1e-9);
   EXPECT_GT(grown.area(), 1.0 + 4.0 * r + std::numbers::pi * r * r);
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-0.6, 1.6);
@@ -206,7 +214,7 @@ TEST(PolygonSet, ErosionIsConservative) {
 TEST(PolygonSet, ClassifySegment) {
   const PolygonSet s(Polygon({{0, 0}, {4, 0}, {4, 4}, {2, 2}, {0, 4}}));  // notched square
   EXPECT_EQ(s.classifySegment({1, 1}, {3, 1}), SegmentPlacement::kInside);
-  EXPECT_EQ(s.classifySegment({0, 0}, {4, 0}), SegmentPlacement::kInside);  // along an edge
+  EXPECT_EQ(s.classifySegment({0, 0}, {4, 0}), SegmentPlacement::kInside);   // along an edge
   EXPECT_EQ(s.classifySegment({1, 3}, {3, 3}), SegmentPlacement::kCrosses);  // through the notch
   EXPECT_EQ(s.classifySegment({-1, -1}, {5, -1}), SegmentPlacement::kOutside);
   EXPECT_EQ(s.classifySegment({-1, 1}, {1, -1}), SegmentPlacement::kCrosses);
@@ -226,10 +234,16 @@ TEST(PolygonWithHoles, AreaContainmentAndValidation) {
   EXPECT_EQ(p.locate({1, 1.5}), Containment::kBoundary);
   EXPECT_EQ(p.locate({3, 3}), Containment::kInside);
   EXPECT_DOUBLE_EQ(PolygonSet(p).area(), 15.0);
-  EXPECT_THAT([&] { (void)PolygonWithHoles(outer, {Polygon::rectangle(Box({3, 3}, {5, 5}))}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("hole 0 is not inside")));
-  EXPECT_THAT([&] { (void)PolygonWithHoles(outer, {hole, Polygon::rectangle(Box({1.5, 1.5}, {3, 3}))}); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("hole 1")));
+  EXPECT_THAT(
+      [&] {
+        (void)PolygonWithHoles(outer, {Polygon::rectangle(Box({3, 3}, {5, 5}))});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("hole 0 is not inside")));
+  EXPECT_THAT(
+      [&] {
+        (void)PolygonWithHoles(outer, {hole, Polygon::rectangle(Box({1.5, 1.5}, {3, 3}))});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("hole 1")));
 }
 
 }  // namespace

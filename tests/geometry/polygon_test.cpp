@@ -137,9 +137,9 @@ TEST(Polygon, BoundingBoxConvexityReflection) {
 TEST(Polygon, IntersectsMatchesSampling) {
   const Polygon a({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
   EXPECT_TRUE(intersects(a, Polygon({{1, 1}, {3, 1}, {3, 3}})));
-  EXPECT_TRUE(intersects(a, Polygon({{2, 0}, {3, 0}, {3, 1}})));         // touching edge
-  EXPECT_TRUE(intersects(a, Polygon({{0.5, 0.5}, {1, 0.5}, {1, 1}})));   // contained
-  EXPECT_TRUE(intersects(Polygon({{0.5, 0.5}, {1, 0.5}, {1, 1}}), a));   // contains
+  EXPECT_TRUE(intersects(a, Polygon({{2, 0}, {3, 0}, {3, 1}})));        // touching edge
+  EXPECT_TRUE(intersects(a, Polygon({{0.5, 0.5}, {1, 0.5}, {1, 1}})));  // contained
+  EXPECT_TRUE(intersects(Polygon({{0.5, 0.5}, {1, 0.5}, {1, 1}}), a));  // contains
   EXPECT_FALSE(intersects(a, Polygon({{2.5, 0}, {3, 0}, {3, 1}})));
 }
 

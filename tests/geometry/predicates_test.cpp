@@ -14,8 +14,8 @@ __extension__ using Int128 = __int128;
 // scaled coordinates are integers < 2^58, so the determinant fits in __int128.
 int exactSign(const Vec2& a, const Vec2& b, const Vec2& c) {
   const auto n = [](double x) { return static_cast<Int128>(std::ldexp(x, 53)); };
-  const Int128 det = (n(b.x()) - n(a.x())) * (n(c.y()) - n(a.y())) -
-                       (n(b.y()) - n(a.y())) * (n(c.x()) - n(a.x()));
+  const Int128 det =
+      (n(b.x()) - n(a.x())) * (n(c.y()) - n(a.y())) - (n(b.y()) - n(a.y())) * (n(c.x()) - n(a.x()));
   return det > 0 ? 1 : (det < 0 ? -1 : 0);
 }
 
@@ -47,7 +47,9 @@ TEST(Orientation, RandomAgainstIntegerOracle) {
   // Coordinates in [8, 16): every double there, c included, is a multiple of 2^-53.
   std::uniform_int_distribution<std::int64_t> u(std::int64_t{1} << 56, (std::int64_t{1} << 57) - 1);
   for (int k = 0; k < 20000; ++k) {
-    const auto pt = [&] { return Vec2(std::ldexp(double(u(rng)), -53), std::ldexp(double(u(rng)), -53)); };
+    const auto pt = [&] {
+      return Vec2(std::ldexp(double(u(rng)), -53), std::ldexp(double(u(rng)), -53));
+    };
     const Vec2 a = pt(), b = pt();
     // c on the line a-b up to rounding: the hard case.
     const double s = std::ldexp(double(u(rng) % 1024), -10);
@@ -65,8 +67,9 @@ TEST(SideOfLine, AgreesWithOrientationForExactDirections) {
     const Vec2 d = Vec2(std::round(u(rng)), std::round(u(rng))) + Vec2(0.5, 0.25);
     // p + d is exact here only if no rounding happens; compare with the robust sign of
     // cross(d, a − p) computed in long double as a sanity check away from degeneracy.
-    const long double cr = static_cast<long double>(d.x()) * (a.y() - static_cast<long double>(p.y())) -
-                           static_cast<long double>(d.y()) * (a.x() - static_cast<long double>(p.x()));
+    const long double cr =
+        static_cast<long double>(d.x()) * (a.y() - static_cast<long double>(p.y())) -
+        static_cast<long double>(d.y()) * (a.x() - static_cast<long double>(p.x()));
     if (std::fabs(static_cast<double>(cr)) < 1e-9) continue;
     EXPECT_EQ(sideOfLine(p, d, a), cr > 0 ? 1 : -1);
   }

@@ -98,15 +98,15 @@ TEST(RayShooting, AxisAlignedRaysAndGridBorders) {
 
 TEST(RayShooting, Conventions) {
   const Segment s{{1, -1}, {1, 1}};
-  EXPECT_DOUBLE_EQ(*rayHitsSegment({0, 0}, {2, 0}, s), 0.5);   // t in units of |d|
-  EXPECT_DOUBLE_EQ(*rayHitsSegment({0, 0}, {1, 1}, s), 1.0);   // through an end point
-  EXPECT_FALSE(rayHitsSegment({0, 0}, {-1, 0}, s));            // behind
-  EXPECT_FALSE(rayHitsSegment({1, 0}, {1, 0}, s));             // starts on the segment
-  EXPECT_FALSE(rayHitsSegment({1, 5}, {1, 0}, s));             // starts on its line
+  EXPECT_DOUBLE_EQ(*rayHitsSegment({0, 0}, {2, 0}, s), 0.5);  // t in units of |d|
+  EXPECT_DOUBLE_EQ(*rayHitsSegment({0, 0}, {1, 1}, s), 1.0);  // through an end point
+  EXPECT_FALSE(rayHitsSegment({0, 0}, {-1, 0}, s));           // behind
+  EXPECT_FALSE(rayHitsSegment({1, 0}, {1, 0}, s));            // starts on the segment
+  EXPECT_FALSE(rayHitsSegment({1, 5}, {1, 0}, s));            // starts on its line
   const Segment along{{3, 0}, {5, 0}};
   EXPECT_DOUBLE_EQ(*rayHitsSegment({0, 0}, {1, 0}, along), 3.0);  // collinear, ahead
-  EXPECT_FALSE(rayHitsSegment({4, 0}, {1, 0}, along));             // collinear, starts on it
-  EXPECT_FALSE(rayHitsSegment({6, 0}, {1, 0}, along));             // collinear, behind
+  EXPECT_FALSE(rayHitsSegment({4, 0}, {1, 0}, along));            // collinear, starts on it
+  EXPECT_FALSE(rayHitsSegment({6, 0}, {1, 0}, along));            // collinear, behind
   EXPECT_THROW(firstHit(std::vector<Segment>{s}, {0, 0}, {0, 0}), InputError);
   EXPECT_THROW(RayShooter({{Vec2(1, 1), Vec2(1, 1)}}), InputError);
 }

@@ -22,7 +22,6 @@ PolygonSet minkowskiSum(const PolygonSet& a, const Polygon& b);
 PolygonSet cObstacle(const Polygon& obstacle, const std::optional<Polygon>& robot);
 
 /// Union of the C-obstacles of all `obstacles` (exact), the forbidden configurations.
-PolygonSet cObstacleUnion(std::span<const Polygon> obstacles,
-                          const std::optional<Polygon>& robot);
+PolygonSet cObstacleUnion(std::span<const Polygon> obstacles, const std::optional<Polygon>& robot);
 
 }  // namespace viscon

@@ -28,7 +28,7 @@ bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p);
 /// What two closed segments have in common.
 struct SegmentIntersection {
   enum Kind { kNone, kPoint, kOverlap };
-  Kind kind = kNone;  ///< decided exactly
+  Kind kind = kNone;           ///< decided exactly
   Vec2 first = Vec2::Zero();   ///< the point (kPoint) or one end of the shared piece (kOverlap)
   Vec2 second = Vec2::Zero();  ///< other end of the shared piece (kOverlap); equals `first` else
 };

@@ -35,8 +35,7 @@ std::optional<double> rayHitsSegment(const Vec2& p, const Vec2& d, const Segment
 
 /// First hit among `segments` by a linear scan (O(n) per query). Ties in t (a ray through
 /// a shared vertex) go to the lowest index. Precondition: d ≠ 0, finite (InputError).
-std::optional<RayHit> firstHit(std::span<const Segment> segments, const Vec2& p,
-                               const Vec2& d);
+std::optional<RayHit> firstHit(std::span<const Segment> segments, const Vec2& p, const Vec2& d);
 
 /// Ray shooting accelerated by a uniform grid over the segments' bounding box (about one
 /// cell per segment). A query walks the cells the ray crosses and stops at the first cell
@@ -54,7 +53,7 @@ class RayShooter {
 
  private:
   std::vector<Segment> segments_;
-  Vec2 lo_ = Vec2::Zero();   // grid origin
+  Vec2 lo_ = Vec2::Zero();    // grid origin
   Vec2 cell_ = Vec2::Ones();  // cell size
   int nx_ = 1, ny_ = 1;
   std::vector<std::size_t> start_;  // CSR: cell c holds items_[start_[c] .. start_[c+1])
