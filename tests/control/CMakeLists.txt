@@ -4,7 +4,8 @@ viscon_add_test(control_test
           vision_force_law_test.cpp
   LIBS viscon::control)
 # Its own executable: it replaces the global operator new to count allocations.
-viscon_add_test(control_allocation_test SOURCES allocation_test.cpp LIBS viscon::control)
+viscon_add_test(control_allocation_test SOURCES allocation_test.cpp
+                ${PROJECT_SOURCE_DIR}/tests/common/counting_allocator.cpp LIBS viscon::control)
 
 # ViSP as an independent oracle for the eye-to-hand correction. ViSP's headers build only
 # as C++17 (VISPConfig.cmake also sets CMAKE_CXX_STANDARD 17 here), viscon's need C++20: the

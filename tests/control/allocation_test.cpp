@@ -1,13 +1,13 @@
 // The servo loop must not touch the heap: one correction step, and the Type II and
-// vision + force laws, after warm-up. This executable replaces the global allocation
-// functions to count calls while a flag is raised.
+// vision + force laws, after warm-up. It links tests/common/counting_allocator.cpp,
+// which counts calls of the global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "common/counting_allocator.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 
 #include "control/servo_scene.h"
 #include "viscon/control/type_one_law.h"
@@ -15,81 +15,19 @@
 #include "viscon/control/vision_force_law.h"
 #include "viscon/surfaces/segment_feature.h"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-int* volatile g_escape = nullptr;  // keeps the probe allocation from being elided
-
-void* countedAlloc(std::size_t size, std::size_t align) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (size == 0) size = 1;
-  void* p = align > alignof(std::max_align_t)
-                ? std::aligned_alloc(align, (size + align - 1) / align * align)
-                : std::malloc(size);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  return countedAlloc(size, 0);
-}
-void* operator new[](std::size_t size) {
-  return countedAlloc(size, 0);
-}
-void* operator new(std::size_t size, std::align_val_t a) {
-  return countedAlloc(size, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t size, std::align_val_t a) {
-  return countedAlloc(size, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-
 namespace viscon {
 namespace {
 
 using namespace control_test;
 
-template <class F>
-long countAllocations(F&& f) {
-  f();  // warm-up
-  g_allocations = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations.load();
-}
+using viscon::testing::countAllocations;
 
 TEST(ControlAllocation, CounterSeesAllocations) {
-  g_allocations = 0;
-  g_counting = true;
-  g_escape = new int(3);
-  g_counting = false;
-  delete g_escape;
-  EXPECT_EQ(g_allocations.load(), 1);
+  int* volatile escape = nullptr;  // keeps the probe allocation from being elided
+  viscon::testing::startCountingAllocations();
+  escape = new int(3);
+  EXPECT_EQ(viscon::testing::stopCountingAllocations(), 1);
+  delete escape;
 }
 
 TEST(ControlAllocation, CorrectionStepIsAllocationFree) {

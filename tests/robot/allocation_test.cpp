@@ -1,12 +1,12 @@
 // The servo loop's kinematics (forward kinematics, the Jacobian of P̂, one DLS solve) on a
-// built workspace must not touch the heap. This executable replaces the global allocation
-// functions to count calls while a flag is raised.
+// built workspace must not touch the heap. It links tests/common/counting_allocator.cpp,
+// which counts calls of the global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "common/counting_allocator.h"
+
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
@@ -14,49 +14,15 @@
 #include "viscon/robot/manipulability.h"
 #include "viscon/robot/puma560.h"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-int* volatile g_escape = nullptr;  // keeps the probe allocation from being elided
-
-void* countedAlloc(std::size_t size, std::size_t align) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (size == 0) size = 1;
-  void* p = align > alignof(std::max_align_t)
-                ? std::aligned_alloc(align, (size + align - 1) / align * align)
-                : std::malloc(size);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return countedAlloc(size, 0); }
-void* operator new[](std::size_t size) { return countedAlloc(size, 0); }
-void* operator new(std::size_t size, std::align_val_t a) {
-  return countedAlloc(size, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t size, std::align_val_t a) {
-  return countedAlloc(size, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
 namespace viscon {
 namespace {
 
 TEST(RobotAllocation, CounterSeesAllocations) {
-  g_allocations = 0;
-  g_counting = true;
-  g_escape = new int(3);
-  g_counting = false;
-  delete g_escape;
-  EXPECT_EQ(g_allocations.load(), 1);
+  int* volatile escape = nullptr;  // keeps the probe allocation from being elided
+  viscon::testing::startCountingAllocations();
+  escape = new int(3);
+  EXPECT_EQ(viscon::testing::stopCountingAllocations(), 1);
+  delete escape;
 }
 
 TEST(RobotAllocation, HotPathIsAllocationFree) {
@@ -88,12 +54,10 @@ TEST(RobotAllocation, HotPathIsAllocationFree) {
               manipulability(k.jacobian).yoshikawa + puma.pointPosition(q, point, ws).z();
     }
   };
-  loop();  // warm-up
-  g_allocations = 0;
-  g_counting = true;
-  for (int n = 0; n < 20; ++n) loop();
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations in the hot path";
+  const long allocations = viscon::testing::countAllocations([&] {
+    for (int n = 0; n < 20; ++n) loop();
+  });
+  EXPECT_EQ(allocations, 0) << "heap allocations in the hot path";
   EXPECT_TRUE(std::isfinite(sink));
 }
 
