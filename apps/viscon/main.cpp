@@ -11,6 +11,7 @@
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/version.h"
+#include "viscon/viz/process_caches.h"
 
 int main(int argc, char** argv) {
   using namespace viscon::app;
@@ -61,7 +62,13 @@ int main(int argc, char** argv) {
 
   try {
     if (*demo) return runFig1Demo(demo_out, quiet);
-    if (*render) return runRender(render_args);
+    if (*render) {
+      // The viscon process owns Cairo: free its font caches when the picture is written.
+      struct ReleaseCaches {
+        ~ReleaseCaches() { viscon::releaseDrawingCaches(); }
+      } release;
+      return runRender(render_args);
+    }
     if (*validate) {
       const viscon::SceneReadResult r = viscon::readSceneFile(validate_scene);
       for (const std::string& w : r.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());

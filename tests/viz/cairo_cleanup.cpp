@@ -1,23 +1,18 @@
 // Linked into every viz test: after the last test, releases Cairo's and fontconfig's
-// process-wide caches (font faces and the fontconfig patterns they hold), so that
-// LeakSanitizer reports only real leaks. They are one-time caches, not leaks: with this
-// cleanup the sanitizer build reports none. Safe here because no Cairo object outlives
-// the tests; a library must not do this (its host may still use Cairo).
-#include <cairo.h>
-#include <fontconfig/fontconfig.h>
+// process-wide caches (viscon::releaseDrawingCaches), so that LeakSanitizer reports only
+// real leaks. Safe here because no Cairo object outlives the tests.
 #include <gtest/gtest.h>
+
+#include "viscon/viz/process_caches.h"
 
 namespace {
 
-class CairoStaticDataCleanup : public testing::Environment {
+class DrawingCacheCleanup : public testing::Environment {
  public:
-  void TearDown() override {
-    cairo_debug_reset_static_data();
-    FcFini();
-  }
+  void TearDown() override { viscon::releaseDrawingCaches(); }
 };
 
 [[maybe_unused]] testing::Environment* const kCleanup =
-    testing::AddGlobalTestEnvironment(new CairoStaticDataCleanup);
+    testing::AddGlobalTestEnvironment(new DrawingCacheCleanup);
 
 }  // namespace
