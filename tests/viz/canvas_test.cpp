@@ -10,20 +10,16 @@
 #include "viscon/common/error.h"
 #include "viz/png_probe.h"
 #include "viz/svg_probe.h"
+#include "viz/test_paths.h"
 
 namespace viscon {
 namespace {
 
-namespace fs = std::filesystem;
 using test::colourDistance;
 using test::countOf;
 using test::PngProbe;
 
-std::string outPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "viscon_viz_canvas_test";
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
+std::string outPath(const std::string& name) { return test::outPath("viscon_viz_canvas_test", name); }
 
 // A 4 m x 2 m world on a 420 x 220 point page with 10-point margins: 100 points/m.
 Canvas makeCanvas() {

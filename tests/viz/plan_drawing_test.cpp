@@ -9,19 +9,15 @@
 #include "viscon/common/error.h"
 #include "viz/png_probe.h"
 #include "viz/svg_probe.h"
+#include "viz/test_paths.h"
 
 namespace viscon {
 namespace {
 
-namespace fs = std::filesystem;
 using test::colourDistance;
 using test::PngProbe;
 
-std::string outPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "viscon_viz_plan_test";
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
+std::string outPath(const std::string& name) { return test::outPath("viscon_viz_plan_test", name); }
 
 Canvas makeCanvas() {
   Canvas c(PageTransform(Box(Vec2(0, 0), Vec2(4, 2)), 420, 220, Margins{10, 10, 10, 10}));

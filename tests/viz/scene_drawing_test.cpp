@@ -8,19 +8,15 @@
 #include "viscon/io/scene_reader.h"
 #include "viz/png_probe.h"
 #include "viz/svg_probe.h"
+#include "viz/test_paths.h"
 
 namespace viscon {
 namespace {
 
-namespace fs = std::filesystem;
 using test::colourDistance;
 using test::PngProbe;
 
-std::string outPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "viscon_viz_scene_test";
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
+std::string outPath(const std::string& name) { return test::outPath("viscon_viz_scene_test", name); }
 
 // A table, a box on it, a camera looking straight down at the right half, one feature on
 // the table top and a goal edge beside it; the start ball is far left, out of view.
