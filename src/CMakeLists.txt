@@ -6,14 +6,17 @@ viscon_add_module(geometry
   SOURCES geometry/predicates.cpp geometry/box.cpp geometry/polygon.cpp
           geometry/polygon_with_holes.cpp geometry/ray_shooting.cpp geometry/cspace.cpp
           geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+          geometry/cgal_subdivision.cpp
   PUBLIC_DEPS viscon::common PRIVATE_DEPS CGAL::CGAL)
 # GCC 12 reports a false -Wmaybe-uninitialized inside CGAL's Epic_converter once inlined.
 set_source_files_properties(geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+                            geometry/cgal_subdivision.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 if(VISCON_SANITIZE)
   # CGAL's arrangement iterators static_cast DCEL records to their derived types, which
   # UBSan's vptr check flags inside CGAL's headers; every other check stays on.
   set_property(SOURCE geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+                      geometry/cgal_subdivision.cpp
                APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 viscon_add_module(camera SOURCES camera/sensor.cpp camera/camera.cpp camera/camera2d.cpp
@@ -26,11 +29,14 @@ find_package(yaml-cpp REQUIRED)
 viscon_add_module(io SOURCES io/scene_reader.cpp PUBLIC_DEPS viscon::scene
                   PRIVATE_DEPS viscon::geometry viscon::camera yaml-cpp)
 add_subdirectory(viz)
+add_subdirectory(planning)
+add_subdirectory(sim)
 
 # viscon::viscon: everything.
 add_library(viscon INTERFACE)
 add_library(viscon::viscon ALIAS viscon)
 target_link_libraries(viscon INTERFACE viscon::common viscon::geometry viscon::camera
                       viscon::surfaces
-                      viscon::robot viscon::control viscon::scene viscon::io viscon::viz)
+                      viscon::robot viscon::control viscon::scene viscon::io viscon::viz
+                      viscon::planning viscon::sim)
 install(TARGETS viscon EXPORT visconTargets)

@@ -1,0 +1,66 @@
+// Strong and weak backprojections B(G, v*, θ, μ, T) in the planar C-space (DESIGN §6).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "viscon/geometry/cspace.h"
+#include "viscon/planning/contact_modes.h"
+#include "viscon/planning/motion.h"
+
+namespace viscon {
+
+/// A zone where a predicate may fire early (the resolution band of a visual surface):
+/// whatever enters `zone` must be inside `allowed` there, or the step could end outside
+/// its next preimage.
+struct EarlyFiringZone {
+  PolygonSet zone;
+  PolygonSet allowed;
+};
+
+struct BackprojectionOptions {
+  /// Compute the weak backprojection too (some trajectory reaches G).
+  bool weak = true;
+  /// Zones where the predicate may fire before it is certain to (see EarlyFiringZone).
+  std::vector<EarlyFiringZone> early_firing;
+};
+
+/// A piece of the free-space boundary with its contact modes, for pictures and tests.
+struct BoundaryPiece {
+  Segment segment;          ///< free space on the left
+  EdgeModes modes;
+  ContactMode mode = ContactMode::kNoContact;
+  bool goal = false;        ///< part of the goal
+  bool good = false;        ///< every motion from it reaches G (part of the strong set's closure)
+};
+
+struct BackprojectionStats {
+  std::size_t rays = 0;      ///< rays cast from vertices
+  std::size_t faces = 0;     ///< free faces of the arrangement
+  std::size_t edges = 0;     ///< arrangement edges
+  std::size_t vertices = 0;  ///< arrangement vertices
+  double milliseconds = 0.0;
+};
+
+struct Backprojection {
+  /// Strong: every trajectory consistent with the motion reaches G and terminates there.
+  PolygonSet strong;
+  /// Weak: some trajectory does (empty unless options.weak).
+  PolygonSet weak;
+  /// Free-space boundary pieces (edges of C-obstacles and bounds, cut at arrangement
+  /// vertices) with their modes.
+  std::vector<BoundaryPiece> boundary;
+  BackprojectionStats stats;
+};
+
+/// The strong (and weak) backprojection of `goal` under `motion`, terminated by
+/// `termination`, in `cspace`. Exact arrangement (CGAL Epeck) of the free-space boundary,
+/// the goal and watched sets, and the two reversed cone rays from every vertex, each cut
+/// at its first hit; its faces are classified by a linear-time fixed point over the
+/// "can move next into" relation (s = x·v* increases along every non-sticking motion).
+/// Throws InputError on an invalid motion or a goal segment of zero length.
+Backprojection backproject(const CSpace& cspace, const MotionModel& motion,
+                           const Termination& termination, const Goal& goal,
+                           const BackprojectionOptions& options = {});
+
+}  // namespace viscon

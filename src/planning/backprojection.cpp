@@ -1,0 +1,644 @@
+// Strong and weak backprojections by an exact arrangement and a fixed point over its cells.
+//
+// 1. Pass 1: the arrangement of the free-space boundary (region 0), the watched and goal
+//    regions, the early-firing zones, the goal and watched segments, and short markers
+//    that split contact edges at goal end points.
+// 2. From every free vertex of pass 1, the two reversed cone rays −d_left and −d_right,
+//    each cut just past the first curve that stops a motion (the free-space boundary,
+//    the watched segments or the watched region's boundary). Pass 2 adds them. By
+//    Erdmann's argument the boundary of the backprojection consists of pieces of these
+//    curves, so each face of pass 2 is wholly inside or wholly outside it.
+// 3. Every free face, edge and vertex is a node; its successors are the cells a motion
+//    from it can enter next, plus two sinks GOOD (terminated in G) and BAD (terminated
+//    outside G, stuck, or touched the bounds). The strong backprojection is the greatest
+//    fixed point "no successor is bad" (the complement of what can reach BAD); cycles in
+//    the cell graph are harmless because s = x·v* increases along every motion that does
+//    not stick, so no motion stays in a cycle of cells for ever. The weak backprojection is
+//    what can reach GOOD. Both are linear in the size of the graph.
+#include "viscon/planning/backprojection.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "viscon/common/check.h"
+#include "viscon/common/error.h"
+#include "viscon/geometry/subdivision.h"
+
+namespace viscon {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Angular slack of the floating-point direction tests: each test errs on the side of more
+// behaviours, which keeps the result conservative.
+constexpr double kAngleSlack = 1e-9;
+
+enum Label : int { kRay = 0, kGoal = 1, kWatched = 2, kMarker = 3 };
+
+double angleOf(const Vec2& d) { return std::atan2(d.y(), d.x()); }
+
+// Angle from a to b going counter-clockwise, in [0, 2π).
+double ccwAngle(double a, double b) {
+  double d = b - a;
+  while (d < 0.0) d += 2.0 * kPi;
+  while (d >= 2.0 * kPi) d -= 2.0 * kPi;
+  return d;
+}
+
+// Is angle x within the counter-clockwise arc from a spanning `width`, widened by `slack`
+// on both sides?
+bool inArc(double x, double a, double width, double slack) {
+  const double off = ccwAngle(a - slack, x);
+  return off <= width + 2.0 * slack;
+}
+
+double pointSegmentDistance(const Vec2& p, const Segment& s) {
+  const Vec2 d = s.b - s.a;
+  const double len2 = d.squaredNorm();
+  double t = len2 > 0.0 ? (p - s.a).dot(d) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return (p - (s.a + t * d)).norm();
+}
+
+// The graph of cells: nodes are faces, edges, vertices of the subdivision and two sinks.
+struct CellGraph {
+  std::size_t faces = 0, edges = 0, vertices = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;  // (from, to)
+  std::vector<char> active;  // free cells that take part
+
+  std::uint32_t face(std::size_t f) const { return static_cast<std::uint32_t>(f); }
+  std::uint32_t edge(std::size_t e) const { return static_cast<std::uint32_t>(faces + e); }
+  std::uint32_t vertex(std::size_t v) const {
+    return static_cast<std::uint32_t>(faces + edges + v);
+  }
+  std::uint32_t good() const { return static_cast<std::uint32_t>(faces + edges + vertices); }
+  std::uint32_t bad() const { return good() + 1; }
+  std::size_t size() const { return faces + edges + vertices + 2; }
+  void arc(std::uint32_t from, std::uint32_t to) { arcs.emplace_back(from, to); }
+
+  // Nodes that can reach `sink` (backward breadth-first search).
+  std::vector<char> reaching(std::uint32_t sink) const {
+    const std::size_t n = size();
+    std::vector<std::uint32_t> start(n + 1, 0);
+    for (const auto& [from, to] : arcs) ++start[to + 1];
+    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<std::uint32_t> preds(arcs.size());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const auto& [from, to] : arcs) preds[fill[to]++] = from;
+    std::vector<char> mark(n, 0);
+    std::vector<std::uint32_t> stack{sink};
+    mark[sink] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t x = stack.back();
+      stack.pop_back();
+      for (std::uint32_t k = start[x]; k < start[x + 1]; ++k) {
+        const std::uint32_t p = preds[k];
+        if (!mark[p]) {
+          mark[p] = 1;
+          stack.push_back(p);
+        }
+      }
+    }
+    return mark;
+  }
+};
+
+class Builder {
+ public:
+  Builder(const CSpace& cspace, const MotionModel& motion, const Termination& termination,
+          const Goal& goal, const BackprojectionOptions& options)
+      : cspace_(cspace), motion_(motion), term_(termination), goal_(goal), options_(options) {}
+
+  Backprojection run();
+
+ private:
+  // Region indices in the subdivision.
+  static constexpr std::size_t kFree = 0;
+  std::optional<std::size_t> watched_region_, goal_region_;
+  std::vector<std::pair<std::size_t, std::size_t>> zones_;  // (zone, allowed)
+
+  void validateGoal();
+  std::vector<LabeledSegment> baseSegments() const;
+  std::vector<VertexRay> rays(const Subdivision& base) const;
+  void classify(const Subdivision& s, CellGraph& g) const;
+  void classifyFace(const Subdivision& s, std::size_t f, CellGraph& g) const;
+  void classifyEdge(const Subdivision& s, std::size_t e, CellGraph& g) const;
+  void classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) const;
+
+  bool hasLabel(const Subdivision& s, std::size_t e, int label) const {
+    const auto l = s.labels(e);
+    return std::binary_search(l.begin(), l.end(), label);
+  }
+  bool onBoundsBox(const Vec2& p) const {
+    const Box& b = cspace_.bounds();
+    return p.x() == b.lo().x() || p.x() == b.hi().x() || p.y() == b.lo().y() ||
+           p.y() == b.hi().y();
+  }
+  // Edge on the free-space boundary; its half-edge with free space on the left.
+  std::optional<std::size_t> freeSide(const Subdivision& s, std::size_t e) const {
+    const int side = s.regionSide(e, kFree);
+    if (side == 0) return std::nullopt;
+    return side > 0 ? 2 * e : 2 * e + 1;
+  }
+  bool boundsEdge(const Subdivision& s, std::size_t e) const {
+    const Vec2 a = s.point(s.source(2 * e)), b = s.point(s.target(2 * e));
+    const Box& box = cspace_.bounds();
+    return (a.x() == b.x() && (a.x() == box.lo().x() || a.x() == box.hi().x())) ||
+           (a.y() == b.y() && (a.y() == box.lo().y() || a.y() == box.hi().y()));
+  }
+  bool goalContactEdge(const Subdivision& s, std::size_t e) const;
+  bool inZoneHazard(const Subdivision& s, char kind, std::size_t i) const;
+  // Termination of a cell by the region predicate: nullopt if none, else whether in G.
+  std::optional<bool> regionStop(const Subdivision& s, char kind, std::size_t i) const;
+
+  const CSpace& cspace_;
+  const MotionModel& motion_;
+  const Termination& term_;
+  const Goal& goal_;
+  const BackprojectionOptions& options_;
+  ConeDirections cone_;
+  double scale_ = 1.0;
+  double tol_ = 1e-9;
+  std::vector<char> goal_edge_cache_;
+};
+
+void Builder::validateGoal() {
+  for (std::size_t i = 0; i < goal_.segments.size(); ++i) {
+    const Segment& s = goal_.segments[i];
+    requireFinite(s.a, "goal segment start");
+    requireFinite(s.b, "goal segment end");
+    if ((s.a - s.b).norm() <= tol_)
+      throw InputError("backprojection: goal segment " + std::to_string(i) +
+                       " has zero length (" + format(s.a) + ")");
+    if (term_.on == StopOn::kContact || term_.on == StopOn::kStick) {
+      // It must lie on a C-obstacle edge of the free-space boundary.
+      bool on = false;
+      for (const BoundaryEdge& be : cspace_.boundaryEdges()) {
+        if (be.kind != BoundaryEdge::kObstacle) continue;
+        const Segment es{be.a, be.b};
+        if (pointSegmentDistance(s.a, es) <= tol_ && pointSegmentDistance(s.b, es) <= tol_) {
+          on = true;
+          break;
+        }
+      }
+      if (!on)
+        throw InputError("backprojection: goal segment " + std::to_string(i) + " from " +
+                         format(s.a) + " to " + format(s.b) +
+                         " does not lie on one C-obstacle edge of the free-space boundary");
+    }
+  }
+  if (term_.on == StopOn::kRegion && goal_.region.empty())
+    throw InputError("backprojection: the region predicate needs a non-empty goal region");
+  if (term_.on != StopOn::kRegion && goal_.segments.empty())
+    throw InputError("backprojection: the goal has no segments");
+}
+
+std::vector<LabeledSegment> Builder::baseSegments() const {
+  std::vector<LabeledSegment> out;
+  if (term_.on == StopOn::kCrossing) {
+    for (const Segment& s : goal_.segments) out.push_back({s, kGoal});
+    for (const Segment& s : term_.crossings)
+      if ((s.a - s.b).norm() > tol_) out.push_back({s, kWatched});
+  } else if (term_.on == StopOn::kContact || term_.on == StopOn::kStick) {
+    // Goal end points split their contact edge: a short marker across the edge there.
+    const double m = 1e-7 * scale_;
+    for (const Segment& s : goal_.segments) {
+      for (const Vec2& p : {s.a, s.b}) {
+        for (const BoundaryEdge& be : cspace_.boundaryEdges()) {
+          if (be.kind != BoundaryEdge::kObstacle) continue;
+          if (pointSegmentDistance(p, Segment{be.a, be.b}) > tol_) continue;
+          if ((p - be.a).norm() <= tol_ || (p - be.b).norm() <= tol_) continue;
+          out.push_back({Segment{p - m * be.normal, p + m * be.normal}, kMarker});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<VertexRay> Builder::rays(const Subdivision& base) const {
+  // Curves that stop a motion, for the first hit of each ray.
+  std::vector<Segment> blocking;
+  for (const BoundaryEdge& be : cspace_.boundaryEdges()) blocking.push_back({be.a, be.b});
+  if (term_.on == StopOn::kCrossing) {
+    for (const Segment& s : goal_.segments) blocking.push_back(s);
+    for (const Segment& s : term_.crossings)
+      if ((s.a - s.b).norm() > tol_) blocking.push_back(s);
+  }
+  if (term_.on == StopOn::kRegion && watched_region_) {
+    for (std::size_t e = 0; e < base.edgeCount(); ++e)
+      if (base.regionSide(e, *watched_region_) != 0)
+        blocking.push_back({base.point(base.source(2 * e)), base.point(base.target(2 * e))});
+  }
+  const RayShooter shooter(std::move(blocking));
+  const double lead = 1e-9 * scale_;      // start a little upstream of the vertex
+  const double overshoot = 1e-9 * scale_;  // end a little past the hit
+  const double diag = (cspace_.bounds().hi() - cspace_.bounds().lo()).norm();
+
+  std::vector<Vec2> dirs{cone_.left};
+  if (cone_.right != cone_.left) dirs.push_back(cone_.right);
+  std::vector<VertexRay> out;
+  for (std::size_t v = 0; v < base.vertexCount(); ++v) {
+    if (!base.vertexInRegion(v, kFree)) continue;
+    const auto out_he = base.outgoing(v);
+    // Marker tips are not vertices of the problem.
+    bool real = false;
+    for (const std::uint32_t h : out_he) {
+      const std::size_t e = h / 2;
+      const auto l = base.labels(e);
+      bool marker_only = !l.empty();
+      for (const int x : l) marker_only = marker_only && x == kMarker;
+      bool region_edge = false;
+      for (std::size_t r = 0; r < base.regionCount(); ++r)
+        region_edge = region_edge || base.regionSide(e, r) != 0;
+      if (!marker_only || region_edge) real = true;
+    }
+    if (!real) continue;
+    const Vec2 p = base.point(v);
+    for (const Vec2& d : dirs) {
+      const Vec2 u = -d;
+      // Only rays that start into free space: find the sector of u at v.
+      bool into_free = true;
+      if (!out_he.empty()) {
+        into_free = false;
+        const std::size_t k = out_he.size();
+        for (std::size_t i = 0; i < k; ++i) {
+          const std::size_t g = out_he[i];
+          if (base.side(g, u) == 0 && base.along(g, u) > 0) {
+            into_free = false;  // along an existing edge: nothing new
+            break;
+          }
+          const std::size_t g2 = out_he[(i + 1) % k];
+          // u strictly inside the CCW sector from g to g2 (face(g) on its left)?
+          bool inside;
+          const int t = base.turn(g, g2);
+          if (k == 1) {
+            inside = true;
+          } else if (t > 0) {
+            inside = base.side(g, u) > 0 && base.side(g2, u) < 0;
+          } else {
+            inside = !(base.side(g2, u) >= 0 && base.side(g, u) <= 0);
+          }
+          if (inside) {
+            into_free = base.faceInRegion(base.face(g), kFree) && !base.faceUnbounded(base.face(g));
+            break;
+          }
+        }
+      }
+      if (!into_free) continue;
+      // Shoot from slightly upstream of p so that the curves through p do not count.
+      const auto hit = shooter.shoot(p + lead * u, u);
+      const double length = hit ? lead + hit->t + overshoot : diag;
+      out.push_back(VertexRay{v, u, length, kRay});
+    }
+  }
+  return out;
+}
+
+bool Builder::goalContactEdge(const Subdivision& s, std::size_t e) const {
+  const Vec2 a = s.point(s.source(2 * e)), b = s.point(s.target(2 * e));
+  const Vec2 mid = 0.5 * (a + b);
+  for (const Segment& g : goal_.segments)
+    if (pointSegmentDistance(mid, g) <= tol_ && pointSegmentDistance(a, g) <= tol_ &&
+        pointSegmentDistance(b, g) <= tol_)
+      return true;
+  return false;
+}
+
+// kind: 'f' face, 'e' edge, 'v' vertex.
+std::optional<bool> Builder::regionStop(const Subdivision& s, char kind, std::size_t i) const {
+  if (term_.on != StopOn::kRegion || !watched_region_) return std::nullopt;
+  const auto in = [&](std::size_t r) {
+    return kind == 'f' ? s.faceInRegion(i, r) : kind == 'e' ? s.edgeInRegion(i, r)
+                                                            : s.vertexInRegion(i, r);
+  };
+  if (!in(*watched_region_)) return std::nullopt;
+  return in(*goal_region_);
+}
+
+bool Builder::inZoneHazard(const Subdivision& s, char kind, std::size_t i) const {
+  for (const auto& [zone, allowed] : zones_) {
+    if (kind == 'f') {
+      if (s.faceInRegion(i, zone) && !s.faceInRegion(i, allowed)) return true;
+    } else if (kind == 'e') {
+      // Closed sets: an edge on the allowed set's boundary is allowed.
+      if (s.edgeInRegion(i, zone) && !s.edgeInRegion(i, allowed)) return true;
+    } else {
+      if (s.vertexInRegion(i, zone) && !s.vertexInRegion(i, allowed)) return true;
+    }
+  }
+  return false;
+}
+
+void Builder::classifyFace(const Subdivision& s, std::size_t f, CellGraph& g) const {
+  const auto node = g.face(f);
+  if (const auto stop = regionStop(s, 'f', f)) {
+    g.arc(node, *stop ? g.good() : g.bad());
+    return;
+  }
+  if (inZoneHazard(s, 'f', f)) {
+    g.arc(node, g.bad());
+    return;
+  }
+  const Vec2 nl = -cone_.left, nr = -cone_.right;
+  for (const std::uint32_t h : s.faceHalfedges(f)) {
+    // Out through the edge of h: some direction points to the right of h.
+    if (s.side(h, cone_.left) < 0 || s.side(h, cone_.right) < 0) g.arc(node, g.edge(h / 2));
+    // Straight into the vertex at the end of h: some reversed direction lies strictly
+    // inside the face's corner there (from next(h) counter-clockwise to twin(h)).
+    const std::size_t a = s.next(h), b = h ^ 1u;
+    const auto strictlyInside = [&](const Vec2& u) {
+      if (a == b) return !(s.side(a, u) == 0 && s.along(a, u) > 0);
+      const int t = s.turn(a, b);
+      if (t > 0) return s.side(a, u) > 0 && s.side(b, u) < 0;
+      if (t < 0) return !(s.side(b, u) >= 0 && s.side(a, u) <= 0);
+      return s.side(a, u) > 0;  // a straight corner
+    };
+    const auto inReversedCone = [&](std::size_t x) {
+      return s.side(x, nr) <= 0 && s.side(x, nl) >= 0 && s.along(x, nr) > 0;
+    };
+    if (strictlyInside(nl) || strictlyInside(nr) || (inReversedCone(a) && inReversedCone(b)))
+      g.arc(node, g.vertex(s.target(h)));
+  }
+}
+
+void Builder::classifyEdge(const Subdivision& s, std::size_t e, CellGraph& g) const {
+  const auto node = g.edge(e);
+  if (const auto stop = regionStop(s, 'e', e)) {
+    g.arc(node, *stop ? g.good() : g.bad());
+    return;
+  }
+  if (inZoneHazard(s, 'e', e)) {
+    g.arc(node, g.bad());
+    return;
+  }
+  if (term_.on == StopOn::kCrossing && (hasLabel(s, e, kWatched) || hasLabel(s, e, kGoal))) {
+    g.arc(node, hasLabel(s, e, kGoal) ? g.good() : g.bad());
+    return;
+  }
+  if (const auto hf = freeSide(s, e)) {
+    if (boundsEdge(s, e)) {
+      g.arc(node, g.bad());
+      return;
+    }
+    const bool goal = goal_edge_cache_[e] != 0;
+    if (term_.on == StopOn::kContact) {
+      g.arc(node, goal ? g.good() : g.bad());
+      return;
+    }
+    const Vec2 a = s.point(s.source(*hf)), b = s.point(s.target(*hf));
+    const EdgeModes m = edgeModes((b - a).normalized(), motion_);
+    if (m.can_stick) g.arc(node, term_.on == StopOn::kStick && goal ? g.good() : g.bad());
+    if (m.slides_forward) g.arc(node, g.vertex(s.target(*hf)));
+    if (m.slides_backward) g.arc(node, g.vertex(s.source(*hf)));
+    if (m.can_leave) g.arc(node, g.face(s.face(*hf)));
+    return;
+  }
+  // A passable curve in free space (a ray, a marker, an unwatched region boundary).
+  for (const std::size_t h : {2 * e, 2 * e + 1}) {
+    if (s.side(h, cone_.left) > 0 || s.side(h, cone_.right) > 0) g.arc(node, g.face(s.face(h)));
+    const bool along = s.side(h, cone_.right) <= 0 && s.side(h, cone_.left) >= 0 &&
+                       (s.along(h, cone_.left) > 0 || s.along(h, cone_.right) > 0);
+    if (along) g.arc(node, g.vertex(s.target(h)));
+  }
+}
+
+void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) const {
+  const auto node = g.vertex(v);
+  if (const auto stop = regionStop(s, 'v', v)) {
+    g.arc(node, *stop ? g.good() : g.bad());
+    return;
+  }
+  if (inZoneHazard(s, 'v', v)) {
+    g.arc(node, g.bad());
+    return;
+  }
+  const Vec2 p = s.point(v);
+  if (onBoundsBox(p)) {
+    g.arc(node, g.bad());
+    return;
+  }
+  const auto out = s.outgoing(v);
+  bool on_watched = false, on_goal = false, on_contact = false;
+  for (const std::uint32_t h : out) {
+    const std::size_t e = h / 2;
+    if (term_.on == StopOn::kCrossing) {
+      on_watched = on_watched || hasLabel(s, e, kWatched) || hasLabel(s, e, kGoal);
+      on_goal = on_goal || hasLabel(s, e, kGoal);
+    }
+    if (freeSide(s, e) && !boundsEdge(s, e)) {
+      on_contact = true;
+      on_goal = on_goal || (term_.on != StopOn::kCrossing && goal_edge_cache_[e] != 0);
+    }
+  }
+  if (term_.on == StopOn::kCrossing && on_watched) {
+    g.arc(node, on_goal ? g.good() : g.bad());
+    return;
+  }
+  if (term_.on == StopOn::kContact && on_contact) {
+    g.arc(node, on_goal ? g.good() : g.bad());
+    return;
+  }
+  const std::uint32_t stick_sink = term_.on == StopOn::kStick && on_goal ? g.good() : g.bad();
+  const std::size_t k = out.size();
+  if (k == 0) {
+    g.arc(node, stick_sink);
+    return;
+  }
+
+  // Sectors around v: sector i runs counter-clockwise from out[i] to out[i+1], face(out[i]).
+  std::vector<double> ang(k);
+  std::vector<Vec2> dir(k);
+  std::vector<char> free_sector(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    dir[i] = (s.point(s.target(out[i])) - p).normalized();
+    ang[i] = angleOf(dir[i]);
+    const std::size_t f = s.face(out[i]);
+    free_sector[i] = s.faceInRegion(f, kFree) && !s.faceUnbounded(f);
+  }
+  // Obstacle wedges: maximal runs of non-free sectors, from out[i0] to out[i1].
+  struct Wedge {
+    std::size_t from, to;  // indices into out
+    double start, width;
+  };
+  std::vector<Wedge> wedges;
+  bool any_free = false;
+  for (std::size_t i = 0; i < k; ++i) any_free = any_free || free_sector[i];
+  if (!any_free) return;  // not a free vertex
+  for (std::size_t i = 0; i < k; ++i) {
+    if (free_sector[i] || !free_sector[(i + k - 1) % k]) continue;  // run starts at i
+    std::size_t j = i;
+    while (!free_sector[j]) j = (j + 1) % k;
+    wedges.push_back(Wedge{i, j, ang[i], ccwAngle(ang[i], ang[j])});
+  }
+
+  const double mu = motion_.friction;
+  const double phi = std::atan(mu);
+  const Vec2 c = cone_.centre;
+  const double theta = motion_.cone_half_angle;
+  const auto rel = [&](const Vec2& d) { return std::atan2(cross2(c, d), c.dot(d)); };
+  const auto fromRel = [&](double a) {
+    return Vec2(std::cos(a) * c.x() - std::sin(a) * c.y(), std::sin(a) * c.x() + std::cos(a) * c.y());
+  };
+
+  // Candidate directions: the cone's extremes and every direction inside it at which an
+  // outcome can change; outcomes are constant between consecutive candidates.
+  std::vector<double> cand{-theta, theta};
+  const auto addDir = [&](const Vec2& w) {
+    if (w.norm() == 0.0) return;
+    const double r = rel(w.normalized());
+    if (std::abs(r) <= theta) cand.push_back(r);
+  };
+  for (std::size_t i = 0; i < k; ++i) addDir(dir[i]);
+  for (const Wedge& w : wedges) {
+    const Vec2 tA = -dir[w.from], tB = dir[w.to];
+    const Vec2 nA = rotateCcw90(tA), nB = rotateCcw90(tB);
+    for (const Vec2& x : {tA, tB, nA, nB, Vec2(tB + mu * nB), Vec2(-tA + mu * nA)}) {
+      addDir(rotateCcw90(x));
+      addDir(-rotateCcw90(x));
+    }
+    for (const Vec2& n : {nA, nB})
+      for (const double sgn : {-1.0, 1.0})
+        addDir(-Vec2(std::cos(sgn * phi) * n.x() - std::sin(sgn * phi) * n.y(),
+                     std::sin(sgn * phi) * n.x() + std::cos(sgn * phi) * n.y()));
+  }
+  std::sort(cand.begin(), cand.end());
+  std::vector<double> probes;
+  for (std::size_t i = 0; i < cand.size(); ++i) {
+    probes.push_back(cand[i]);
+    if (i + 1 < cand.size()) probes.push_back(0.5 * (cand[i] + cand[i + 1]));
+  }
+
+  const double sl = kAngleSlack;
+  for (const double r : probes) {
+    const Vec2 d = fromRel(r);
+    const double a = angleOf(d);
+    bool strictly_free = false;
+    for (std::size_t i = 0; i < k; ++i) {
+      const double width = ccwAngle(ang[i], ang[(i + 1) % k]);
+      const double w = k == 1 ? 2.0 * kPi : width;
+      if (free_sector[i] && inArc(a, ang[i], w, sl)) g.arc(node, g.face(s.face(out[i])));
+      if (free_sector[i] && inArc(a, ang[i], w, -sl)) strictly_free = true;
+      const double off = std::abs(std::remainder(a - ang[i], 2.0 * kPi));
+      if (off <= sl && s.edgeInRegion(out[i] / 2, kFree)) g.arc(node, g.edge(out[i] / 2));
+    }
+    for (const Wedge& w : wedges) {
+      if (!inArc(a, w.start, w.width, sl)) continue;
+      const Vec2 tA = -dir[w.from], tB = dir[w.to];
+      const Vec2 nA = rotateCcw90(tA), nB = rotateCcw90(tB);
+      const double dnA = d.dot(nA), dtA = d.dot(tA), dnB = d.dot(nB), dtB = d.dot(tB);
+      const double e = 1e-9;
+      // Sliding away from v along B (+tB) or back along A (−tA).
+      if (dnB <= e && dtB > mu * std::max(0.0, -dnB) - e) g.arc(node, g.edge(out[w.to] / 2));
+      if (dnA <= e && -dtA > mu * std::max(0.0, -dnA) - e) g.arc(node, g.edge(out[w.from] / 2));
+      const bool slides_strictly = (dnB <= 0.0 && dtB > mu * (-dnB) + e) ||
+                                   (dnA <= 0.0 && -dtA > mu * (-dnA) + e) || strictly_free;
+      bool stuck = !slides_strictly;
+      if (w.width < kPi) {
+        // Convex obstacle corner: the reaction may be along any normal between nB and nA
+        // (the normal cone); it holds the robot if −d is within φ of that cone.
+        const double aA = angleOf(nA), aB = angleOf(nB);
+        const double span = ccwAngle(aB, aA);
+        if (inArc(angleOf(-d), aB, span, phi + sl)) stuck = true;
+      }
+      if (stuck) g.arc(node, stick_sink);
+    }
+  }
+}
+
+void Builder::classify(const Subdivision& s, CellGraph& g) const {
+  g.faces = s.faceCount();
+  g.edges = s.edgeCount();
+  g.vertices = s.vertexCount();
+  for (std::size_t f = 0; f < s.faceCount(); ++f)
+    if (s.faceInRegion(f, kFree) && !s.faceUnbounded(f)) classifyFace(s, f, g);
+  for (std::size_t e = 0; e < s.edgeCount(); ++e)
+    if (s.edgeInRegion(e, kFree)) classifyEdge(s, e, g);
+  for (std::size_t v = 0; v < s.vertexCount(); ++v)
+    if (s.vertexInRegion(v, kFree)) classifyVertex(s, v, g);
+}
+
+Backprojection Builder::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  cone_ = coneDirections(motion_);  // validates the motion
+  scale_ = (cspace_.bounds().hi() - cspace_.bounds().lo()).norm();
+  tol_ = 1e-9 * scale_;
+  validateGoal();
+
+  std::vector<PolygonSet> regions{cspace_.free()};
+  if (term_.on == StopOn::kRegion) {
+    watched_region_ = regions.size();
+    regions.push_back(term_.region.unionWith(goal_.region));
+    goal_region_ = regions.size();
+    regions.push_back(goal_.region);
+  }
+  for (const EarlyFiringZone& z : options_.early_firing) {
+    zones_.emplace_back(regions.size(), regions.size() + 1);
+    regions.push_back(z.zone);
+    regions.push_back(z.allowed);
+  }
+  if (regions.size() > 32) throw InputError("backprojection: at most 15 early-firing zones");
+
+  const std::vector<LabeledSegment> segments = baseSegments();
+  const Subdivision base(regions, segments);
+  const std::vector<VertexRay> ray_list = rays(base);
+  const Subdivision full = base.withRays(ray_list);
+
+  goal_edge_cache_.assign(full.edgeCount(), 0);
+  if (term_.on == StopOn::kContact || term_.on == StopOn::kStick)
+    for (std::size_t e = 0; e < full.edgeCount(); ++e)
+      if (freeSide(full, e) && !boundsEdge(full, e)) goal_edge_cache_[e] = goalContactEdge(full, e);
+
+  CellGraph graph;
+  classify(full, graph);
+  const std::vector<char> to_bad = graph.reaching(graph.bad());
+
+  Backprojection out;
+  std::vector<char> strong(full.faceCount(), 0);
+  std::size_t free_faces = 0;
+  for (std::size_t f = 0; f < full.faceCount(); ++f) {
+    if (!full.faceInRegion(f, kFree) || full.faceUnbounded(f)) continue;
+    ++free_faces;
+    strong[f] = !to_bad[graph.face(f)];
+  }
+  out.strong = full.unionOfFaces(strong);
+  if (options_.weak) {
+    const std::vector<char> to_good = graph.reaching(graph.good());
+    std::vector<char> weak(full.faceCount(), 0);
+    for (std::size_t f = 0; f < full.faceCount(); ++f)
+      if (full.faceInRegion(f, kFree) && !full.faceUnbounded(f)) weak[f] = to_good[graph.face(f)];
+    out.weak = full.unionOfFaces(weak);
+  }
+  for (std::size_t e = 0; e < full.edgeCount(); ++e) {
+    const auto hf = freeSide(full, e);
+    if (!hf || boundsEdge(full, e)) continue;
+    BoundaryPiece piece;
+    piece.segment = Segment{full.point(full.source(*hf)), full.point(full.target(*hf))};
+    piece.modes = edgeModes((piece.segment.b - piece.segment.a).normalized(), motion_);
+    piece.mode = summarize(piece.modes);
+    piece.goal = goal_edge_cache_[e] != 0;
+    piece.good = !to_bad[graph.edge(e)];
+    out.boundary.push_back(piece);
+  }
+  out.stats.rays = ray_list.size();
+  out.stats.faces = free_faces;
+  out.stats.edges = full.edgeCount();
+  out.stats.vertices = full.vertexCount();
+  out.stats.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace
+
+Backprojection backproject(const CSpace& cspace, const MotionModel& motion,
+                           const Termination& termination, const Goal& goal,
+                           const BackprojectionOptions& options) {
+  return Builder(cspace, motion, termination, goal, options).run();
+}
+
+}  // namespace viscon

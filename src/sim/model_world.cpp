@@ -1,0 +1,1 @@
+// The model world: event-driven generalized-damper kinematics (in progress).
