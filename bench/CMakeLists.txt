@@ -11,6 +11,8 @@ endfunction()
 viscon_add_bench(camera SOURCES camera_bench.cpp LIBS viscon::camera)
 viscon_add_bench(robot SOURCES robot_bench.cpp LIBS viscon::robot ${VISCON_KDL_LIBRARY})
 viscon_add_bench(geometry SOURCES geometry_bench.cpp LIBS viscon::geometry)
+# planning: backprojection, random scenes and critical directions on n-edge scenes.
+viscon_add_bench(planning SOURCES planning_bench.cpp LIBS viscon::planning)
 
 # control: the correction step, with ViSP's vpServo as the baseline in the same run. ViSP's
 # headers build only as C++17 (and VISPConfig.cmake sets CMAKE_CXX_STANDARD 17 in this

@@ -25,12 +25,14 @@ add_subdirectory(surfaces)
 add_subdirectory(robot)
 add_subdirectory(control)
 viscon_add_module(scene SOURCES scene/scene.cpp PUBLIC_DEPS viscon::common)
-find_package(yaml-cpp REQUIRED)
-viscon_add_module(io SOURCES io/scene_reader.cpp PUBLIC_DEPS viscon::scene
-                  PRIVATE_DEPS viscon::geometry viscon::camera yaml-cpp)
-add_subdirectory(viz)
 add_subdirectory(planning)
 add_subdirectory(sim)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+viscon_add_module(io SOURCES io/scene_reader.cpp io/plan_json.cpp
+                  PUBLIC_DEPS viscon::scene viscon::planning
+                  PRIVATE_DEPS viscon::geometry viscon::camera yaml-cpp nlohmann_json::nlohmann_json)
+add_subdirectory(viz)
 
 # viscon::viscon: everything.
 add_library(viscon INTERFACE)

@@ -7,6 +7,7 @@
 
 #include "demo_fig1.h"
 #include "exit_codes.h"
+#include "plan_command.h"
 #include "render_command.h"
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
@@ -53,6 +54,29 @@ int main(int argc, char** argv) {
   render->add_flag("--cspace", render_args.cspace,
                    "Also draw the C-obstacles of the robot shape (configuration space)");
 
+  PlanArgs plan_args;
+  CLI::App* plan = app.add_subcommand(
+      "plan", "Plan a scene by preimage back-chaining with visual and physical constraints. "
+              "Prints the status and a step-by-step summary. Exit 0 when a plan was found, "
+              "3 when none exists or none was found, 2 on bad input.");
+  plan->add_option("SCENE", plan_args.scene, "Scene file (YAML, docs/SCENE_FORMAT.md)")
+      ->required();
+  plan->add_option("--sensing", plan_args.sensing,
+                   "Comma-separated sensing to use instead of the scene's planner.sensing, "
+                   "e.g. force,position (the force-only baseline)");
+  plan->add_option("--json", plan_args.json, "Write the plan (viscon-plan/1 JSON) to this file");
+  plan->add_option("--svg", plan_args.svg, "Write a picture of the plan as SVG");
+  plan->add_option("--png", plan_args.png, "Write a picture of the plan as PNG");
+  plan->add_option("--timeout", plan_args.timeout_s, "Planning time budget, seconds")
+      ->capture_default_str();
+  plan->add_option("--beam", plan_args.beam, "Preimages kept per back-chaining level")
+      ->capture_default_str();
+  plan->add_option("--directions", plan_args.directions,
+                   "Uniformly spaced commanded directions tried per subgoal (critical "
+                   "directions of the scene are added)")
+      ->capture_default_str();
+  plan->add_flag("-q,--quiet", plan_args.quiet, "No progress lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,6 +92,12 @@ int main(int argc, char** argv) {
         ~ReleaseCaches() { viscon::releaseDrawingCaches(); }
       } release;
       return runRender(render_args);
+    }
+    if (*plan) {
+      struct ReleaseCaches {
+        ~ReleaseCaches() { viscon::releaseDrawingCaches(); }
+      } release;
+      return runPlan(plan_args);
     }
     if (*validate) {
       const viscon::SceneReadResult r = viscon::readSceneFile(validate_scene);

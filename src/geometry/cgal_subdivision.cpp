@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -41,6 +42,7 @@ struct Subdivision::Impl {
   std::size_t regions = 0;
 
   std::vector<cg::Point> points;                 // per vertex
+  std::vector<Vec2> rounded;                     // per vertex, nearest doubles
   std::vector<std::uint32_t> vertex_start, vertex_out;  // CSR: outgoing, CCW
   std::vector<std::uint32_t> vertex_regions;     // bit r: in closed region r
 
@@ -89,9 +91,12 @@ void Subdivision::Impl::build() {
   int index = 0;
   points.clear();
   points.reserve(arr.number_of_vertices());
+  rounded.clear();
+  rounded.reserve(arr.number_of_vertices());
   for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
     v->set_data(index++);
     points.push_back(v->point());
+    rounded.push_back(cg::toVec(v->point()));
   }
   index = 0;
   const std::size_t edges = arr.number_of_edges();
@@ -272,7 +277,7 @@ std::size_t Subdivision::edgeCount() const { return impl_->he_source.size() / 2;
 std::size_t Subdivision::faceCount() const { return impl_->face_unbounded.size(); }
 std::size_t Subdivision::regionCount() const { return impl_->regions; }
 
-Vec2 Subdivision::point(std::size_t v) const { return cg::toVec(impl_->points.at(v)); }
+Vec2 Subdivision::point(std::size_t v) const { return impl_->rounded.at(v); }
 std::span<const std::uint32_t> Subdivision::outgoing(std::size_t v) const {
   return {impl_->vertex_out.data() + impl_->vertex_start[v],
           impl_->vertex_out.data() + impl_->vertex_start[v + 1]};
@@ -285,14 +290,41 @@ std::size_t Subdivision::target(std::size_t h) const { return impl_->he_target[h
 std::size_t Subdivision::face(std::size_t h) const { return impl_->he_face[h]; }
 std::size_t Subdivision::next(std::size_t h) const { return impl_->he_next[h]; }
 
+namespace {
+
+// A floating-point filter for the sign of a 2x2 determinant or dot product of (b − a) and
+// d, with a and b the doubles nearest to exact points: each coordinate of b − a is off by
+// at most 2 ulp of max(|a|, |b|) (rounding of a and b) plus 1 ulp (the subtraction), and
+// the products and the sum add a few ulp of the result's magnitude. The bound below is
+// several times that; when the value is within it, the exact kernel decides.
+constexpr double kUnit = 1.1102230246251565e-16;  // 2^-53
+
+std::optional<int> filteredSign(const Vec2& a, const Vec2& b, const Vec2& d, bool det) {
+  const Vec2 e = b - a;
+  const double v = det ? e.x() * d.y() - e.y() * d.x() : e.x() * d.x() + e.y() * d.y();
+  const double m = std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())});
+  const double bound = 16.0 * kUnit * (m * (std::abs(d.x()) + std::abs(d.y())) +
+                                       std::abs(e.x() * d.y()) + std::abs(e.y() * d.x()) +
+                                       std::abs(e.x() * d.x()) + std::abs(e.y() * d.y()));
+  if (v > bound) return 1;
+  if (v < -bound) return -1;
+  return std::nullopt;
+}
+
+}  // namespace
+
 int Subdivision::side(std::size_t h, const Vec2& d) const {
-  const cg::Point& a = impl_->points[impl_->he_source[h]];
-  const cg::Point& b = impl_->points[impl_->he_target[h]];
+  const std::size_t s = impl_->he_source[h], t = impl_->he_target[h];
+  if (auto f = filteredSign(impl_->rounded[s], impl_->rounded[t], d, true)) return *f;
+  const cg::Point& a = impl_->points[s];
+  const cg::Point& b = impl_->points[t];
   return static_cast<int>(CGAL::sign(CGAL::determinant(b - a, Vector(d.x(), d.y()))));
 }
 int Subdivision::along(std::size_t h, const Vec2& d) const {
-  const cg::Point& a = impl_->points[impl_->he_source[h]];
-  const cg::Point& b = impl_->points[impl_->he_target[h]];
+  const std::size_t s = impl_->he_source[h], t = impl_->he_target[h];
+  if (auto f = filteredSign(impl_->rounded[s], impl_->rounded[t], d, false)) return *f;
+  const cg::Point& a = impl_->points[s];
+  const cg::Point& b = impl_->points[t];
   return static_cast<int>(CGAL::sign((b - a) * Vector(d.x(), d.y())));
 }
 int Subdivision::turn(std::size_t h1, std::size_t h2) const {

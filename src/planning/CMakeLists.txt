@@ -1,4 +1,5 @@
 # planning: contact modes, backprojections and (later) the preimage planner (DESIGN §6).
 viscon_add_module(planning
   SOURCES motion.cpp contact_modes.cpp backprojection.cpp random_scene.cpp critical_directions.cpp
-  PUBLIC_DEPS viscon::geometry)
+          planner.cpp
+  PUBLIC_DEPS viscon::geometry viscon::scene viscon::surfaces)

@@ -37,7 +37,8 @@ constexpr double kPi = std::numbers::pi;
 // behaviours, which keeps the result conservative.
 constexpr double kAngleSlack = 1e-9;
 
-enum Label : int { kRay = 0, kGoal = 1, kWatched = 2, kMarker = 3 };
+// kRayLeft/kRayRight: rays along −d_left / −d_right (exactly parallel to that direction).
+enum Label : int { kRayLeft = 0, kGoal = 1, kWatched = 2, kMarker = 3, kRayRight = 4 };
 
 double angleOf(const Vec2& d) { return std::atan2(d.y(), d.x()); }
 
@@ -129,6 +130,14 @@ class Builder {
   void classifyEdge(const Subdivision& s, std::size_t e, CellGraph& g) const;
   void classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) const;
 
+  // Exact sign of cross(dir(h), d) for d = ±cone direction, short-cut for the rays that are
+  // parallel to it by construction (the exact kernel would have to prove the zero).
+  int side(const Subdivision& s, std::size_t h, const Vec2& d) const {
+    const std::size_t e = h / 2;
+    if ((d == cone_.left || d == -cone_.left) && hasLabel(s, e, kRayLeft)) return 0;
+    if ((d == cone_.right || d == -cone_.right) && hasLabel(s, e, kRayRight)) return 0;
+    return s.side(h, d);
+  }
   bool hasLabel(const Subdivision& s, std::size_t e, int label) const {
     const auto l = s.labels(e);
     return std::binary_search(l.begin(), l.end(), label);
@@ -151,6 +160,18 @@ class Builder {
            (a.y() == b.y() && (a.y() == box.lo().y() || a.y() == box.hi().y()));
   }
   bool goalContactEdge(const Subdivision& s, std::size_t e) const;
+  // Does contact with an edge of free-space tangent `t` end a kContact motion?
+  enum class Fires { kNever, kMaybe, kCertain };
+  Fires contactFires(const Vec2& t) const {
+    if (term_.normal.norm() == 0.0) return Fires::kCertain;
+    const Vec2 n = rotateCcw90(t.normalized());
+    const Vec2 w = term_.normal.normalized();
+    const double a = std::abs(std::atan2(cross2(w, n), w.dot(n)));
+    const double slack = 1e-9;
+    if (a + term_.normal_error <= term_.normal_cone - slack) return Fires::kCertain;
+    if (a - term_.normal_error <= term_.normal_cone + slack) return Fires::kMaybe;
+    return Fires::kNever;
+  }
   bool inZoneHazard(const Subdivision& s, char kind, std::size_t i) const;
   // Termination of a cell by the region predicate: nullopt if none, else whether in G.
   std::optional<bool> regionStop(const Subdivision& s, char kind, std::size_t i) const;
@@ -239,8 +260,8 @@ std::vector<VertexRay> Builder::rays(const Subdivision& base) const {
   const double overshoot = 1e-9 * scale_;  // end a little past the hit
   const double diag = (cspace_.bounds().hi() - cspace_.bounds().lo()).norm();
 
-  std::vector<Vec2> dirs{cone_.left};
-  if (cone_.right != cone_.left) dirs.push_back(cone_.right);
+  std::vector<std::pair<Vec2, int>> dirs{{cone_.left, kRayLeft}};
+  if (cone_.right != cone_.left) dirs.push_back({cone_.right, kRayRight});
   std::vector<VertexRay> out;
   for (std::size_t v = 0; v < base.vertexCount(); ++v) {
     if (!base.vertexInRegion(v, kFree)) continue;
@@ -259,7 +280,7 @@ std::vector<VertexRay> Builder::rays(const Subdivision& base) const {
     }
     if (!real) continue;
     const Vec2 p = base.point(v);
-    for (const Vec2& d : dirs) {
+    for (const auto& [d, ray_label] : dirs) {
       const Vec2 u = -d;
       // Only rays that start into free space: find the sector of u at v.
       bool into_free = true;
@@ -293,7 +314,7 @@ std::vector<VertexRay> Builder::rays(const Subdivision& base) const {
       // Shoot from slightly upstream of p so that the curves through p do not count.
       const auto hit = shooter.shoot(p + lead * u, u);
       const double length = hit ? lead + hit->t + overshoot : diag;
-      out.push_back(VertexRay{v, u, length, kRay});
+      out.push_back(VertexRay{v, u, length, ray_label});
     }
   }
   return out;
@@ -347,19 +368,19 @@ void Builder::classifyFace(const Subdivision& s, std::size_t f, CellGraph& g) co
   const Vec2 nl = -cone_.left, nr = -cone_.right;
   for (const std::uint32_t h : s.faceHalfedges(f)) {
     // Out through the edge of h: some direction points to the right of h.
-    if (s.side(h, cone_.left) < 0 || s.side(h, cone_.right) < 0) g.arc(node, g.edge(h / 2));
+    if (side(s, h, cone_.left) < 0 || side(s, h, cone_.right) < 0) g.arc(node, g.edge(h / 2));
     // Straight into the vertex at the end of h: some reversed direction lies strictly
     // inside the face's corner there (from next(h) counter-clockwise to twin(h)).
     const std::size_t a = s.next(h), b = h ^ 1u;
     const auto strictlyInside = [&](const Vec2& u) {
-      if (a == b) return !(s.side(a, u) == 0 && s.along(a, u) > 0);
+      if (a == b) return !(side(s, a, u) == 0 && s.along(a, u) > 0);
       const int t = s.turn(a, b);
-      if (t > 0) return s.side(a, u) > 0 && s.side(b, u) < 0;
-      if (t < 0) return !(s.side(b, u) >= 0 && s.side(a, u) <= 0);
-      return s.side(a, u) > 0;  // a straight corner
+      if (t > 0) return side(s, a, u) > 0 && side(s, b, u) < 0;
+      if (t < 0) return !(side(s, b, u) >= 0 && side(s, a, u) <= 0);
+      return side(s, a, u) > 0;  // a straight corner
     };
     const auto inReversedCone = [&](std::size_t x) {
-      return s.side(x, nr) <= 0 && s.side(x, nl) >= 0 && s.along(x, nr) > 0;
+      return side(s, x, nr) <= 0 && side(s, x, nl) >= 0 && s.along(x, nr) > 0;
     };
     if (strictlyInside(nl) || strictlyInside(nr) || (inReversedCone(a) && inReversedCone(b)))
       g.arc(node, g.vertex(s.target(h)));
@@ -386,11 +407,12 @@ void Builder::classifyEdge(const Subdivision& s, std::size_t e, CellGraph& g) co
       return;
     }
     const bool goal = goal_edge_cache_[e] != 0;
-    if (term_.on == StopOn::kContact) {
-      g.arc(node, goal ? g.good() : g.bad());
-      return;
-    }
     const Vec2 a = s.point(s.source(*hf)), b = s.point(s.target(*hf));
+    if (term_.on == StopOn::kContact) {
+      const Fires fires = contactFires(b - a);
+      if (fires != Fires::kNever) g.arc(node, goal ? g.good() : g.bad());
+      if (fires == Fires::kCertain) return;
+    }
     const EdgeModes m = edgeModes((b - a).normalized(), motion_);
     if (m.can_stick) g.arc(node, term_.on == StopOn::kStick && goal ? g.good() : g.bad());
     if (m.slides_forward) g.arc(node, g.vertex(s.target(*hf)));
@@ -400,8 +422,8 @@ void Builder::classifyEdge(const Subdivision& s, std::size_t e, CellGraph& g) co
   }
   // A passable curve in free space (a ray, a marker, an unwatched region boundary).
   for (const std::size_t h : {2 * e, 2 * e + 1}) {
-    if (s.side(h, cone_.left) > 0 || s.side(h, cone_.right) > 0) g.arc(node, g.face(s.face(h)));
-    const bool along = s.side(h, cone_.right) <= 0 && s.side(h, cone_.left) >= 0 &&
+    if (side(s, h, cone_.left) > 0 || side(s, h, cone_.right) > 0) g.arc(node, g.face(s.face(h)));
+    const bool along = side(s, h, cone_.right) <= 0 && side(s, h, cone_.left) >= 0 &&
                        (s.along(h, cone_.left) > 0 || s.along(h, cone_.right) > 0);
     if (along) g.arc(node, g.vertex(s.target(h)));
   }
@@ -424,15 +446,21 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
   }
   const auto out = s.outgoing(v);
   bool on_watched = false, on_goal = false, on_contact = false;
+  bool fires_all = true, fires_any = false;  // kContact: over the incident contact edges
   for (const std::uint32_t h : out) {
     const std::size_t e = h / 2;
     if (term_.on == StopOn::kCrossing) {
       on_watched = on_watched || hasLabel(s, e, kWatched) || hasLabel(s, e, kGoal);
       on_goal = on_goal || hasLabel(s, e, kGoal);
     }
-    if (freeSide(s, e) && !boundsEdge(s, e)) {
+    if (const auto hf = freeSide(s, e); hf && !boundsEdge(s, e)) {
       on_contact = true;
       on_goal = on_goal || (term_.on != StopOn::kCrossing && goal_edge_cache_[e] != 0);
+      if (term_.on == StopOn::kContact) {
+        const Fires f = contactFires(s.point(s.target(*hf)) - s.point(s.source(*hf)));
+        fires_all = fires_all && f == Fires::kCertain;
+        fires_any = fires_any || f != Fires::kNever;
+      }
     }
   }
   if (term_.on == StopOn::kCrossing && on_watched) {
@@ -440,8 +468,8 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
     return;
   }
   if (term_.on == StopOn::kContact && on_contact) {
-    g.arc(node, on_goal ? g.good() : g.bad());
-    return;
+    if (fires_any) g.arc(node, on_goal ? g.good() : g.bad());
+    if (fires_all) return;
   }
   const std::uint32_t stick_sink = term_.on == StopOn::kStick && on_goal ? g.good() : g.bad();
   const std::size_t k = out.size();

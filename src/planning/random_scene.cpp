@@ -83,7 +83,6 @@ double neighbourSpan(const std::vector<double>& a, std::size_t i) {
 Polygon randomObstacle(const Vec2& centre, double radius, int k, bool convex, Draw& draw,
                        const Snap& snap) {
   std::vector<double> angles = starAngles(k, draw);
-  std::vector<double> radii(static_cast<std::size_t>(k), radius);
   if (convex) {
     std::vector<Vec2> v;
     for (int i = 0; i < k; ++i)
@@ -103,6 +102,7 @@ Polygon randomObstacle(const Vec2& centre, double radius, int k, bool convex, Dr
     if (neighbourSpan(angles, dent) <= 0.9 * std::numbers::pi) break;
     angles = starAngles(k, draw);
   }
+  std::vector<double> radii(angles.size());
   for (double& r : radii) r = radius * draw.uniform(0.75, 1.0);
   const std::size_t prev = (dent + angles.size() - 1) % angles.size();
   const std::size_t next = (dent + 1) % angles.size();
@@ -247,7 +247,9 @@ RandomScene generateScene(std::size_t edges, std::uint64_t seed,
     if (ref.facing <= 0.0) break;  // sorted fall-back: nothing past here faces v*
     const Polygon& p = obstacles[ref.polygon];
     const Vec2 a = p.vertex(ref.edge), d = p.vertex(ref.edge + 1) - a;  // d is exact
-    const Segment goal{a + s0 * d, a + s1 * d};                         // exact too
+    // Exact too; directed from vertex edge + 1 toward vertex edge, so that free space is
+    // on its left, as on the boundary edge.
+    const Segment goal{a + s1 * d, a + s0 * d};
     if (options.overlapping &&
         scene.cspace.free().classifySegment(goal.a, goal.b) != SegmentPlacement::kInside)
       continue;  // (partly) covered by another obstacle

@@ -1,3 +1,10 @@
 # planning tests
+viscon_add_test(planning_random_scene_test SOURCES random_scene_test.cpp LIBS viscon::planning)
+viscon_add_test(planning_critical_directions_test SOURCES critical_directions_test.cpp
+                LIBS viscon::planning)
 viscon_add_test(planning_backprojection_test SOURCES backprojection_test.cpp
                 LIBS viscon::planning)
+viscon_add_test(planning_planner_test SOURCES planner_test.cpp LIBS viscon::planning viscon::io)
+target_compile_definitions(planning_planner_test PRIVATE
+  VISCON_PLANNING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

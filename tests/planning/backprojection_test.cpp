@@ -48,8 +48,8 @@ TEST(Backprojection, FreeSpaceSegmentGivesTriangle) {
 // A block with a hole open at the top, hole width w between x = ±w/2, bottom at y = 0.5,
 // rim at y = 1.
 Polygon blockWithHole(double w) {
-  return Polygon({{-1, 0}, {1, 0}, {1, 1}, {w / 2, 1}, {w / 2, 0.5}, {-w / 2, 0.5},
-                  {-w / 2, 1}, {-1, 1}});
+  return Polygon(
+      {{-1, 0}, {1, 0}, {1, 1}, {w / 2, 1}, {w / 2, 0.5}, {-w / 2, 0.5}, {-w / 2, 1}, {-1, 1}});
 }
 
 // Frictionless peg-in-hole, terminated by sticking, goal the hole bottom, command straight

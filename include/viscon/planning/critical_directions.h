@@ -24,9 +24,9 @@ struct CriticalDirectionOptions {
   /// pairs. Finite: a uniform grid finds the pairs in O(V + pairs) on uniform scenes. Rays
   /// stop at their first hit, so on cluttered scenes distant pairs rarely matter.
   double max_pair_distance = std::numeric_limits<double>::infinity();
-  /// At most this many pairs: the closest ones (ties broken by vertex order). Applied after
-  /// max_pair_distance; with an infinite distance every pair is still visited (O(V²) time,
-  /// O(max_pairs) memory).
+  /// At most this many pairs: the closest ones (ties broken by the vertices' (x, y) order).
+  /// Applied after max_pair_distance; with an infinite distance every pair is still visited
+  /// (O(V²) time, O(max_pairs) memory).
   std::size_t max_pairs = std::numeric_limits<std::size_t>::max();
   /// De-duplication: in increasing order, an angle within this many radians of the last
   /// angle kept is dropped, and so is a last angle within it of the first one across ±π.

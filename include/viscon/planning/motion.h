@@ -59,6 +59,15 @@ struct Termination {
   std::vector<Segment> crossings;
   /// kRegion: the watched region (closed). The goal region is watched too.
   PolygonSet region;
+  /// kContact with a sensed-normal condition (DESIGN §8 `contact_normal`): when `normal`
+  /// is non-zero, only contacts whose sensed normal lies within `normal_cone` radians of
+  /// `normal` end the motion; the force sensor reports a contact edge's normal (free side)
+  /// with an error up to `normal_error` radians (δ). Other contacts are compliant. A
+  /// contact whose normal may or may not be sensed inside the cone may end the motion or
+  /// not, and both outcomes must succeed.
+  Vec2 normal = Vec2::Zero();
+  double normal_cone = 0.0;
+  double normal_error = 0.0;
 };
 
 /// The goal G: where the motion's first termination must lie.

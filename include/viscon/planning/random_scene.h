@@ -56,8 +56,9 @@ struct RandomScene {
   std::vector<Polygon> obstacles;
   CSpace cspace;
   /// One segment on the free-space boundary, on an obstacle edge that the commanded motion
-  /// pushes into. Vertices of the scene are multiples of a power of two (2⁻²⁰ of the cell,
-  /// about), so the goal's end points, at dyadic fractions of the edge, lie exactly on it.
+  /// pushes into, directed like its BoundaryEdge (free space on the left). Vertices of the scene
+  /// are multiples of a power of two (2⁻²⁰ of the cell, about), so the goal's end points, at dyadic
+  /// fractions of the edge, lie exactly on it.
   Goal goal;
   /// Index into cspace.boundaryEdges() of the edge that holds the goal.
   std::size_t goal_edge = 0;

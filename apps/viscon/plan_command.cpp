@@ -1,0 +1,136 @@
+#include "plan_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "exit_codes.h"
+#include "viscon/common/check.h"
+#include "viscon/common/error.h"
+#include "viscon/io/plan_json.h"
+#include "viscon/io/scene_reader.h"
+#include "viscon/planning/planner.h"
+#include "viscon/viz/plan_drawing.h"
+#include "viscon/viz/scene_drawing.h"
+
+namespace viscon::app {
+
+namespace {
+
+std::vector<Sensing> parseSensingList(const std::string& text) {
+  std::vector<Sensing> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto s = parseSensing(item);
+    if (!s)
+      throw InputError("--sensing: unknown sensing '" + item +
+                       "'; expected a comma-separated list of force, position, vision");
+    out.push_back(*s);
+  }
+  if (out.empty()) throw InputError("--sensing: expected at least one of force, position, vision");
+  return out;
+}
+
+std::string describe(const PlanStep& s) {
+  std::string what;
+  if (s.action == PlanStep::Action::kMove) {
+    what = "move v* = " + format(s.velocity);
+  } else {
+    what = std::string("Type II along surface ") + s.surface + (s.toward_camera ? " toward" : " away from") +
+           " the camera";
+  }
+  std::string until;
+  switch (s.stop) {
+    case StopOn::kContact:
+      until = s.stop_normal.norm() > 0 ? "contact with sensed normal " + format(s.stop_normal)
+                                       : "first contact";
+      break;
+    case StopOn::kStick: until = "sticking"; break;
+    case StopOn::kCrossing: until = "crossing visual surface " + s.stop_surface; break;
+    case StopOn::kRegion: until = "sensed position in a region"; break;
+  }
+  char size[64];
+  if (s.action == PlanStep::Action::kMove)
+    std::snprintf(size, sizeof size, "preimage area %.4g m^2", s.preimageSize());
+  else
+    std::snprintf(size, sizeof size, "preimage length %.4g m", s.preimageSize());
+  return what + ", until " + until + " (" + size + ")";
+}
+
+}  // namespace
+
+int runPlan(const PlanArgs& args) {
+  const SceneReadResult read = readSceneFile(args.scene);
+  for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
+  const Scene& scene = read.scene;
+  PlannerOptions options;
+  if (!args.sensing.empty()) options.sensing = parseSensingList(args.sensing);
+  if (!(args.timeout_s > 0.0)) throw InputError("--timeout: expected a positive number of seconds");
+  options.timeout_s = args.timeout_s;
+  if (args.beam < 1) throw InputError("--beam: expected a positive number of preimages per level");
+  if (args.directions < 4) throw InputError("--directions: expected at least 4 directions");
+  options.beam = args.beam;
+  options.uniform_directions = args.directions;
+  if (!args.quiet)
+    options.progress = [](int level, std::size_t nodes, std::size_t bps) {
+      std::fprintf(stderr, "  level %d: %zu preimage(s), %zu backprojection(s) so far\n", level,
+                   nodes, bps);
+    };
+  const PlanningProblem problem = makeProblem(scene);
+  const Plan plan = viscon::plan(problem, scene.name, options);
+
+  std::string sensing;
+  for (const Sensing s : plan.sensing) sensing += (sensing.empty() ? "" : ",") + std::string(toString(s));
+  std::printf("%s: %s with sensing [%s] in %.1f ms (%zu backprojections, %d level(s))\n",
+              scene.name.c_str(), std::string(toString(plan.status)).c_str(), sensing.c_str(),
+              plan.planning_ms, plan.backprojections, plan.levels);
+  if (plan.status == PlanStatus::kFound) {
+    std::printf("%zu step(s):\n", plan.steps.size());
+    for (std::size_t i = 0; i < plan.steps.size(); ++i)
+      std::printf("  %zu. %s\n", i + 1, describe(plan.steps[i]).c_str());
+  } else {
+    std::printf("no plan: %s\n", plan.message.c_str());
+  }
+  if (!args.json.empty()) {
+    writePlanFile(plan, args.json);
+    std::printf("wrote %s\n", args.json.c_str());
+  }
+  if (!args.svg.empty() || !args.png.empty()) {
+    Canvas canvas = renderScene(scene);
+    std::vector<PreimageDrawing> pre;
+    std::vector<VelocityConeDrawing> cones;
+    const double size = 0.08 * std::max(scene.bounds.width(), scene.bounds.height());
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+      const PlanStep& s = plan.steps[i];
+      if (s.action == PlanStep::Action::kMove && !s.preimage.empty())
+        pre.push_back(PreimageDrawing{static_cast<int>(i + 1), s.preimage.polygons(), ""});
+      // The cone at a representative point of where the step starts.
+      Vec2 apex = problem.start;
+      if (i > 0) {
+        const PlanStep& prev = plan.steps[i - 1];
+        if (!prev.expected_segments.empty())
+          apex = 0.5 * (prev.expected_segments.front().a + prev.expected_segments.front().b);
+        else if (!prev.expected_region.empty())
+          apex = 0.5 * (prev.expected_region.boundingBox().lo() + prev.expected_region.boundingBox().hi());
+      }
+      cones.push_back(VelocityConeDrawing{apex, s.velocity,
+                                          s.action == PlanStep::Action::kMove ? problem.motion.cone_half_angle : 0.0,
+                                          size, "v" + std::to_string(i + 1)});
+    }
+    drawPreimages(canvas, pre);
+    drawVelocityCones(canvas, cones);
+    if (!args.svg.empty()) {
+      canvas.writeSvg(args.svg);
+      std::printf("wrote %s\n", args.svg.c_str());
+    }
+    if (!args.png.empty()) {
+      canvas.writePng(args.png);
+      std::printf("wrote %s\n", args.png.c_str());
+    }
+  }
+  return plan.status == PlanStatus::kFound ? kExitOk : kExitNoPlan;
+}
+
+}  // namespace viscon::app

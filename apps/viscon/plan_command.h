@@ -1,0 +1,24 @@
+// `viscon plan`: plan a scene by preimage back-chaining; summary, plan JSON and pictures.
+#pragma once
+
+#include <string>
+
+namespace viscon::app {
+
+struct PlanArgs {
+  std::string scene;    ///< scene file (YAML)
+  std::string sensing;  ///< comma-separated override, e.g. "force,position"; empty: scene's
+  std::string json;     ///< plan JSON output; empty: none
+  std::string svg;      ///< picture outputs; empty: none
+  std::string png;
+  double timeout_s = 60.0;
+  int beam = 8;
+  int directions = 32;
+  bool quiet = false;
+};
+
+/// Returns 0 when a plan was found, 3 when none (with the status and reason printed);
+/// throws InputError for bad input (the caller maps it to 2).
+int runPlan(const PlanArgs& args);
+
+}  // namespace viscon::app

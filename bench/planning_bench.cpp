@@ -1,0 +1,112 @@
+// Timings of the planning module on random scenes of n obstacle edges (random_scene.h):
+// the strong backprojection of a contact goal (DESIGN §6 targets O(n log n)), the scene
+// generator itself (C-space construction included) and the critical directions.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <numbers>
+
+#include "viscon/planning/backprojection.h"
+#include "viscon/planning/critical_directions.h"
+#include "viscon/planning/random_scene.h"
+
+namespace {
+
+using viscon::RandomScene;
+
+constexpr double kTheta = 10.0 * std::numbers::pi / 180.0;
+constexpr double kFriction = 0.3;
+constexpr std::uint64_t kSeed = 2024;
+
+// One scene per size, built on first use and kept, so only the measured call is timed.
+const RandomScene& sceneWith(std::int64_t edges) {
+  static std::map<std::int64_t, std::unique_ptr<RandomScene>> cache;
+  std::unique_ptr<RandomScene>& slot = cache[edges];
+  if (!slot)
+    slot = std::make_unique<RandomScene>(
+        viscon::generateScene(static_cast<std::size_t>(edges), kSeed));
+  return *slot;
+}
+
+void BM_StrongBackprojection(benchmark::State& state) {
+  const RandomScene& scene = sceneWith(state.range(0));
+  viscon::MotionModel motion;
+  motion.velocity = viscon::RandomSceneOptions{}.velocity;  // the goal faces it
+  motion.cone_half_angle = kTheta;
+  motion.friction = kFriction;
+  viscon::Termination termination;
+  termination.on = viscon::StopOn::kContact;
+  viscon::BackprojectionOptions options;
+  options.weak = false;
+  viscon::BackprojectionStats stats;
+  for (auto _ : state) {
+    const viscon::Backprojection b =
+        viscon::backproject(scene.cspace, motion, termination, scene.goal, options);
+    benchmark::DoNotOptimize(b.strong.empty());
+    stats = b.stats;
+  }
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.counters["faces"] = static_cast<double>(stats.faces);
+  state.counters["rays"] = static_cast<double>(stats.rays);
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_StrongBackprojection)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
+
+void BM_GenerateScene(benchmark::State& state) {
+  std::uint64_t seed = kSeed;
+  for (auto _ : state) {
+    const RandomScene scene =
+        viscon::generateScene(static_cast<std::size_t>(state.range(0)), seed++);
+    benchmark::DoNotOptimize(scene.cspace.boundaryEdges().data());
+  }
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_GenerateScene)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Iterations(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
+
+// Edge events and the vertex pairs within two cells (the pruning a planner would use on a
+// cluttered scene; all O(V²) pairs at n = 16000 would be 2·10⁸ of them).
+void BM_CriticalDirections(benchmark::State& state) {
+  const RandomScene& scene = sceneWith(state.range(0));
+  viscon::CriticalDirectionOptions options;
+  options.max_pair_distance = 2.0 * viscon::RandomSceneOptions{}.cell;
+  std::size_t count = 0;
+  for (auto _ : state) {
+    const std::vector<double> angles = viscon::criticalDirections(
+        scene.cspace.boundaryEdges(), scene.goal.segments, kTheta, kFriction, options);
+    count = angles.size();
+    benchmark::DoNotOptimize(angles.data());
+  }
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.counters["directions"] = static_cast<double>(count);
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_CriticalDirections)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
+
+}  // namespace
+
+BENCHMARK_MAIN();

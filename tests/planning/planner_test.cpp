@@ -1,0 +1,142 @@
+// The planner on scenes that vary the hole, the camera, the uncertainty and the friction,
+// each with its expected status, with vision + force and force-only (issue: planner).
+#include "viscon/planning/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "viscon/io/scene_reader.h"
+#include "viscon/planning/backprojection.h"
+
+namespace viscon {
+namespace {
+
+std::string dataPath(const std::string& name) {
+  return std::string(VISCON_PLANNING_TEST_DATA) + "/" + name + ".yaml";
+}
+
+PlannerOptions quick(bool vision) {
+  PlannerOptions o;
+  o.uniform_directions = 16;
+  o.critical_directions = 8;
+  o.beam = 8;
+  o.max_steps = 5;
+  o.timeout_s = 60.0;
+  if (!vision) o.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
+  return o;
+}
+
+struct Case {
+  const char* scene;
+  PlanStatus with_vision;
+  bool force_only_found;
+  int beam = 8;  // a closed search needs a beam wide enough to keep every new preimage
+};
+
+// Each found plan must chain: the first preimage contains the start ball, each step's
+// terminal set lies in the next step's preimage, and the last one ends in the goal.
+void checkChain(const Scene& scene, const Plan& plan) {
+  const PlanningProblem problem = makeProblem(scene);
+  ASSERT_FALSE(plan.steps.empty());
+  ASSERT_EQ(plan.steps.front().action, PlanStep::Action::kMove);
+  EXPECT_TRUE(problem.start_ball.difference(plan.steps.front().preimage).empty());
+  for (std::size_t i = 0; i + 1 < plan.steps.size(); ++i) {
+    const PlanStep& s = plan.steps[i];
+    const PlanStep& next = plan.steps[i + 1];
+    if (next.action == PlanStep::Action::kMove) {
+      if (!s.expected_region.empty()) {
+        EXPECT_TRUE(s.expected_region.difference(next.preimage).empty()) << "step " << i + 1;
+      }
+      for (const Segment& seg : s.expected_segments)
+        EXPECT_NE(next.preimage.classifySegment(seg.a, seg.b), SegmentPlacement::kOutside)
+            << "step " << i + 1;
+    } else {
+      // A crossing into a Type II motion: the crossing pieces are the motion's preimage.
+      EXPECT_EQ(s.stop, StopOn::kCrossing);
+      EXPECT_EQ(s.stop_surface, next.surface);
+      ASSERT_EQ(s.expected_segments.size(), next.preimage_segments.size());
+    }
+  }
+  const PlanStep& last = plan.steps.back();
+  if (scene.goal.kind == SceneGoal::Kind::kEdge) {
+    ASSERT_FALSE(last.expected_segments.empty());
+    for (const Segment& seg : last.expected_segments)
+      for (const Vec2& p : {seg.a, seg.b}) {
+        const Vec2 a = scene.goal.from, b = scene.goal.to;
+        const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        EXPECT_LT((p - (a + t * (b - a))).norm(), 1e-9) << "last step ends off the goal";
+      }
+  }
+}
+
+class PlannerScenes : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PlannerScenes, ExpectedStatusAndVisionNeverLonger) {
+  const Case c = GetParam();
+  const Scene scene = readSceneFile(dataPath(c.scene)).scene;
+  PlannerOptions ov = quick(true), of = quick(false);
+  ov.beam = of.beam = c.beam;
+  const Plan vision = plan(scene, ov);
+  EXPECT_EQ(vision.status, c.with_vision)
+      << c.scene << ": " << toString(vision.status) << ": " << vision.message;
+  const Plan force = plan(scene, of);
+  EXPECT_EQ(force.status == PlanStatus::kFound, c.force_only_found) << c.scene << ": " << force.message;
+  if (vision.status == PlanStatus::kFound) checkChain(scene, vision);
+  if (force.status == PlanStatus::kFound) {
+    checkChain(scene, force);
+    ASSERT_EQ(vision.status, PlanStatus::kFound);
+    EXPECT_LE(vision.steps.size(), force.steps.size());
+  }
+  // Force-only plans never use vision.
+  for (const PlanStep& s : force.steps) {
+    EXPECT_NE(s.stop, StopOn::kCrossing);
+    EXPECT_NE(s.action, PlanStep::Action::kAlongSurface);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, PlannerScenes,
+    ::testing::Values(Case{"narrow_hole", PlanStatus::kFound, false},
+                      Case{"wide_hole", PlanStatus::kFound, true},
+                      Case{"camera_right", PlanStatus::kFound, false},
+                      Case{"large_uncertainty", PlanStatus::kFound, false},
+                      Case{"friction", PlanStatus::kFound, false},
+                      Case{"second_hole", PlanStatus::kFound, false},
+                      Case{"camera_blind", PlanStatus::kStepLimit, false},
+                      Case{"covered_hole", PlanStatus::kInfeasible, false, 32},
+                      Case{"start_in_obstacle", PlanStatus::kInvalidStart, false},
+                      Case{"goal_in_free_space", PlanStatus::kInvalidGoal, false},
+                      Case{"start_above_hole", PlanStatus::kFound, true},
+                      Case{"small_cone", PlanStatus::kFound, true}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.scene); });
+
+TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
+  const Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene;
+  const Plan vision = plan(scene);
+  ASSERT_EQ(vision.status, PlanStatus::kFound) << vision.message;
+  EXPECT_LE(vision.steps.size(), 3u);
+  checkChain(scene, vision);
+  bool uses_vision = false;
+  for (const PlanStep& s : vision.steps)
+    uses_vision = uses_vision || s.stop == StopOn::kCrossing ||
+                  s.action == PlanStep::Action::kAlongSurface;
+  EXPECT_TRUE(uses_vision);
+  PlannerOptions force;
+  force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
+  force.beam = 32;
+  const Plan f = plan(scene, force);
+  if (f.status == PlanStatus::kFound) EXPECT_GE(f.steps.size(), 5u);
+  else EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
+}
+
+TEST(Planner, TimeoutIsReported) {
+  const Scene scene = readSceneFile(dataPath("narrow_hole")).scene;
+  PlannerOptions o = quick(false);
+  o.timeout_s = 1e-3;
+  const Plan p = plan(scene, o);
+  EXPECT_EQ(p.status, PlanStatus::kTimeout);
+}
+
+}  // namespace
+}  // namespace viscon

@@ -1,0 +1,54 @@
+// Small scenes and helpers shared by the sim tests.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "viscon/geometry/cspace.h"
+#include "viscon/planning/motion.h"
+
+namespace viscon::sim_test {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// Point robot among `obstacles` in `bounds`.
+inline CSpace pointSpace(const Box& bounds, std::vector<Polygon> obstacles) {
+  return CSpace(bounds, std::move(obstacles), std::nullopt);
+}
+
+inline MotionModel motionOf(const Vec2& velocity, double theta, double friction = 0.0) {
+  MotionModel m;
+  m.velocity = velocity;
+  m.cone_half_angle = theta;
+  m.friction = friction;
+  return m;
+}
+
+inline Termination stopOn(StopOn on) {
+  Termination t;
+  t.on = on;
+  return t;
+}
+
+inline Goal goalSegments(std::vector<Segment> segments) {
+  Goal g;
+  g.segments = std::move(segments);
+  return g;
+}
+
+/// R(angle) v.
+inline Vec2 rotated(const Vec2& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+}
+
+/// Index of the boundary edge from a to b (exact end points), or −1.
+inline int edgeFromTo(const std::vector<BoundaryEdge>& edges, const Vec2& a, const Vec2& b) {
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    if (edges[i].a == a && edges[i].b == b) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace viscon::sim_test
