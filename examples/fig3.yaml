@@ -1,5 +1,5 @@
 # Paper Fig. 3: a block with a hole resting on a table; a camera above and to the left
-# sees the hole's left rim corner A. Frictionless. The start ball lies up and to the
+# sees the hole's left rim corner A, the one feature (as in the paper). Frictionless. The start ball lies up and to the
 # right, far from the hole and wider than it. Lengths in metres (docs/EXAMPLES.md).
 #   table: y in [-0.2, 0]; block: x in [-0.5, 0.35], top y = 0.4;
 #   hole: x in [-0.05, 0.05] (0.1 wide), bottom y = 0.2 (0.2 deep).
@@ -24,7 +24,6 @@ camera:
   width: 0.04
 features:
   - {name: A, point: [-0.05, 0.4]}
-  - {name: B, point: [0.05, 0.4]}
 uncertainty:
   start: {center: [0.7, 1.2], radius: 0.1}
   control_cone_deg: 10

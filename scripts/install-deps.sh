@@ -14,6 +14,7 @@ packages=(
   libvisp-dev
   libcairo2-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libtbb-dev
   libgtest-dev googletest libgmock-dev libbenchmark-dev
 )
 

@@ -29,7 +29,7 @@ add_subdirectory(planning)
 add_subdirectory(sim)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-viscon_add_module(io SOURCES io/scene_reader.cpp io/plan_json.cpp
+viscon_add_module(io SOURCES io/scene_reader.cpp io/plan_json.cpp io/plan_reader.cpp
                   PUBLIC_DEPS viscon::scene viscon::planning
                   PRIVATE_DEPS viscon::geometry viscon::camera yaml-cpp nlohmann_json::nlohmann_json)
 add_subdirectory(viz)

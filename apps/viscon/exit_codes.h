@@ -7,5 +7,6 @@ inline constexpr int kExitOk = 0;        ///< success (for `plan`: a plan was fo
 inline constexpr int kExitInternal = 1;  ///< an internal error (a bug): please report it
 inline constexpr int kExitBadInput = 2;  ///< bad input or usage: the message says what
 inline constexpr int kExitNoPlan = 3;    ///< `plan`: no plan exists or none was found
+inline constexpr int kExitTrialsFailed = 4;  ///< `simulate`: some trials failed (reported)
 
 }  // namespace viscon::app

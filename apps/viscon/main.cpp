@@ -9,6 +9,7 @@
 #include "exit_codes.h"
 #include "plan_command.h"
 #include "render_command.h"
+#include "simulate_command.h"
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/version.h"
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   using namespace viscon::app;
   CLI::App app{
       "viscon: robot motion planning and execution with visual and physical constraints.\n"
-      "Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no plan.",
+      "Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no plan, 4 some "
+      "simulated trials failed.",
       "viscon"};
   app.set_version_flag("--version", std::string("viscon ") + VISCON_VERSION);
   app.require_subcommand(0, 1);
@@ -75,7 +77,40 @@ int main(int argc, char** argv) {
                    "Uniformly spaced commanded directions tried per subgoal (critical "
                    "directions of the scene are added)")
       ->capture_default_str();
+  plan->add_flag("--vision-force", plan_args.vision_force,
+                 "Also report the one-step preimage of the goal with and without goal-driven "
+                 "vision + force (paper Fig. 4): areas, contact-edge lengths and ratios");
   plan->add_flag("-q,--quiet", plan_args.quiet, "No progress lines");
+
+  SimulateArgs sim_args;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "Run a plan file against its scene in N seeded Monte Carlo trials with errors "
+                  "drawn inside the scene's bounds (times --inflate): start, control cone, "
+                  "position, force-normal and image noise. Prints the success rate and every "
+                  "failure's step and reason. Exit 0 when every trial succeeded, 4 when some "
+                  "failed, 2 on bad input.");
+  simulate->add_option("SCENE", sim_args.scene, "Scene file (YAML, docs/SCENE_FORMAT.md)")
+      ->required();
+  simulate->add_option("--plan", sim_args.plan, "Plan file (viscon-plan/1 JSON from `viscon plan --json`)")
+      ->required();
+  simulate->add_option("--trials", sim_args.trials, "Number of trials N > 0")->required();
+  simulate->add_option("--seed", sim_args.seed, "Seed S; trial i draws its errors from hash(S, i)")
+      ->required();
+  simulate->add_option("--world", sim_args.world,
+                       "model (exact generalized-damper kinematics) or physics (MuJoCo: not "
+                       "available yet)")
+      ->capture_default_str();
+  simulate->add_option("--inflate", sim_args.inflate,
+                       "Multiply every error bound (start radius, cone, epsilon, delta, "
+                       "visual_px) by K, for stress runs")
+      ->capture_default_str();
+  simulate->add_option("--threads", sim_args.threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  simulate->add_option("--json", sim_args.json, "Write the results (viscon-results/1 JSON)");
+  simulate->add_option("--svg", sim_args.svg,
+                       "Write the scene with the preimages and up to 100 trajectories "
+                       "(successes green, failures red) as SVG");
+  simulate->add_flag("-q,--quiet", sim_args.quiet, "No progress bar");
 
   try {
     app.parse(argc, argv);
@@ -98,6 +133,12 @@ int main(int argc, char** argv) {
         ~ReleaseCaches() { viscon::releaseDrawingCaches(); }
       } release;
       return runPlan(plan_args);
+    }
+    if (*simulate) {
+      struct ReleaseCaches {
+        ~ReleaseCaches() { viscon::releaseDrawingCaches(); }
+      } release;
+      return runSimulate(sim_args);
     }
     if (*validate) {
       const viscon::SceneReadResult r = viscon::readSceneFile(validate_scene);

@@ -37,6 +37,8 @@ std::string describe(const PlanStep& s) {
   std::string what;
   if (s.action == PlanStep::Action::kMove) {
     what = "move v* = " + format(s.velocity);
+  } else if (s.action == PlanStep::Action::kVisualCompliant) {
+    what = "goal-driven vision + force: keep the contact, drive P̂'s image to the goal's";
   } else {
     what = std::string("Type II along surface ") + s.surface + (s.toward_camera ? " toward" : " away from") +
            " the camera";
@@ -93,6 +95,15 @@ int runPlan(const PlanArgs& args) {
   } else {
     std::printf("no plan: %s\n", plan.message.c_str());
   }
+  if (args.vision_force) {
+    const VisionForcePreimage vf = visionForcePreimage(problem, options);
+    const double a0 = vf.area_without.area(), a1 = vf.area_with.area();
+    std::printf("one-step preimage of the goal, commanded v* = %s:\n", format(vf.velocity).c_str());
+    std::printf("  without vision + force: area %.4g m^2, contact edges %.4g m\n", a0, vf.length_without);
+    std::printf("  with vision + force:    area %.4g m^2, contact edges %.4g m\n", a1, vf.length_with);
+    std::printf("  ratio (with / without): area %.3g, contact edges %.3g\n", a0 > 0 ? a1 / a0 : 0.0,
+                vf.length_without > 0 ? vf.length_with / vf.length_without : 0.0);
+  }
   if (!args.json.empty()) {
     writePlanFile(plan, args.json);
     std::printf("wrote %s\n", args.json.c_str());
@@ -115,6 +126,7 @@ int runPlan(const PlanArgs& args) {
         else if (!prev.expected_region.empty())
           apex = 0.5 * (prev.expected_region.boundingBox().lo() + prev.expected_region.boundingBox().hi());
       }
+      if (s.action == PlanStep::Action::kVisualCompliant) continue;  // no commanded cone
       cones.push_back(VelocityConeDrawing{apex, s.velocity,
                                           s.action == PlanStep::Action::kMove ? problem.motion.cone_half_angle : 0.0,
                                           size, "v" + std::to_string(i + 1)});

@@ -12,9 +12,10 @@ struct PlanArgs {
   std::string svg;      ///< picture outputs; empty: none
   std::string png;
   double timeout_s = 60.0;
-  int beam = 8;
+  int beam = 24;
   int directions = 32;
   bool quiet = false;
+  bool vision_force = false;  ///< also report the Fig. 4 one-step preimage comparison
 };
 
 /// Returns 0 when a plan was found, 3 when none (with the status and reason printed);

@@ -71,6 +71,11 @@ std::string planToJson(const Plan& plan) {
     if (s.action == PlanStep::Action::kMove) {
       step["action"] = "move";
       step["velocity"] = point(s.velocity);
+    } else if (s.action == PlanStep::Action::kVisualCompliant) {
+      step["action"] = "visual_compliant";
+      // The target: the goal's centre (configuration coordinates).
+      if (!s.expected_segments.empty())
+        step["target"] = point(0.5 * (s.expected_segments.front().a + s.expected_segments.front().b));
     } else {
       step["action"] = "along_surface";
       step["surface"] = s.surface;

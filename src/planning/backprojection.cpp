@@ -565,14 +565,10 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
       if (dnA <= e && -dtA > mu * std::max(0.0, -dnA) - e) g.arc(node, g.edge(out[w.from] / 2));
       const bool slides_strictly = (dnB <= 0.0 && dtB > mu * (-dnB) + e) ||
                                    (dnA <= 0.0 && -dtA > mu * (-dnA) + e) || strictly_free;
-      bool stuck = !slides_strictly;
-      if (w.width < kPi) {
-        // Convex obstacle corner: the reaction may be along any normal between nB and nA
-        // (the normal cone); it holds the robot if −d is within φ of that cone.
-        const double aA = angleOf(nA), aB = angleOf(nB);
-        const double span = ccwAngle(aB, aA);
-        if (inArc(angleOf(-d), aB, span, phi + sl)) stuck = true;
-      }
+      // At a convex corner the robot leaves or slides past it (the generalized damper's
+      // velocity goes to the faster feasible slide); it sticks only when no slide is
+      // feasible under friction, as at any other contact.
+      const bool stuck = !slides_strictly;
       if (stuck) g.arc(node, stick_sink);
     }
   }

@@ -26,6 +26,9 @@ struct MotionTask::Data {
   std::vector<Segment> watched_segments;
   RingSet watched_region;
   RayShooter watched_shooter{std::vector<Segment>{}};
+  // kContact with a sensed-normal condition (zero normal: none).
+  Vec2 normal = Vec2::Zero();
+  double normal_cone = 0.0;
   // Per edge (CSR): the arc-length intervals of the edge within tolerance of a watched segment.
   std::vector<std::size_t> near_start;
   std::vector<std::pair<double, double>> near;
@@ -46,29 +49,56 @@ void checkSegments(const std::vector<Segment>& segments, const std::string& what
   }
 }
 
+// The watched set's per-edge intervals: the arc-length intervals of every edge within
+// tolerance of a watched segment (CSR in data.near_start / data.near).
+void prepareNearIntervals(const ModelWorld& world, const std::vector<Segment>& watched,
+                          MotionTask::Data& data) {
+  const std::vector<BoundaryEdge>& edges = world.edges();
+  data.near_start.assign(edges.size() + 1, 0);
+  data.near.clear();
+  const double tol = data.tolerance;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const Box box = Box::around(std::array{edges[e].a, edges[e].b}).expanded(2.0 * tol);
+    for (const Segment& s : watched) {
+      if (!box.overlaps(Box::around(std::array{s.a, s.b}))) continue;
+      if (const auto iv = sim_detail::nearInterval(edges[e].a, edges[e].tangent,
+                                                   world.edgeLength(static_cast<int>(e)), s, tol))
+        data.near.push_back(*iv);
+    }
+    data.near_start[e + 1] = data.near.size();
+  }
+}
+
 // The part of the loop that changes from event to event.
 class Runner {
  public:
   Runner(const MotionTask& task, const MotionTask::Data& data, VelocityPolicy& policy,
-         const RunOptions& options, Outcome& out)
+         const RunOptions& options, const RunContext& context, Outcome& out)
       : task_(task),
         data_(data),
         world_(task.world()),
         policy_(policy),
         options_(options),
+        sensor_(context.normal_sensor),
         out_(out),
         friction_(task.motion().friction) {}
 
-  void execute(const Vec2& start) {
+  void execute(const Vec2& start, const std::optional<Contact>& known) {
     x_ = start;
-    const Containment where = start.allFinite() ? world_.locate(start) : Containment::kOutside;
+    Containment where = Containment::kOutside;
+    if (known && !known->free() && start.allFinite())
+      where = Containment::kBoundary;  // trusted: where a previous run stopped
+    else if (start.allFinite())
+      where = world_.locate(start);
     if (where == Containment::kOutside) return finish(RunStatus::kInvalidStart);
     policy_.reset();
+    if (sensor_) sensor_->reset();
     moveTo(start);
     if (where == Containment::kBoundary) {
-      contact_ = world_.contactAt(start);
+      contact_ = known && !known->free() ? *known : world_.contactAt(start);
       if (!contact_.free() && !contact_.atVertex())
-        along_ = (start - edge(contact_.edge).a).dot(edge(contact_.edge).tangent);
+        along_ = std::clamp((start - edge(contact_.edge).a).dot(edge(contact_.edge).tangent), 0.0,
+                            world_.edgeLength(contact_.edge));
     }
     if (startTerminates()) return;
     decide(PolicyEvent::kStart);
@@ -94,9 +124,30 @@ class Runner {
   // The predicate fired at x_.
   void terminate() { finish(task_.inGoal(x_) ? RunStatus::kGoal : RunStatus::kOutsideGoal); }
 
+  // Does the contact predicate fire at contact_? Without a sensed-normal condition at every
+  // obstacle contact; with one when the sensed normal lies in the condition's cone.
+  bool contactFires() {
+    if (task_.stopOn() != StopOn::kContact || !world_.touchesObstacle(contact_)) return false;
+    if (data_.normal.isZero()) return true;
+    const auto obstacleNormal = [&](int e) -> const Vec2* {
+      if (e < 0 || edge(e).kind != BoundaryEdge::kObstacle) return nullptr;
+      return &edge(e).normal;
+    };
+    const Vec2* a = obstacleNormal(contact_.edge);
+    const Vec2* b = contact_.atVertex() ? obstacleNormal(contact_.next) : nullptr;
+    if (!a) std::swap(a, b);
+    if (!b) b = a;
+    const auto inCone = [&](const Vec2& n) {
+      return std::abs(std::atan2(cross2(data_.normal, n), data_.normal.dot(n))) <=
+             data_.normal_cone;
+    };
+    if (sensor_) return inCone(sensor_->sense(*a, *b));
+    return inCone(*a) || inCone(*b);
+  }
+
   bool startTerminates() {
     const StopOn on = task_.stopOn();
-    bool fired = on == StopOn::kContact && world_.touchesObstacle(contact_);
+    bool fired = contactFires();
     if (on == StopOn::kCrossing)
       for (const Segment& s : data_.watched_segments)
         fired = fired || distanceToSegment(x_, s) <= data_.tolerance;
@@ -114,8 +165,7 @@ class Runner {
 
   // After arriving at a new boundary contact (by flight or at a corner).
   bool arrivalTerminates() {
-    if ((task_.stopOn() == StopOn::kContact && world_.touchesObstacle(contact_)) ||
-        (data_.watching && nearWatchedHere())) {
+    if (contactFires() || (data_.watching && nearWatchedHere())) {
       terminate();
       return true;
     }
@@ -272,8 +322,11 @@ class Runner {
   void slide(const ContactResponse& r) {
     const int e = r.edge;
     const double length = world_.edgeLength(e);
-    if (contact_.atVertex()) along_ = e == contact_.edge ? length : 0.0;
+    const bool from_vertex = contact_.atVertex();
+    if (from_vertex) along_ = e == contact_.edge ? length : 0.0;
     contact_ = {e, -1};
+    // Leaving a vertex onto one edge: the force sensor now sees that edge's normal alone.
+    if (from_vertex && !data_.normal.isZero() && contactFires()) return terminate();
     const double room = r.sense > 0 ? length - along_ : along_;
     const double t_end = room / r.speed;
     const double t_watch = data_.watching ? nearWatchedAhead(e, along_, r.sense) / r.speed : kInf;
@@ -314,6 +367,7 @@ class Runner {
   const ModelWorld& world_;
   VelocityPolicy& policy_;
   const RunOptions& options_;
+  NormalSensor* sensor_;
   Outcome& out_;
   const double friction_;
 
@@ -352,20 +406,37 @@ MotionTask::MotionTask(const ModelWorld& world, const MotionModel& motion,
   }
   data->watching = !watched.empty();
   data->watched_shooter = RayShooter(watched);
-  const std::vector<BoundaryEdge>& edges = world.edges();
-  data->near_start.assign(edges.size() + 1, 0);
-  const double tol = data->tolerance;
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    const Box box = Box::around(std::array{edges[e].a, edges[e].b}).expanded(2.0 * tol);
-    for (const Segment& s : watched) {
-      if (!box.overlaps(Box::around(std::array{s.a, s.b}))) continue;
-      if (const auto iv = sim_detail::nearInterval(edges[e].a, edges[e].tangent,
-                                                   world.edgeLength(static_cast<int>(e)), s, tol))
-        data->near.push_back(*iv);
-    }
-    data->near_start[e + 1] = data->near.size();
+  prepareNearIntervals(world, watched, *data);
+  if (on_ == StopOn::kContact && termination.normal.norm() > 0.0) {
+    requireFinite(termination.normal, "contact normal condition");
+    requireFinite(termination.normal_cone, "contact normal cone");
+    data->normal = termination.normal.normalized();
+    data->normal_cone = termination.normal_cone;
   }
   data_ = std::move(data);
+}
+
+MotionTask MotionTask::shiftedWatch(const Vec2& shift) const {
+  requireFinite(shift, "watched-set shift");
+  auto data = std::make_shared<Data>(*data_);
+  const auto moved = [&](std::vector<Segment> segments) {
+    for (Segment& s : segments) {
+      s.a += shift;
+      s.b += shift;
+    }
+    return segments;
+  };
+  std::vector<Segment> watched;
+  if (on_ == StopOn::kCrossing) {
+    data->watched_segments = moved(data->watched_segments);
+    watched = data->watched_segments;
+  } else if (on_ == StopOn::kRegion) {
+    data->watched_region = RingSet(moved(data->watched_region.segments()));
+    watched = data->watched_region.segments();
+  }
+  data->watched_shooter = RayShooter(watched);
+  prepareNearIntervals(*world_, watched, *data);
+  return MotionTask(*world_, motion_, on_, std::move(data));
 }
 
 Vec2 MotionTask::direction(double s) const {
@@ -382,12 +453,12 @@ bool MotionTask::inGoal(const Vec2& p) const {
   return false;
 }
 
-Outcome MotionTask::run(const Vec2& start, VelocityPolicy& policy,
-                        const RunOptions& options) const {
+Outcome MotionTask::run(const Vec2& start, VelocityPolicy& policy, const RunOptions& options,
+                        const RunContext& context) const {
   std::string why;
   if (!options.isValid(&why)) throw InputError("run options: " + why);
   Outcome out;
-  Runner(*this, *data_, policy, options, out).execute(start);
+  Runner(*this, *data_, policy, options, context, out).execute(start, context.contact);
   return out;
 }
 

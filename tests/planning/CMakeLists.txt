@@ -8,3 +8,5 @@ viscon_add_test(planning_planner_test SOURCES planner_test.cpp LIBS viscon::plan
 target_compile_definitions(planning_planner_test PRIVATE
   VISCON_PLANNING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+viscon_add_test(planning_backprojection_oracle_test SOURCES backprojection_oracle_test.cpp
+                LIBS viscon::planning viscon::sim)

@@ -51,6 +51,10 @@ void checkChain(const Scene& scene, const Plan& plan) {
       for (const Segment& seg : s.expected_segments)
         EXPECT_NE(next.preimage.classifySegment(seg.a, seg.b), SegmentPlacement::kOutside)
             << "step " << i + 1;
+    } else if (next.action == PlanStep::Action::kVisualCompliant) {
+      // A guarded move into contact where the vision + force law converges.
+      EXPECT_EQ(s.stop, StopOn::kContact);
+      EXPECT_EQ(s.expected_segments.size(), next.preimage_segments.size());
     } else {
       // A crossing into a Type II motion: the crossing pieces are the motion's preimage.
       EXPECT_EQ(s.stop, StopOn::kCrossing);
@@ -92,6 +96,7 @@ TEST_P(PlannerScenes, ExpectedStatusAndVisionNeverLonger) {
   for (const PlanStep& s : force.steps) {
     EXPECT_NE(s.stop, StopOn::kCrossing);
     EXPECT_NE(s.action, PlanStep::Action::kAlongSurface);
+    EXPECT_NE(s.action, PlanStep::Action::kVisualCompliant);
   }
 }
 
@@ -108,8 +113,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"start_in_obstacle", PlanStatus::kInvalidStart, false},
                       Case{"goal_in_free_space", PlanStatus::kInvalidGoal, false},
                       Case{"start_above_hole", PlanStatus::kFound, true},
-                      Case{"small_cone", PlanStatus::kFound, true}),
-    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.scene); });
+                      Case{"small_cone", PlanStatus::kFound, true},
+                      Case{"fig3_two_features", PlanStatus::kFound, false}),
+    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.scene); });
 
 TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
   const Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene;
@@ -122,12 +128,44 @@ TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
     uses_vision = uses_vision || s.stop == StopOn::kCrossing ||
                   s.action == PlanStep::Action::kAlongSurface;
   EXPECT_TRUE(uses_vision);
+  // The paper's plan: cross S_A, Type II along S_A into the hole until contact, then a
+  // compliant slide to the goal.
+  ASSERT_EQ(vision.steps.size(), 3u);
+  EXPECT_EQ(vision.steps[0].stop, StopOn::kCrossing);
+  EXPECT_EQ(vision.steps[0].stop_surface, "A");
+  EXPECT_EQ(vision.steps[1].action, PlanStep::Action::kAlongSurface);
+  EXPECT_FALSE(vision.steps[1].toward_camera);
+  EXPECT_EQ(vision.steps[2].stop, StopOn::kStick);
   PlannerOptions force;
   force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
   force.beam = 32;
   const Plan f = plan(scene, force);
   if (f.status == PlanStatus::kFound) EXPECT_GE(f.steps.size(), 5u);
   else EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
+}
+
+// Fig. 4: the one-step preimage grows with goal-driven vision + force, and the planner uses
+// that action where force alone has no plan.
+TEST(Planner, Fig4VisionForceEnlargesThePreimage) {
+  const Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig4.yaml").scene;
+  const PlanningProblem problem = makeProblem(scene);
+  const VisionForcePreimage vf = visionForcePreimage(problem, quick(true));
+  EXPECT_GT(vf.area_without.area(), 0.0);
+  EXPECT_GT(vf.area_with.area(), 10.0 * vf.area_without.area());
+  EXPECT_GT(vf.length_with, 5.0 * vf.length_without);
+  EXPECT_TRUE(vf.area_with.difference(vf.area_without).area() > 0.0);
+  EXPECT_TRUE(vf.area_without.difference(vf.area_with).empty());
+  // The camera sees the floor to x = 0.22 (its field of view): nothing beyond converges.
+  for (const Segment& s : vf.edges_with)
+    if (s.a.y() == 0.0 && s.b.y() == 0.0) {
+      EXPECT_LE(std::max(s.a.x(), s.b.x()), 0.2201);
+    }
+  const Plan vision = plan(problem, scene.name, quick(true));
+  ASSERT_EQ(vision.status, PlanStatus::kFound) << vision.message;
+  EXPECT_EQ(vision.steps.back().action, PlanStep::Action::kVisualCompliant);
+  checkChain(scene, vision);
+  const Plan force = plan(problem, scene.name, quick(false));
+  EXPECT_NE(force.status, PlanStatus::kFound);
 }
 
 TEST(Planner, TimeoutIsReported) {

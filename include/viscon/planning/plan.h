@@ -29,6 +29,9 @@ struct PlanStep {
   enum class Action {
     kMove,          ///< guarded/compliant motion at the unit commanded `velocity`
     kAlongSurface,  ///< Type II: P̂ held on `surface`'s ray, moving toward/away from the camera
+    /// Goal-driven vision + force (paper §5): keep the contact under force control and
+    /// drive P̂'s image to the goal's image; the motion converges on the goal.
+    kVisualCompliant,
   };
   Action action = Action::kMove;
   Vec2 velocity = Vec2(0, -1);     ///< kMove: unit commanded direction (configuration space)
@@ -44,8 +47,9 @@ struct PlanStep {
   std::vector<Segment> expected_segments;  ///< the terminal set: segments ...
   PolygonSet expected_region;              ///< ... or a region
   PolygonSet preimage;                     ///< 2-D preimage (kMove)
-  std::vector<Segment> preimage_segments;  ///< 1-D preimage on the surface (kAlongSurface)
-  /// Area of the preimage (kMove) or its length (kAlongSurface).
+  /// 1-D preimage: on the surface (kAlongSurface), on the contact edges (kVisualCompliant)
+  std::vector<Segment> preimage_segments;
+  /// Area of the preimage (kMove) or its length (kAlongSurface, kVisualCompliant).
   double preimageSize() const;
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "viscon/camera/camera2d.h"
 #include "viscon/geometry/cspace.h"
 #include "viscon/planning/plan.h"
 #include "viscon/scene/scene.h"
@@ -39,6 +40,8 @@ struct PlanningProblem {
   std::vector<CSpaceSurface> surfaces;
   std::vector<Sensing> sensing;
   int max_steps = 8;
+  std::optional<Camera2D> camera;  ///< the scene's camera, if any
+  Vec2 p_hat = Vec2::Zero();       ///< P̂ in the robot frame
 };
 
 /// Builds the problem. Throws InputError for scenes that cannot be planned at all (no
@@ -58,7 +61,7 @@ struct PlannerOptions {
   int critical_directions = 16;
   /// Preimages kept per level, largest first (a beam; a pruned search reports
   /// kStepLimit rather than kInfeasible).
-  int beam = 8;
+  int beam = 24;
   /// Wall-clock budget in seconds.
   double timeout_s = 60.0;
   /// Called after each level with (level, nodes, backprojections so far).
@@ -72,6 +75,28 @@ struct PlannerOptions {
 /// preimage contains the start ball gives a plan with the fewest steps; among those, the
 /// one with the largest first preimage.
 Plan plan(const Scene& scene, const PlannerOptions& options = {});
+
+/// The one-step preimage of an edge goal with and without goal-driven vision + force
+/// (paper §5 and Fig. 4), for the commanded direction whose compliant (sticking)
+/// preimage is largest.
+///   without: the compliant move alone — its 2-D strong preimage and the contact-edge
+///            pieces from which it succeeds;
+///   with:    in addition, the contact-edge pieces from which the vision + force law
+///            converges on the goal (kept in contact, driven along the surface to shrink
+///            the image distance to the goal's image): the boundary walked from the goal
+///            across straight runs and concave corners (not past a convex corner, where
+///            contact would be lost), as far as the camera sees it and the image distance
+///            to the goal keeps decreasing toward it; and the 2-D region from which one
+///            guarded move ends in contact on those pieces.
+struct VisionForcePreimage {
+  Vec2 velocity = Vec2::Zero();  ///< the commanded direction used
+  PolygonSet area_without, area_with;
+  std::vector<Segment> edges_without, edges_with;
+  double length_without = 0.0, length_with = 0.0;  ///< total lengths (overlaps counted once)
+};
+/// Throws InputError unless the scene has an edge goal and a camera.
+VisionForcePreimage visionForcePreimage(const PlanningProblem& problem,
+                                        const PlannerOptions& options = {});
 Plan plan(const PlanningProblem& problem, const std::string& scene_name,
           const PlannerOptions& options = {});
 

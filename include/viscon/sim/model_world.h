@@ -164,12 +164,44 @@ struct Outcome {
   std::string briefReport() const;
 };
 
+/// The force sensor of a kContact motion with a sensed-normal condition
+/// (Termination::normal ≠ 0): at every contact event the world asks it which contact
+/// normal it senses, and the motion ends iff that direction lies within
+/// Termination::normal_cone of Termination::normal. A sensor must be deterministic given the
+/// sequence of calls since reset(), so that runs repeat.
+class NormalSensor {
+ public:
+  virtual ~NormalSensor() = default;
+  /// Starts a new run.
+  virtual void reset() {}
+  /// The sensed unit normal when the true contact normal lies in the cone spanned by the
+  /// unit free-side normals `a` and `b`: a == b on an edge interior; at a vertex the normals
+  /// of its two obstacle edges (the reaction of a vertex contact may be any non-negative
+  /// combination of them).
+  virtual Vec2 sense(const Vec2& a, const Vec2& b) = 0;
+};
+
+/// What a run is told besides its start and policy.
+struct RunContext {
+  /// The contact the start lies on, when the start is where a previous run in the same world
+  /// stopped (its Outcome::point and Outcome::contact): such a point is computed on a
+  /// rounded edge and need not lie on it exactly, so it is not located again. nullopt: the
+  /// start is located exactly.
+  std::optional<Contact> contact;
+  /// The force sensor for a sensed-normal condition; nullptr: exact sensing, where a contact
+  /// fires when the normal of its edge (at a vertex: of either obstacle edge) is in the cone.
+  NormalSensor* normal_sensor = nullptr;
+};
+
 /// One motion (MotionModel, Termination, Goal) prepared for many runs in one world.
 ///
 /// Semantics of a run (the contract the backprojection is tested against):
 /// - the actual direction is d = R(s θ) v̂* with s from the policy; the damper is
 ///   ModelWorld::respond; motion is piecewise linear between events (exact event times).
-/// - termination, the first event wins: kContact at the first touching of a kObstacle edge;
+/// - termination, the first event wins: kContact at the first touching of a kObstacle edge
+///   (with a sensed-normal condition: at the first contact event — arriving on an edge or at
+///   a vertex, sliding from a vertex onto an edge, or the start — whose sensed normal is in
+///   the condition's cone, RunContext::normal_sensor; other contacts are compliant);
 ///   kStick at the first stick; kCrossing at the first point of the path within tolerance of a
 ///   watched segment (termination.crossings and goal.segments; touching counts); kRegion at
 ///   the first point in termination.region ∪ goal.region (closed, within tolerance). A start
@@ -192,8 +224,17 @@ class MotionTask {
   MotionTask(const ModelWorld& world, const MotionModel& motion, const Termination& termination,
              const Goal& goal);
 
-  /// Runs the motion from `start` under `policy` (which is reset() first).
-  Outcome run(const Vec2& start, VelocityPolicy& policy, const RunOptions& options = {}) const;
+  /// Runs the motion from `start` under `policy` (which is reset() first, as is the
+  /// context's sensor).
+  Outcome run(const Vec2& start, VelocityPolicy& policy, const RunOptions& options = {},
+              const RunContext& context = {}) const;
+
+  /// The same motion with its watched set translated by `shift` (kCrossing: the watched and
+  /// goal segments; kRegion: the watched region, termination.region ∪ goal.region); the goal
+  /// that inGoal() tests is unchanged. This is a sensed-position predicate with a constant
+  /// sensing error e: "x + e ∈ Q" is "x ∈ Q − e", shift = −e. No exact geometry; cost
+  /// O(edges × watched segments), for one run per shift in Monte Carlo.
+  MotionTask shiftedWatch(const Vec2& shift) const;
 
   /// d = R(s θ) v̂* for a cone coordinate s ∈ [−1, 1].
   Vec2 direction(double s) const;
@@ -206,6 +247,9 @@ class MotionTask {
   struct Data;  // prepared watched and goal sets (implementation only)
 
  private:
+  MotionTask(const ModelWorld& world, const MotionModel& motion, StopOn on,
+             std::shared_ptr<const Data> data)
+      : world_(&world), motion_(motion), on_(on), data_(std::move(data)) {}
   const ModelWorld* world_;
   MotionModel motion_;
   StopOn on_;

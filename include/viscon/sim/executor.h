@@ -1,0 +1,126 @@
+// The plan executor in the model world (DESIGN §7): one Monte Carlo trial of a Plan, step
+// by step, using only sensed quantities to end each step, and checking after every step
+// that it ended in the terminal set the planner proved for it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "viscon/planning/plan.h"
+#include "viscon/scene/scene.h"
+#include "viscon/sim/model_world.h"
+
+namespace viscon {
+
+/// How the errors of a trial are drawn. Every error is drawn inside the scene's bounds
+/// times `inflate` (DESIGN §7; K > 1 for stress runs that must produce reported failures).
+struct ExecutorOptions {
+  /// K: multiplies every error bound — start radius ρ, control cone θ, position sensing ε,
+  /// force-normal error δ and visual_px. Finite, > 0; K θ must stay below 90°.
+  double inflate = 1.0;
+  /// Safety caps for each step's run in the model world.
+  RunOptions run;
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// Why a trial failed. Every failure is detected: a step that ends anywhere but in its
+/// expected set stops the trial.
+enum class FailureReason {
+  kStartNotFree,     ///< the start drawn in the (inflated) start ball is not free space
+  kOutsideExpected,  ///< the step's predicate fired outside the step's expected set
+  kBounds,           ///< the robot touched the workspace bounds
+  kStuck,            ///< it stuck while its predicate does not watch sticking
+  kBudget,           ///< RunOptions::max_events or max_time ran out
+  kMissedGoal,       ///< the last step ended in its expected set but not in the scene goal
+};
+/// A stable snake_case code for files: "start_not_free", "outside_expected", "bounds",
+/// "stuck", "budget", "missed_goal".
+std::string_view toString(FailureReason reason);
+
+/// The outcome of one trial.
+struct TrialResult {
+  bool success = false;
+  /// On failure: the step that failed (1-based, as the plan lists it) and why.
+  int step = 0;
+  FailureReason reason = FailureReason::kOutsideExpected;
+  Vec2 point = Vec2::Zero();   ///< true configuration where the trial ended (or failed)
+  Vec2 sensed = Vec2::Zero();  ///< sensed position there: point + a position error ≤ K ε
+  std::string detail;          ///< failures only: one sentence with what was sensed
+  /// With recording: the true positions visited, all steps in order, and where each step
+  /// that ran ended (the failed one included).
+  std::vector<Vec2> path;
+  std::vector<Vec2> step_ends;
+};
+
+/// A Plan prepared for trials in the model world of its Scene. Immutable once built; trials
+/// may run in parallel (runTrial is const and thread-safe).
+///
+/// Error models, all drawn from one generator seeded per trial (DESIGN §7), each bound
+/// multiplied by K = options.inflate:
+/// - start: uniform in the disc of radius Kρ around c*_init (20 % on its rim);
+/// - control (kMove steps): a policy inside the cone Kθ per step — a constant direction,
+///   a cone extreme, a switching adversary between the extremes (1–4 switches), random
+///   piecewise-constant directions, or a reactive adversary that pushes into every contact
+///   (it sticks wherever sticking is possible);
+/// - position sensing (StopOn::kRegion): sensed = true + e, e uniform in the disc of radius
+///   Kε (30 % on its rim), constant over the step; the predicate "sensed ∈ Q" is watched
+///   exactly as "true ∈ Q − e";
+/// - force sensing (StopOn::kContact with a normal condition): at every contact event the
+///   sensed normal is the true one (at a vertex one in the cone of its edges' normals)
+///   rotated by an angle in [−Kδ, Kδ] (30 % at an extreme);
+/// - vision (StopOn::kCrossing): the image of P̂ is measured with an error η ∈ [−K, K] ·
+///   visual_px pixels (30 % at an extreme), constant over the step, so the sensed image
+///   crosses the feature's image exactly where the true configuration crosses the projection
+///   ray at image offset η: a witness segment inside the resolution band, located exactly by
+///   the event-driven world (never late);
+/// - Type II (kAlongSurface): the servo holds the image of P̂ inside the band — P̂ moves on
+///   the straight line from the step's start (image offset η0, the crossing's error) to
+///   where the projection ray at a drawn offset η1 ∈ [−K, K] · visual_px first meets the
+///   free-space boundary, so its image offset stays between η0 and η1; it stops at the first
+///   contact.
+/// Sticking and contact are sensed exactly (the force sensor sees them).
+///
+/// The check after each step is the simulator's ground truth (the true configuration),
+/// against the terminal set the planner proved: within 1e-7 × the bounds' diagonal of the
+/// step's expected segments for contact and stick steps; for visual steps within 2 w
+/// (w: the surface's band half-width at K = 1) of the expected segments along and across
+/// them, or in the next step's preimage; for position steps in the expected region or
+/// within ε of the sensed region Q. The last step must also end in the scene goal.
+class Executor {
+ public:
+  /// Throws InputError when the plan cannot run against this scene: a plan for another
+  /// scene (names differ), a plan whose status is not "found" or that has no steps, a step
+  /// naming a surface the scene lacks (or one out of the camera's view, or a scene without a
+  /// camera), a step with no expected set, a step using vision or position sensing that the
+  /// plan's sensing does not list, or invalid options. Building costs one makeProblem(scene)
+  /// (the C-space) and a few exact set operations per step.
+  Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& options = {});
+  ~Executor();
+  Executor(Executor&&) noexcept;
+  Executor& operator=(Executor&&) noexcept;
+
+  /// Runs trial `trial` of the run seeded `seed`: its generator is seeded with
+  /// trialSeed(seed, trial), so a trial's result does not depend on which thread runs it
+  /// or in which order. `record_path` keeps TrialResult::path and step_ends.
+  TrialResult runTrial(std::uint64_t seed, std::uint64_t trial, bool record_path = false) const;
+
+  /// The seed of trial `trial` of a run seeded `seed` (a 64-bit hash of both).
+  static std::uint64_t trialSeed(std::uint64_t seed, std::uint64_t trial);
+
+  const Scene& scene() const;
+  const Plan& plan() const;
+  const ExecutorOptions& options() const;
+  /// The model world the trials run in.
+  const ModelWorld& world() const;
+
+  struct Impl;  // prepared steps (implementation only)
+
+ private:
+  std::unique_ptr<const Impl> impl_;
+};
+
+}  // namespace viscon

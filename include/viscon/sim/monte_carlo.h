@@ -1,0 +1,73 @@
+// Monte Carlo execution of a plan (DESIGN §7): N seeded trials in parallel, the success
+// rate, every failure with its step and reason, and the time per trial.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "viscon/sim/executor.h"
+
+namespace viscon {
+
+struct MonteCarloOptions {
+  std::size_t trials = 1000;  ///< N > 0
+  std::uint64_t seed = 1;     ///< S: trial i uses Executor::trialSeed(S, i)
+  /// Worker threads; 0: one per core (TBB's default). Results do not depend on it.
+  int threads = 0;
+  /// Trajectories to keep for pictures: up to half of them failures, the rest the first
+  /// successes (recorded by running those trials again, which gives the same results).
+  std::size_t keep_paths = 100;
+  /// Called on the calling thread with (trials done, trials in all), a few hundred times
+  /// per run at most. May be empty.
+  std::function<void(std::size_t, std::size_t)> progress;
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// A failed trial.
+struct TrialFailure {
+  std::size_t trial = 0;
+  int step = 0;  ///< 1-based
+  FailureReason reason = FailureReason::kOutsideExpected;
+  Vec2 point = Vec2::Zero();   ///< true configuration where it failed
+  Vec2 sensed = Vec2::Zero();  ///< sensed position there
+  std::string detail;          ///< one sentence (TrialResult::detail)
+};
+
+/// A trial's trajectory, kept for pictures.
+struct TrialPath {
+  std::size_t trial = 0;
+  bool success = true;
+  std::vector<Vec2> points;
+};
+
+struct MonteCarloResults {
+  std::string world = "model";
+  std::string scene;
+  std::size_t trials = 0;
+  std::size_t successes = 0;
+  /// Every failed trial, in trial order: trials − successes == failures.size().
+  std::vector<TrialFailure> failures;
+  std::uint64_t seed = 0;
+  double inflate = 1.0;
+  int threads = 1;           ///< worker threads used
+  double wall_ms = 0.0;      ///< elapsed time of the trials (all threads together)
+  double ms_per_trial = 0.0; ///< wall_ms / trials (throughput, not latency)
+  std::vector<TrialPath> paths;
+
+  double successRate() const { return trials ? double(successes) / double(trials) : 0.0; }
+  double trialsPerSecond() const { return wall_ms > 0.0 ? 1000.0 * double(trials) / wall_ms : 0.0; }
+  /// Failures counted per (step, reason), e.g. "step 2 outside_expected: 17".
+  std::vector<std::string> failureSummary() const;
+  /// One line: trials, successes and rate, failures, time per trial and threads.
+  std::string briefReport() const;
+};
+
+/// Runs options.trials trials of `executor` in parallel (oneTBB), deterministic for a given
+/// seed whatever the thread count. Throws InputError on invalid options.
+MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOptions& options);
+
+}  // namespace viscon
