@@ -84,7 +84,10 @@ int runPlan(const PlanArgs& args) {
   const Plan plan = viscon::plan(problem, scene.name, options);
 
   std::string sensing;
-  for (const Sensing s : plan.sensing) sensing += (sensing.empty() ? "" : ",") + std::string(toString(s));
+  for (const Sensing s : plan.sensing) {
+    if (!sensing.empty()) sensing += ',';
+    sensing += toString(s);
+  }
   std::printf("%s: %s with sensing [%s] in %.1f ms (%zu backprojections, %d level(s))\n",
               scene.name.c_str(), std::string(toString(plan.status)).c_str(), sensing.c_str(),
               plan.planning_ms, plan.backprojections, plan.levels);
@@ -127,9 +130,14 @@ int runPlan(const PlanArgs& args) {
           apex = 0.5 * (prev.expected_region.boundingBox().lo() + prev.expected_region.boundingBox().hi());
       }
       if (s.action == PlanStep::Action::kVisualCompliant) continue;  // no commanded cone
-      cones.push_back(VelocityConeDrawing{apex, s.velocity,
-                                          s.action == PlanStep::Action::kMove ? problem.motion.cone_half_angle : 0.0,
-                                          size, "v" + std::to_string(i + 1)});
+      VelocityConeDrawing cone;
+      cone.apex = apex;
+      cone.velocity = s.velocity;
+      cone.half_angle = s.action == PlanStep::Action::kMove ? problem.motion.cone_half_angle : 0.0;
+      cone.length = size;
+      cone.label = std::to_string(i + 1);
+      cone.label.insert(0, 1, 'v');
+      cones.push_back(cone);
     }
     drawPreimages(canvas, pre);
     drawVelocityCones(canvas, cones);
@@ -142,7 +150,13 @@ int runPlan(const PlanArgs& args) {
       std::printf("wrote %s\n", args.png.c_str());
     }
   }
-  return plan.status == PlanStatus::kFound ? kExitOk : kExitNoPlan;
+  if (plan.status == PlanStatus::kFound) return kExitOk;
+  // An invalid start or goal is bad input; every other status means no plan.
+  if (plan.status == PlanStatus::kInvalidStart || plan.status == PlanStatus::kInvalidGoal) {
+    std::fprintf(stderr, "viscon: error: %s: %s\n", args.scene.c_str(), plan.message.c_str());
+    return kExitBadInput;
+  }
+  return kExitNoPlan;
 }
 
 }  // namespace viscon::app

@@ -34,3 +34,27 @@ add_test(NAME app_render_missing_scene COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_e
          "-DARGS=render;${CMAKE_CURRENT_BINARY_DIR}/no_such_scene.yaml" -DEXPECT_RC=2
          -DEXPECT_MESSAGE=no_such_scene.yaml
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# `viscon plan`: the Fig. 3 plan, no plan (exit 3), invalid start/goal and bad options (2).
+add_test(NAME app_plan_fig3 COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DSCENE=${PROJECT_SOURCE_DIR}/examples/fig3.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plan
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plan.cmake)
+add_test(NAME app_plan_infeasible COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=plan;${PROJECT_SOURCE_DIR}/tests/planning/data/covered_hole.yaml;-q;--beam;32"
+         -DEXPECT_RC=3 -DEXPECT_MESSAGE=infeasible
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_plan_invalid_start COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=plan;${PROJECT_SOURCE_DIR}/tests/planning/data/start_in_obstacle.yaml;-q"
+         -DEXPECT_RC=2 -DEXPECT_MESSAGE=start
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_plan_invalid_goal COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=plan;${PROJECT_SOURCE_DIR}/tests/planning/data/goal_in_free_space.yaml;-q"
+         -DEXPECT_RC=2 -DEXPECT_MESSAGE=goal
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_plan_bad_sensing COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=plan;${PROJECT_SOURCE_DIR}/examples/fig3.yaml;--sensing;force,sonar"
+         -DEXPECT_RC=2 -DEXPECT_MESSAGE=sonar
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_plan_missing_scene COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=plan;${CMAKE_CURRENT_BINARY_DIR}/no_such_scene.yaml" -DEXPECT_RC=2
+         -DEXPECT_MESSAGE=no_such_scene.yaml
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -5,3 +5,16 @@ viscon_add_test(sim_adversary_test SOURCES adversary_test.cpp LIBS viscon::sim)
 # Its own executable: it replaces the global operator new to count allocations.
 viscon_add_test(sim_allocation_test SOURCES allocation_test.cpp
                 ${PROJECT_SOURCE_DIR}/tests/common/counting_allocator.cpp LIBS viscon::sim)
+# The plan executor, Monte Carlo and the results file (plans in data/, README.md there).
+set(sim_test_paths
+    VISCON_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    VISCON_PLANNING_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/planning/data"
+    VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+viscon_add_test(sim_executor_test SOURCES executor_test.cpp LIBS viscon::sim viscon::io GTest::gmock)
+target_compile_definitions(sim_executor_test PRIVATE ${sim_test_paths})
+viscon_add_test(sim_monte_carlo_test SOURCES monte_carlo_test.cpp
+                LIBS viscon::sim viscon::io GTest::gmock)
+target_compile_definitions(sim_monte_carlo_test PRIVATE ${sim_test_paths})
+find_package(nlohmann_json 3 REQUIRED)
+viscon_add_test(sim_results_json_test SOURCES results_json_test.cpp
+                LIBS viscon::sim nlohmann_json::nlohmann_json)

@@ -1,0 +1,169 @@
+// Monte Carlo execution of planner-made plans (DESIGN §7, issue 5 "Must show"): inside the
+// bounds every trial succeeds; with the bounds inflated failures occur and every one is
+// reported with its step and reason; results do not depend on the thread count.
+#include "viscon/sim/monte_carlo.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "viscon/common/error.h"
+#include "viscon/io/plan_reader.h"
+#include "viscon/io/scene_reader.h"
+#include "viscon/planning/planner.h"
+
+namespace viscon {
+namespace {
+
+using ::testing::HasSubstr;
+
+Scene sceneFile(const std::string& path) { return readSceneFile(path).scene; }
+Scene fig3() { return sceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml"); }
+Scene planningScene(const std::string& name) {
+  return sceneFile(std::string(VISCON_PLANNING_TEST_DATA) + "/" + name + ".yaml");
+}
+Plan simPlan(const std::string& name) {
+  return readPlanFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".json");
+}
+
+MonteCarloResults monteCarlo(const Scene& scene, const Plan& plan, std::size_t trials,
+                             double inflate = 1.0, std::uint64_t seed = 1, int threads = 0) {
+  ExecutorOptions eo;
+  eo.inflate = inflate;
+  const Executor executor(scene, plan, eo);
+  MonteCarloOptions mo;
+  mo.trials = trials;
+  mo.seed = seed;
+  mo.threads = threads;
+  return runMonteCarlo(executor, mo);
+}
+
+void expectAllSucceed(const MonteCarloResults& r) {
+  EXPECT_EQ(r.successes, r.trials) << r.briefReport();
+  for (std::size_t i = 0; i < std::min<std::size_t>(r.failures.size(), 5); ++i)
+    ADD_FAILURE() << "trial " << r.failures[i].trial << ": " << r.failures[i].detail;
+}
+
+TEST(MonteCarlo, Fig3VisionPlanSucceedsInEveryTrial) {
+  const MonteCarloResults r = monteCarlo(fig3(), simPlan("fig3_vision"), 10000);
+  EXPECT_EQ(r.trials, 10000u);
+  expectAllSucceed(r);
+  EXPECT_EQ(r.world, "model");
+  EXPECT_GT(r.ms_per_trial, 0.0);
+}
+
+TEST(MonteCarlo, TypeTwoPlanSucceedsInEveryTrial) {
+  expectAllSucceed(monteCarlo(planningScene("friction"), simPlan("friction_vision"), 10000));
+}
+
+TEST(MonteCarlo, ForceOnlyPlansSucceedInEveryTrial) {
+  expectAllSucceed(monteCarlo(planningScene("wide_hole"), simPlan("wide_hole_force"), 10000));
+  expectAllSucceed(
+      monteCarlo(planningScene("start_above_hole"), simPlan("start_above_hole_force"), 10000));
+}
+
+// The planner as it is now: its fig3 plans, vision + force and (when it finds one)
+// force-only, executed as they come out of the search.
+TEST(MonteCarlo, PlansTheSearchFindsOnFig3Succeed) {
+  const Scene scene = fig3();
+  const Plan vision = plan(scene);
+  ASSERT_EQ(vision.status, PlanStatus::kFound) << vision.message;
+  expectAllSucceed(monteCarlo(scene, vision, 10000));
+  PlannerOptions force;
+  force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
+  const Plan f = plan(scene, force);
+  if (f.status == PlanStatus::kFound) expectAllSucceed(monteCarlo(scene, f, 10000));
+  else EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
+}
+
+TEST(MonteCarlo, InflatedErrorsProduceReportedFailures) {
+  const Plan plan = simPlan("fig3_vision");
+  const MonteCarloResults r = monteCarlo(fig3(), plan, 10000, 3.0);
+  EXPECT_GT(r.failures.size(), 0u);
+  EXPECT_GT(r.successes, 0u);
+  EXPECT_EQ(r.trials - r.successes, r.failures.size());
+  std::set<std::size_t> trials;
+  std::set<std::string> reasons;
+  for (const TrialFailure& f : r.failures) {
+    EXPECT_GE(f.step, 1);
+    EXPECT_LE(f.step, static_cast<int>(plan.steps.size()));
+    EXPECT_LT(f.trial, r.trials);
+    EXPECT_FALSE(f.detail.empty());
+    EXPECT_THAT(f.detail, HasSubstr("step " + std::to_string(f.step)));
+    EXPECT_TRUE(trials.insert(f.trial).second) << "trial " << f.trial << " reported twice";
+    reasons.insert(std::string(toString(f.reason)));
+  }
+  // Both steps fail somewhere, for more than one reason.
+  EXPECT_GE(reasons.size(), 2u);
+  EXPECT_FALSE(r.failureSummary().empty());
+  // The trajectories kept for pictures: successes and failures, each replayed exactly.
+  EXPECT_EQ(r.paths.size(), 100u);
+  std::size_t failed_paths = 0;
+  for (const TrialPath& p : r.paths) {
+    EXPECT_GE(p.points.size(), 2u);
+    failed_paths += !p.success;
+  }
+  EXPECT_EQ(failed_paths, 50u);
+}
+
+// A known bad plan (tests/sim/data/README.md): Type II along the ray through the hole's rim
+// corner A. The executor detects the landings on the block's top at step 2.
+TEST(MonteCarlo, TypeTwoThroughTheFeatureCornerIsCaught) {
+  const MonteCarloResults r = monteCarlo(planningScene("wide_hole"), simPlan("wide_hole_vision"), 2000);
+  EXPECT_GT(r.failures.size(), 0u);
+  for (const TrialFailure& f : r.failures) {
+    EXPECT_EQ(f.step, 2);
+    EXPECT_EQ(f.reason, FailureReason::kOutsideExpected);
+    EXPECT_NEAR(f.point.y(), 0.4, 1e-9);           // on the block's top ...
+    EXPECT_NEAR(f.point.x(), -0.15, 2e-3);         // ... within the band's width of A
+  }
+}
+
+TEST(MonteCarlo, ResultsDependOnTheSeedOnlyNotOnThreads) {
+  const Scene scene = fig3();
+  const Plan plan = simPlan("fig3_vision");
+  const MonteCarloResults one = monteCarlo(scene, plan, 3000, 3.0, 42, 1);
+  const MonteCarloResults two = monteCarlo(scene, plan, 3000, 3.0, 42, 2);
+  const MonteCarloResults again = monteCarlo(scene, plan, 3000, 3.0, 42, 0);
+  EXPECT_EQ(one.threads, 1);
+  EXPECT_EQ(two.threads, 2);
+  for (const MonteCarloResults* r : {&two, &again}) {
+    EXPECT_EQ(r->successes, one.successes);
+    ASSERT_EQ(r->failures.size(), one.failures.size());
+    for (std::size_t i = 0; i < one.failures.size(); ++i) {
+      EXPECT_EQ(r->failures[i].trial, one.failures[i].trial);
+      EXPECT_EQ(r->failures[i].step, one.failures[i].step);
+      EXPECT_EQ(r->failures[i].reason, one.failures[i].reason);
+      EXPECT_EQ(r->failures[i].point, one.failures[i].point);
+      EXPECT_EQ(r->failures[i].detail, one.failures[i].detail);
+    }
+  }
+  const MonteCarloResults other = monteCarlo(scene, plan, 3000, 3.0, 43, 2);
+  EXPECT_NE(other.failures.front().point, one.failures.front().point);
+}
+
+TEST(MonteCarlo, ReportsProgressAndRejectsBadOptions) {
+  const Executor executor(fig3(), simPlan("fig3_vision"));
+  MonteCarloOptions o;
+  o.trials = 1000;
+  std::size_t last = 0, calls = 0;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, 1000u);
+    EXPECT_GT(done, last);
+    last = done;
+    ++calls;
+  };
+  runMonteCarlo(executor, o);
+  EXPECT_EQ(last, 1000u);
+  EXPECT_GE(calls, 1u);
+  o.trials = 0;
+  EXPECT_THROW(runMonteCarlo(executor, o), InputError);
+  o.trials = 10;
+  o.threads = -1;
+  EXPECT_THROW(runMonteCarlo(executor, o), InputError);
+}
+
+}  // namespace
+}  // namespace viscon
