@@ -1,5 +1,6 @@
 #include "viscon/robot/dh_chain.h"
 
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -11,11 +12,6 @@ namespace viscon {
 
 namespace {
 
-Mat3 skew(const Vec3& r) {
-  Mat3 s;
-  s << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
-  return s;
-}
 
 void requireFiniteLinks(const std::array<DhLink, kArmJoints>& links) {
   for (int i = 0; i < kArmJoints; ++i) {
@@ -71,18 +67,37 @@ Vec3 DhChain::pointPosition(const JointVector& q, const Vec3& point,
 
 PointKinematics DhChain::pointKinematics(const JointVector& q, const Vec3& point,
                                          KinematicsWorkspace& ws) const {
+  requireFiniteJoints(q, "joint vector q");
   requireFinite(point, "distinguished point P (tool frame)");
+  (void)scratch(ws);  // the same workspace contract as the KDL calls
+  // The DH recursion in closed form with fixed-size Eigen types (the servo loop's hot path;
+  // toolPose() goes through KDL, and the tests check that both agree to 1e-12):
+  //   A_i = Rot_z(θ_i) Trans_z(d_i) Trans_x(a_i) Rot_x(α_i),  θ_i = q_i + offset_i,
+  // with joint i turning about z_{i−1} through o_{i−1}.
+  Mat3 R = Mat3::Identity();
+  Vec3 p = Vec3::Zero();
+  std::array<Vec3, kArmJoints> z, o;
+  for (int i = 0; i < kArmJoints; ++i) {
+    const DhLink& l = links_[static_cast<std::size_t>(i)];
+    z[static_cast<std::size_t>(i)] = R.col(2);
+    o[static_cast<std::size_t>(i)] = p;
+    const double th = q[i] + l.offset;
+    const double ct = std::cos(th), st = std::sin(th);
+    const double ca = std::cos(l.alpha), sa = std::sin(l.alpha);
+    Mat3 A;
+    A << ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca;
+    p += R * Vec3(l.a * ct, l.a * st, l.d);
+    R = R * A;
+  }
   PointKinematics out;
-  out.tool = toolPose(q, ws);  // validates q and ws, fills w.q
-  KinematicsWorkspace::Impl& w = *ws.impl_;
-  const int rc = w.jac_solver.JntToJac(w.q, w.jac);
-  VISCON_CHECK(rc >= 0, "KDL Jacobian failed");
-  // KDL's Jacobian is that of the tool frame's origin O, in base coordinates, rows [v; ω].
-  // P = O + r with r = R p, so v_P = v_O + ω × r = v_O − [r]× ω.
-  const Vec3 r = out.tool.rotation * point;
-  out.point = out.tool.position + r;
-  out.jacobian = w.jac.data;
-  out.jacobian.topRows<3>() -= skew(r) * out.jacobian.bottomRows<3>();
+  out.tool.rotation = R * tool_.rotation;
+  out.tool.position = p + R * tool_.position;
+  out.point = out.tool.position + out.tool.rotation * point;
+  for (int i = 0; i < kArmJoints; ++i) {
+    const Vec3& zi = z[static_cast<std::size_t>(i)];
+    out.jacobian.block<3, 1>(0, i) = zi.cross(out.point - o[static_cast<std::size_t>(i)]);
+    out.jacobian.block<3, 1>(3, i) = zi;
+  }
   return out;
 }
 

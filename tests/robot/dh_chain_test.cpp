@@ -101,10 +101,25 @@ TEST(DhChain, PositionJacobianAndPointKinematicsAgree) {
   const PointKinematics k = chain.pointKinematics(q, kPoint, ws);
   EXPECT_EQ(chain.positionJacobian(q, kPoint, ws), k.jacobian.topRows<3>());
   EXPECT_EQ(chain.pointJacobian(q, kPoint, ws), k.jacobian);
-  EXPECT_LT((k.point - chain.pointPosition(q, kPoint, ws)).norm(), 1e-15);
-  EXPECT_LT((k.tool.matrix() - chain.toolPose(q, ws).matrix()).norm(), 1e-15);
+  // pointKinematics runs its own closed-form DH recursion; toolPose goes through KDL: two
+  // implementations that agree to rounding.
+  EXPECT_LT((k.point - chain.pointPosition(q, kPoint, ws)).norm(), 1e-12);
+  EXPECT_LT((k.tool.matrix() - chain.toolPose(q, ws).matrix()).norm(), 1e-12);
   // The angular block does not depend on the point.
   EXPECT_EQ(k.jacobian.bottomRows<3>(), chain.pointJacobian(q, Vec3::Zero(), ws).bottomRows<3>());
+}
+
+TEST(DhChain, ClosedFormKinematicsAgreesWithKdlEverywhere) {
+  std::mt19937_64 rng(19);
+  for (const DhChain& chain : {puma560::model(), perturbedPuma()}) {
+    KinematicsWorkspace ws(chain);
+    for (int n = 0; n < 500; ++n) {
+      const JointVector q = randomJoints(rng);
+      const PointKinematics k = chain.pointKinematics(q, kPoint, ws);
+      ASSERT_LT((k.tool.matrix() - chain.toolPose(q, ws).matrix()).cwiseAbs().maxCoeff(), 1e-12);
+      ASSERT_LT((k.point - chain.pointPosition(q, kPoint, ws)).norm(), 1e-12);
+    }
+  }
 }
 
 TEST(DhChain, ToolOffsetEqualsPointOffset) {
