@@ -8,10 +8,13 @@ viscon_add_module(geometry
           geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
           geometry/cgal_subdivision.cpp
   PUBLIC_DEPS viscon::common PRIVATE_DEPS CGAL::CGAL)
-# GCC 12 reports a false -Wmaybe-uninitialized inside CGAL's Epic_converter once inlined.
-set_source_files_properties(geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
-                            geometry/cgal_subdivision.cpp
-                            PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# GCC 12 reports a false -Wmaybe-uninitialized inside CGAL's Epic_converter once inlined
+# (clang has no such option).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+                              geometry/cgal_subdivision.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 if(VISCON_SANITIZE)
   # CGAL's arrangement iterators static_cast DCEL records to their derived types, which
   # UBSan's vptr check flags inside CGAL's headers; every other check stays on.

@@ -37,7 +37,8 @@ void writePicture(const Scene& scene, const Plan& plan, const MonteCarloResults&
   std::vector<PreimageDrawing> pre;
   for (std::size_t i = 0; i < plan.steps.size(); ++i)
     if (plan.steps[i].action == PlanStep::Action::kMove && !plan.steps[i].preimage.empty())
-      pre.push_back(PreimageDrawing{static_cast<int>(i + 1), plan.steps[i].preimage.polygons(), ""});
+      pre.push_back(
+          PreimageDrawing{static_cast<int>(i + 1), plan.steps[i].preimage.polygons(), ""});
   drawPreimages(canvas, pre);
   std::vector<TrajectoryDrawing> paths;
   for (const TrialPath& p : results.paths) paths.push_back({p.points, p.success});
@@ -52,19 +53,22 @@ int runSimulate(const SimulateArgs& args) {
     throw InputError("--trials: expected a positive number of trials, got " +
                      std::to_string(args.trials));
   if (args.world == "physics")
-    throw InputError("--world physics: the physics world (MuJoCo) is not available yet; "
-                     "use --world model");
+    throw InputError(
+        "--world physics: the physics world (MuJoCo) is not available yet; "
+        "use --world model");
   if (args.world != "model")
     throw InputError("--world: unknown world '" + args.world + "'; expected model or physics");
   if (args.threads < 0) throw InputError("--threads: expected >= 0 (0: one per core)");
   const SceneReadResult read = readSceneFile(args.scene);
-  for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
+  for (const std::string& w : read.warnings)
+    std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
   const Scene& scene = read.scene;
   const Plan plan = readPlanFile(args.plan);
   ExecutorOptions eo;
   eo.inflate = args.inflate;
   if (!(eo.inflate > 0.0 && std::isfinite(eo.inflate)))
-    throw InputError("--inflate: expected a finite factor > 0, got " + std::to_string(args.inflate));
+    throw InputError("--inflate: expected a finite factor > 0, got " +
+                     std::to_string(args.inflate));
   const Executor executor = [&] {
     try {
       return Executor(scene, plan, eo);
@@ -87,7 +91,8 @@ int runSimulate(const SimulateArgs& args) {
     const std::size_t shown = std::min<std::size_t>(results.failures.size(), 5);
     std::printf("first %zu failure(s):\n", shown);
     for (std::size_t i = 0; i < shown; ++i)
-      std::printf("  trial %zu: %s\n", results.failures[i].trial, results.failures[i].detail.c_str());
+      std::printf("  trial %zu: %s\n", results.failures[i].trial,
+                  results.failures[i].detail.c_str());
   }
   if (!args.json.empty()) {
     writeResultsFile(results, args.json);

@@ -7,16 +7,16 @@
 namespace viscon::app {
 
 struct SimulateArgs {
-  std::string scene;          ///< scene file (YAML)
-  std::string plan;           ///< plan file (viscon-plan/1 JSON)
-  long long trials = 0;       ///< N > 0
-  std::uint64_t seed = 1;     ///< S
+  std::string scene;       ///< scene file (YAML)
+  std::string plan;        ///< plan file (viscon-plan/1 JSON)
+  long long trials = 0;    ///< N > 0
+  std::uint64_t seed = 1;  ///< S
   std::string world = "model";
-  double inflate = 1.0;       ///< K: every error bound × K
-  int threads = 0;            ///< 0: one per core
-  std::string json;           ///< results output; empty: none
-  std::string svg;            ///< picture output; empty: none
-  bool quiet = false;         ///< no progress bar
+  double inflate = 1.0;  ///< K: every error bound × K
+  int threads = 0;       ///< 0: one per core
+  std::string json;      ///< results output; empty: none
+  std::string svg;       ///< picture output; empty: none
+  bool quiet = false;    ///< no progress bar
 };
 
 /// Returns 0 when every trial succeeded, 4 when some failed (the summary lists them);

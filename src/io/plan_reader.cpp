@@ -19,7 +19,9 @@ constexpr PlanStatus kStatuses[] = {PlanStatus::kFound,        PlanStatus::kInfe
                                     PlanStatus::kStepLimit,    PlanStatus::kTimeout,
                                     PlanStatus::kInvalidStart, PlanStatus::kInvalidGoal};
 
-const char* typeName(const json& j) { return j.type_name(); }
+const char* typeName(const json& j) {
+  return j.type_name();
+}
 
 // Validation with messages "SOURCE: KEY: problem; expected FORM".
 class Reader {
@@ -67,9 +69,10 @@ class Reader {
   }
   Vec2 point(const json& j, const std::string& key) const {
     if (!j.is_array() || j.size() != 2)
-      fail(key, std::string("got ") + (j.is_array() ? "an array of " + std::to_string(j.size()) +
-                                                          " values"
-                                                    : std::string(typeName(j))),
+      fail(key,
+           std::string("got ") + (j.is_array()
+                                      ? "an array of " + std::to_string(j.size()) + " values"
+                                      : std::string(typeName(j))),
            "[x, y]");
     return Vec2(number(j[0], index(key, 0)), number(j[1], index(key, 1)));
   }
@@ -85,7 +88,8 @@ class Reader {
       const std::string k = index(key, i);
       if (!j[i].is_array() || j[i].size() != 2) fail(k, "not a segment", "[[x, y], [x, y]]");
       const Segment s{point(j[i][0], index(k, 0)), point(j[i][1], index(k, 1))};
-      if (s.a == s.b) fail(k, "zero length (both ends " + format(s.a) + ")", "two distinct end points");
+      if (s.a == s.b)
+        fail(k, "zero length (both ends " + format(s.a) + ")", "two distinct end points");
       out.push_back(s);
     }
     return out;
@@ -109,7 +113,8 @@ class Reader {
         for (std::size_t m = 0; m < h->size(); ++m)
           holes.push_back(ring((*h)[m], index(join(k, "holes"), m)));
       }
-      const PolygonSet piece(PolygonWithHoles(std::move(outer), std::move(holes), source_ + ": " + k));
+      const PolygonSet piece(
+          PolygonWithHoles(std::move(outer), std::move(holes), source_ + ": " + k));
       out = i == 0 ? piece : out.unionWith(piece);
     }
     return out;
@@ -177,10 +182,14 @@ PlanStep Reader::step(const json& j, const std::string& key) const {
     s.toward_camera = d == "toward_camera";
     if (const json* v = optional(j, "velocity")) s.velocity = direction(*v, join(key, "velocity"));
   } else if (action == "visual_compliant") {
-    fail(join(key, "action"), "'visual_compliant' is not supported by this version of viscon",
-         "move or along_surface");
+    s.action = PlanStep::Action::kVisualCompliant;
+    s.velocity = Vec2::Zero();
+    // The target (the goal's centre, or a feature's name) follows from the expected set:
+    // validated, not kept.
+    if (const json* t = optional(j, "target"); t && !t->is_string()) point(*t, join(key, "target"));
   } else {
-    fail(join(key, "action"), "unknown action '" + action + "'", "move or along_surface");
+    fail(join(key, "action"), "unknown action '" + action + "'",
+         "move, along_surface or visual_compliant");
   }
   terminate(member(j, "terminate", key), join(key, "terminate"), s);
   const json& expected = member(j, "expected", key);
@@ -246,7 +255,9 @@ Plan parsePlanJson(std::string_view json_text, const std::string& source) {
   for (std::size_t i = 0; i < sensing.size(); ++i) {
     const std::string name = r.string(sensing[i], Reader::index("sensing", i));
     const auto s = parseSensing(name);
-    if (!s) r.fail(Reader::index("sensing", i), "unknown sensing '" + name + "'", "force, position or vision");
+    if (!s)
+      r.fail(Reader::index("sensing", i), "unknown sensing '" + name + "'",
+             "force, position or vision");
     plan.sensing.push_back(*s);
   }
   if (const json* ms = r.optional(j, "planning_ms")) {
@@ -255,7 +266,8 @@ Plan parsePlanJson(std::string_view json_text, const std::string& source) {
   }
   if (const json* m = r.optional(j, "message")) plan.message = r.string(*m, "message");
   if (const json* b = r.optional(j, "backprojections")) {
-    if (!b->is_number_unsigned()) r.fail("backprojections", std::string("got ") + typeName(*b), "a count >= 0");
+    if (!b->is_number_unsigned())
+      r.fail("backprojections", std::string("got ") + typeName(*b), "a count >= 0");
     plan.backprojections = b->get<std::size_t>();
   }
   const json& steps = r.member(j, "steps", "");

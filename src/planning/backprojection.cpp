@@ -221,7 +221,24 @@ void Builder::validateGoal() {
 std::vector<LabeledSegment> Builder::baseSegments() const {
   std::vector<LabeledSegment> out;
   if (term_.on == StopOn::kCrossing) {
-    for (const Segment& s : goal_.segments) out.push_back({s, kGoal});
+    // A goal piece that lies along a watched segment is not inserted itself (its rounded
+    // end points are off the segment's exact line, which would leave a sliver between
+    // them): short markers across the watched segment split it at the goal's end points,
+    // and the pieces of the watched segment along the goal are labelled goal afterwards.
+    const double m = 1e-7 * scale_;
+    for (const Segment& g : goal_.segments) {
+      bool along = false;
+      for (const Segment& w : term_.crossings) {
+        if ((w.a - w.b).norm() <= tol_) continue;
+        if (pointSegmentDistance(g.a, w) > tol_ || pointSegmentDistance(g.b, w) > tol_) continue;
+        along = true;
+        const Vec2 n = rotateCcw90((w.b - w.a).normalized());
+        for (const Vec2& p : {g.a, g.b})
+          if ((p - w.a).norm() > tol_ && (p - w.b).norm() > tol_)
+            out.push_back({Segment{p - m * n, p + m * n}, kMarker});
+      }
+      if (!along) out.push_back({g, kGoal});
+    }
     for (const Segment& s : term_.crossings)
       if ((s.a - s.b).norm() > tol_) out.push_back({s, kWatched});
   } else if (term_.on == StopOn::kContact || term_.on == StopOn::kStick) {
@@ -255,6 +272,8 @@ std::vector<VertexRay> Builder::rays(const Subdivision& base) const {
       if (base.regionSide(e, *watched_region_) != 0)
         blocking.push_back({base.point(base.source(2 * e)), base.point(base.target(2 * e))});
   }
+  // Pieces that rounding collapsed to a point cannot block anything.
+  std::erase_if(blocking, [&](const Segment& x) { return (x.b - x.a).norm() <= tol_; });
   const RayShooter shooter(std::move(blocking));
   const double lead = 1e-9 * scale_;      // start a little upstream of the vertex
   const double overshoot = 1e-9 * scale_;  // end a little past the hit
@@ -398,7 +417,7 @@ void Builder::classifyEdge(const Subdivision& s, std::size_t e, CellGraph& g) co
     return;
   }
   if (term_.on == StopOn::kCrossing && (hasLabel(s, e, kWatched) || hasLabel(s, e, kGoal))) {
-    g.arc(node, hasLabel(s, e, kGoal) ? g.good() : g.bad());
+    g.arc(node, goal_edge_cache_[e] ? g.good() : g.bad());
     return;
   }
   if (const auto hf = freeSide(s, e)) {
@@ -451,7 +470,7 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
     const std::size_t e = h / 2;
     if (term_.on == StopOn::kCrossing) {
       on_watched = on_watched || hasLabel(s, e, kWatched) || hasLabel(s, e, kGoal);
-      on_goal = on_goal || hasLabel(s, e, kGoal);
+      on_goal = on_goal || goal_edge_cache_[e] != 0;
     }
     if (const auto hf = freeSide(s, e); hf && !boundsEdge(s, e)) {
       on_contact = true;
@@ -616,6 +635,10 @@ Backprojection Builder::run() {
   if (term_.on == StopOn::kContact || term_.on == StopOn::kStick)
     for (std::size_t e = 0; e < full.edgeCount(); ++e)
       if (freeSide(full, e) && !boundsEdge(full, e)) goal_edge_cache_[e] = goalContactEdge(full, e);
+  if (term_.on == StopOn::kCrossing)
+    for (std::size_t e = 0; e < full.edgeCount(); ++e)
+      goal_edge_cache_[e] = hasLabel(full, e, kGoal) ||
+                            (hasLabel(full, e, kWatched) && goalContactEdge(full, e));
 
   CellGraph graph;
   classify(full, graph);

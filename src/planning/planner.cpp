@@ -365,27 +365,13 @@ void Search::backprojectAll(int parent, int depth, const Termination& term, cons
 
 std::vector<Segment> Search::alongSurface(std::size_t i, bool toward,
                                           const std::vector<Segment>& contacts) const {
-  // Free runs of the surface's line, each ended (in the direction of motion) by a contact.
   const CSpaceSurface& s = p_.surfaces[i];
   const Vec2 a = s.segment.a, d = s.segment.b - s.segment.a;
-  std::vector<double> ts{0.0, 1.0};
-  for (const BoundaryEdge& e : p_.cspace.boundaryEdges())
-    if (auto t = rayHitsSegment(a, d, Segment{e.a, e.b}); t && *t < 1.0) ts.push_back(*t);
-  std::sort(ts.begin(), ts.end());
-  std::vector<std::pair<double, double>> runs;
-  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
-    if ((ts[k + 1] - ts[k]) * d.norm() < 1e-12 * scale_) continue;
-    if (!p_.cspace.isFree(a + 0.5 * (ts[k] + ts[k + 1]) * d)) continue;
-    if (!runs.empty() && std::abs(runs.back().second - ts[k]) * d.norm() < 1e-12 * scale_)
-      runs.back().second = ts[k + 1];
-    else
-      runs.emplace_back(ts[k], ts[k + 1]);
-  }
-  // Moving away from the camera increases t (segment.a is the end near the camera).
-  std::vector<Segment> out;
-  // The servo holds P̂ within the band, so the contact point may be off the ray by the
-  // band's half-width along the edge: keep a margin of twice that from the piece's ends.
-  const double w = 2.0 * s.band_half_width + 1e-9 * scale_;
+  const double tol = 1e-12 * scale_;
+  // The servo holds P̂ within the band, so the contact point moves along the edge as P̂'s
+  // line shifts across the band; the lines checked below sample that shift, and a small
+  // margin keeps the contacts off the accepted pieces' very ends.
+  const double w = 0.25 * s.band_half_width + 1e-9 * scale_;
   const auto accepted = [&](const Vec2& q) {
     for (const Segment& c : contacts) {
       const Vec2 e = c.b - c.a;
@@ -397,17 +383,59 @@ std::vector<Segment> Search::alongSurface(std::size_t i, bool toward,
     }
     return false;
   };
-  for (const auto& [t0, t1] : runs) {
-    const double end = toward ? t0 : t1;
-    const Vec2 q = a + end * d;
-    // The run must end on a C-obstacle edge, not at the bounds or the clipped end.
+  // The free runs of one line parallel to the surface (shifted by `shift`), each ended in
+  // the direction of motion by a contact that is accepted; as intervals of t along d.
+  const auto acceptedRuns = [&](const Vec2& shift) {
+    const Vec2 o = a + shift;
+    std::vector<double> ts{0.0, 1.0};
+    for (const BoundaryEdge& e : p_.cspace.boundaryEdges())
+      if (auto t = rayHitsSegment(o, d, Segment{e.a, e.b}); t && *t < 1.0) ts.push_back(*t);
+    std::sort(ts.begin(), ts.end());
+    std::vector<std::pair<double, double>> runs;
+    for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+      if ((ts[k + 1] - ts[k]) * d.norm() < tol) continue;
+      if (!p_.cspace.isFree(o + 0.5 * (ts[k] + ts[k + 1]) * d)) continue;
+      if (!runs.empty() && std::abs(runs.back().second - ts[k]) * d.norm() < tol)
+        runs.back().second = ts[k + 1];  // through a point where the line touches
+      else
+        runs.emplace_back(ts[k], ts[k + 1]);
+    }
+    std::vector<std::pair<double, double>> ok;
     const Box& b = p_.cspace.bounds();
-    if (q.x() <= b.lo().x() || q.x() >= b.hi().x() || q.y() <= b.lo().y() || q.y() >= b.hi().y())
-      continue;
-    if ((end == 0.0 || end == 1.0) && p_.cspace.isFree(q + (toward ? -1e-9 : 1e-9) * d)) continue;
-    if (!accepted(q)) continue;
-    out.push_back(Segment{a + t0 * d, a + t1 * d});
+    for (const auto& [t0, t1] : runs) {
+      // Moving away from the camera increases t (segment.a is the end near the camera).
+      const double end = toward ? t0 : t1;
+      const Vec2 q = o + end * d;
+      // The run must end on a C-obstacle edge, not at the bounds or the clipped end.
+      if (q.x() <= b.lo().x() || q.x() >= b.hi().x() || q.y() <= b.lo().y() || q.y() >= b.hi().y())
+        continue;
+      if ((end == 0.0 || end == 1.0) && p_.cspace.isFree(q + (toward ? -1e-9 : 1e-9) * d)) continue;
+      if (accepted(q)) ok.emplace_back(t0, t1);
+    }
+    return ok;
+  };
+  // The centre line and lines across the band (at ±1/2 and ±1 of its largest half-width,
+  // parallel): a point of the surface belongs to the preimage only if the motion along
+  // every one of them ends in an accepted contact. (Otherwise a motion that grazes a
+  // corner on the centre line, such as the feature's own vertex, may end on the face
+  // beside it.)
+  std::vector<std::pair<double, double>> keep = acceptedRuns(Vec2::Zero());
+  if (s.band_half_width > 0.0) {
+    const Vec2 n = rotateCcw90(d.normalized()) * s.band_half_width;
+    for (const Vec2& shift : {n, Vec2(-n), Vec2(0.5 * n), Vec2(-0.5 * n)}) {
+      const auto other = acceptedRuns(shift);
+      std::vector<std::pair<double, double>> both;
+      for (const auto& [a0, a1] : keep)
+        for (const auto& [b0, b1] : other) {
+          const double lo = std::max(a0, b0), hi = std::min(a1, b1);
+          if ((hi - lo) * d.norm() > tol) both.emplace_back(lo, hi);
+        }
+      keep = std::move(both);
+    }
   }
+  std::vector<Segment> out;
+  for (const auto& [t0, t1] : keep)
+    if ((t1 - t0) * d.norm() > 1e-9 * scale_) out.push_back(Segment{a + t0 * d, a + t1 * d});
   return out;
 }
 
@@ -466,7 +494,9 @@ void Search::expand(int index, std::vector<Node>& out) {
       const CSpaceSurface& s = p_.surfaces[i];
       if (!s.in_view) continue;
       const PolygonSet inner = s.band_half_width > 0.0 ? pre.eroded(2.0 * s.band_half_width) : pre;
-      std::vector<Segment> pieces = clipSegment(s.segment, inner);
+      std::vector<Segment> pieces;
+      for (const Segment& piece : clipSegment(s.segment, inner))
+        if ((piece.b - piece.a).norm() > 1e-9 * scale_) pieces.push_back(piece);
       if (pieces.empty()) continue;
       if (!fresh(key("cross", static_cast<int>(i), pieces, 0.0))) continue;
       Termination term;

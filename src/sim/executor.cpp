@@ -11,6 +11,7 @@
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/planning/planner.h"
+#include "vision_force.h"
 #include "watch_geometry.h"
 
 namespace viscon {
@@ -43,8 +44,10 @@ double distanceToSegments(const Vec2& p, const std::vector<Segment>& segments) {
 std::string stepName(const PlanStep& s, int k) {
   std::string what = "step " + std::to_string(k) + " (";
   if (s.action == PlanStep::Action::kAlongSurface)
-    what += std::string("Type II along ") + s.surface + (s.toward_camera ? " toward" : " away from") +
-            " the camera";
+    what += std::string("Type II along ") + s.surface +
+            (s.toward_camera ? " toward" : " away from") + " the camera";
+  else if (s.action == PlanStep::Action::kVisualCompliant)
+    what += "vision + force toward the goal's image";
   else
     what += "move " + format(s.velocity);
   switch (s.stop) {
@@ -52,9 +55,15 @@ std::string stepName(const PlanStep& s, int k) {
       what += s.stop_normal.norm() > 0.0 ? " until contact with normal " + format(s.stop_normal)
                                          : " until contact";
       break;
-    case StopOn::kStick: what += " until stick"; break;
-    case StopOn::kCrossing: what += " until crossing " + s.stop_surface; break;
-    case StopOn::kRegion: what += " until sensed position in a region"; break;
+    case StopOn::kStick:
+      what += " until stick";
+      break;
+    case StopOn::kCrossing:
+      what += " until crossing " + s.stop_surface;
+      break;
+    case StopOn::kRegion:
+      what += " until sensed position in a region";
+      break;
   }
   return what + ")";
 }
@@ -63,12 +72,22 @@ std::string stepName(const PlanStep& s, int k) {
 
 std::string_view toString(FailureReason reason) {
   switch (reason) {
-    case FailureReason::kStartNotFree: return "start_not_free";
-    case FailureReason::kOutsideExpected: return "outside_expected";
-    case FailureReason::kBounds: return "bounds";
-    case FailureReason::kStuck: return "stuck";
-    case FailureReason::kBudget: return "budget";
-    case FailureReason::kMissedGoal: return "missed_goal";
+    case FailureReason::kStartNotFree:
+      return "start_not_free";
+    case FailureReason::kOutsideExpected:
+      return "outside_expected";
+    case FailureReason::kBounds:
+      return "bounds";
+    case FailureReason::kStuck:
+      return "stuck";
+    case FailureReason::kBudget:
+      return "budget";
+    case FailureReason::kMissedGoal:
+      return "missed_goal";
+    case FailureReason::kLostContact:
+      return "lost_contact";
+    case FailureReason::kOutOfView:
+      return "out_of_view";
   }
   return "?";
 }
@@ -84,7 +103,7 @@ bool ExecutorOptions::isValid(std::string* why) const {
 namespace {
 
 struct PreparedStep {
-  enum Kind { kContact, kStick, kCrossing, kRegion, kAlong };
+  enum Kind { kContact, kStick, kCrossing, kRegion, kAlong, kVisionForce };
   Kind kind = kContact;
   int number = 1;  // 1-based
   std::string name;
@@ -92,6 +111,7 @@ struct PreparedStep {
   std::optional<MotionTask> task;  // kContact, kStick; kRegion: shifted per trial
   int feature = -1;                // kCrossing, kAlong
   bool toward_camera = false;      // kAlong
+  Vec2 target = Vec2::Zero();      // kVisionForce: the goal's centre
   double band = 0.0;               // kCrossing: the surface's band half-width (K = 1)
   std::vector<Segment> expected;
   RingSet expected_region;
@@ -150,8 +170,8 @@ Executor::Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& 
   m.visual_px = K * u.visual_px;
   const double theta = K * m.problem.motion.cone_half_angle;
   if (!(theta < 0.5 * std::numbers::pi))
-    throw InputError("inflate " + format(K) + ": the control cone K θ = " +
-                     format(theta * 180.0 / std::numbers::pi) +
+    throw InputError("inflate " + format(K) +
+                     ": the control cone K θ = " + format(theta * 180.0 / std::numbers::pi) +
                      " degrees is not below 90 degrees; expected a smaller factor");
   m.goal_segments = m.problem.goal.segments;
   if (m.problem.goal_is_region) m.goal_region = RingSet(m.problem.goal.region);
@@ -162,6 +182,8 @@ Executor::Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& 
   std::string features;
   for (const SceneFeature& f : scene.features) features += (features.empty() ? "" : ", ") + f.name;
   const auto surfaceIndex = [&](const std::string& name, const std::string& where) {
+    if (!scene.camera)
+      throw InputError(where + ": uses surface '" + name + "', but the scene has no camera");
     const int f = [&] {
       for (std::size_t i = 0; i < m.problem.surfaces.size(); ++i)
         if (m.problem.surfaces[i].name == name) return static_cast<int>(i);
@@ -201,6 +223,20 @@ Executor::Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& 
     p.motion.velocity = s.velocity;
     Termination term;
     term.on = s.stop;
+    if (s.action == PlanStep::Action::kVisualCompliant) {
+      require(Sensing::kVision, where);
+      require(Sensing::kForce, where);
+      if (s.stop != StopOn::kStick || s.expected_segments.empty())
+        throw InputError(where + ": goal-driven vision + force ends on stick in expected segments");
+      if (!scene.camera) throw InputError(where + ": vision + force, but the scene has no camera");
+      if (!m.image) m.image.emplace(scene);
+      p.kind = PreparedStep::kVisionForce;
+      p.target = 0.5 * (s.expected_segments.front().a + s.expected_segments.front().b);
+      if (std::isnan(m.image->image(p.target)))
+        throw InputError(where + ": the goal " + format(p.target) + " is not in the camera's view");
+      m.steps.push_back(std::move(p));
+      continue;
+    }
     if (s.action == PlanStep::Action::kAlongSurface) {
       require(Sensing::kVision, where);
       require(Sensing::kForce, where);
@@ -234,7 +270,8 @@ Executor::Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& 
         break;
       case StopOn::kRegion:
         require(Sensing::kPosition, where);
-        if (s.stop_region.empty()) throw InputError(where + ": the position predicate has no region");
+        if (s.stop_region.empty())
+          throw InputError(where + ": the position predicate has no region");
         p.kind = PreparedStep::kRegion;
         p.stop_region = RingSet(s.stop_region);
         term.region = s.stop_region;
@@ -250,10 +287,18 @@ Executor::~Executor() = default;
 Executor::Executor(Executor&&) noexcept = default;
 Executor& Executor::operator=(Executor&&) noexcept = default;
 
-const Scene& Executor::scene() const { return impl_->scene; }
-const Plan& Executor::plan() const { return impl_->plan; }
-const ExecutorOptions& Executor::options() const { return impl_->options; }
-const ModelWorld& Executor::world() const { return impl_->world; }
+const Scene& Executor::scene() const {
+  return impl_->scene;
+}
+const Plan& Executor::plan() const {
+  return impl_->plan;
+}
+const ExecutorOptions& Executor::options() const {
+  return impl_->options;
+}
+const ModelWorld& Executor::world() const {
+  return impl_->world;
+}
 
 std::uint64_t Executor::trialSeed(std::uint64_t seed, std::uint64_t trial) {
   return sim_detail::mix(seed, trial);
@@ -319,6 +364,7 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
     double eta = std::numeric_limits<double>::quiet_NaN();  // image error, pixels
     std::optional<sim_detail::TrialPolicy> policy;
     std::optional<sim_detail::TrialNormalSensor> sensor;
+    std::optional<sim_detail::ServoOutcome> servo;
     Outcome out;
     RunContext context;
     context.contact = contact;
@@ -379,6 +425,21 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
         out = task.run(x, straight, run_options, context);
         break;
       }
+      case PreparedStep::kVisionForce: {
+        eta = rng.symmetric(visual_px, 0.3);
+        const double tilt = std::abs(rng.symmetric(p.motion.cone_half_angle, 0.3));
+        const Contact at = contact ? *contact : world.contactAt(x);
+        servo = sim_detail::runVisionForce(world, *image, p.target, x, at, eta, tilt,
+                                           p.motion.friction, record);
+        break;
+      }
+    }
+    if (servo) {
+      out.point = servo->point;
+      out.contact = servo->contact;
+      out.path = std::move(servo->path);
+      out.status = servo->kind == sim_detail::ServoOutcome::kBounds ? RunStatus::kBounds
+                                                                    : RunStatus::kOutsideGoal;
     }
     if (record) {
       if (!out.path.empty()) r.path.insert(r.path.end(), out.path.begin() + 1, out.path.end());
@@ -395,6 +456,17 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
       if (policy) text += ", policy " + policy->describe();
       return text + ")";
     };
+    if (servo && servo->kind == sim_detail::ServoOutcome::kNotInContact)
+      return fail(p.number, FailureReason::kLostContact, out.point, sensed,
+                  p.name + " started in free space at " + format(out.point) +
+                      ": there is no contact to keep" + seen());
+    if (servo && servo->kind == sim_detail::ServoOutcome::kLostContact)
+      return fail(p.number, FailureReason::kLostContact, out.point, sensed,
+                  p.name + " reached the convex corner " + format(out.point) +
+                      ", where it would lose contact" + seen());
+    if (servo && servo->kind == sim_detail::ServoOutcome::kOutOfView)
+      return fail(p.number, FailureReason::kOutOfView, out.point, sensed,
+                  p.name + ": P̂ left the field of view at " + format(out.point) + seen());
     switch (out.status) {
       case RunStatus::kGoal:
       case RunStatus::kOutsideGoal:
@@ -415,16 +487,17 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
     if (!inTerminalSet(p, out.point))
       return fail(p.number, FailureReason::kOutsideExpected, out.point, sensed,
                   p.name + " ended at " + format(out.point) + ", " +
-                      format(distanceToTerminalSet(p, out.point)) +
-                      " from its expected set" + seen());
+                      format(distanceToTerminalSet(p, out.point)) + " from its expected set" +
+                      seen());
     x = out.point;
     contact = out.contact;
   }
   const bool in_goal = problem.goal_is_region ? goal_region.containsWithin(x, tolerance)
                                               : distanceToSegments(x, goal_segments) <= tolerance;
   if (!in_goal)
-    return fail(static_cast<int>(steps.size()), FailureReason::kMissedGoal, x, x,
-                "the last step ended at " + format(x) + ", in its expected set but not in the goal");
+    return fail(
+        static_cast<int>(steps.size()), FailureReason::kMissedGoal, x, x,
+        "the last step ended at " + format(x) + ", in its expected set but not in the goal");
   r.success = true;
   r.point = x;
   r.sensed = x;

@@ -22,8 +22,8 @@ Camera2D cameraOf(const Scene& scene) {
 ImageModel::ImageModel(const Scene& scene)
     : camera_(cameraOf(scene)),
       p_hat_(scene.robot.point),
-      bounds_(Vec2(scene.bounds.xmin, scene.bounds.ymin), Vec2(scene.bounds.xmax, scene.bounds.ymax),
-              "world.bounds"),
+      bounds_(Vec2(scene.bounds.xmin, scene.bounds.ymin),
+              Vec2(scene.bounds.xmax, scene.bounds.ymax), "world.bounds"),
       diagonal_((bounds_.hi() - bounds_.lo()).norm()) {
   for (const SceneObstacle& o : scene.obstacles)
     obstacles_.emplace_back(o.polygon, "obstacle " + o.name);
@@ -43,6 +43,13 @@ double ImageModel::offsetPx(int feature, const Vec2& q) const {
   const Projection p = camera_.project(q + p_hat_);
   if (!p.ok()) return std::numeric_limits<double>::quiet_NaN();
   return (p.image.xi - image_[static_cast<std::size_t>(feature)]) / camera_.sensor().pixel_width;
+}
+
+double ImageModel::image(const Vec2& q) const {
+  const Vec2 P = q + p_hat_;
+  if (!camera_.inFieldOfView(P)) return std::numeric_limits<double>::quiet_NaN();
+  const Projection p = camera_.project(P);
+  return p.ok() ? p.image.xi : std::numeric_limits<double>::quiet_NaN();
 }
 
 Vec2 ImageModel::rayDirection(int feature, double offset_px) const {

@@ -27,6 +27,12 @@ class ImageModel {
   int feature(const std::string& name) const;
   /// X'_I(q + p̂) − X'_I(feature), in pixels; NaN when q + p̂ has no image.
   double offsetPx(int feature, const Vec2& q) const;
+  /// X'_I(q + p̂) in metres on the image line; NaN unless q + p̂ is in the field of view.
+  double image(const Vec2& q) const;
+  /// One pixel on the image line, metres.
+  double pixel() const { return camera_.sensor().pixel_width; }
+  /// Unit direction, away from the camera, of the projection ray of image coordinate xi.
+  Vec2 rayDirectionAt(double xi) const { return camera_.rayDirection(xi); }
   /// The camera centre in configuration coordinates (c − p̂).
   Vec2 centre() const { return camera_.centre() - p_hat_; }
   /// Unit direction, away from the camera, of the projection ray whose image is

@@ -21,7 +21,8 @@ bool MonteCarloOptions::isValid(std::string* why) const {
     return false;
   };
   if (trials == 0) return fail("trials must be > 0");
-  if (threads < 0) return fail("threads must be >= 0 (0: one per core), got " + std::to_string(threads));
+  if (threads < 0)
+    return fail("threads must be >= 0 (0: one per core), got " + std::to_string(threads));
   return true;
 }
 
@@ -30,7 +31,8 @@ std::vector<std::string> MonteCarloResults::failureSummary() const {
   for (const TrialFailure& f : failures) ++counts[{f.step, std::string(toString(f.reason))}];
   std::vector<std::string> out;
   for (const auto& [key, n] : counts)
-    out.push_back("step " + std::to_string(key.first) + " " + key.second + ": " + std::to_string(n));
+    out.push_back("step " + std::to_string(key.first) + " " + key.second + ": " +
+                  std::to_string(n));
   return out;
 }
 
@@ -80,15 +82,16 @@ MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOption
     }
     if (options.progress) options.progress(last, n);
   }
-  r.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.ms_per_trial = r.wall_ms / static_cast<double>(n);
   VISCON_CHECK(r.trials - r.successes == r.failures.size(), "a trial neither succeeded nor failed");
 
   // Trajectories for pictures: replay the chosen trials with recording on.
   const auto failed = [&](std::size_t i) {
-    const auto it = std::lower_bound(
-        r.failures.begin(), r.failures.end(), i,
-        [](const TrialFailure& f, std::size_t trial) { return f.trial < trial; });
+    const auto it =
+        std::lower_bound(r.failures.begin(), r.failures.end(), i,
+                         [](const TrialFailure& f, std::size_t trial) { return f.trial < trial; });
     return it != r.failures.end() && it->trial == i;
   };
   std::vector<std::size_t> chosen;

@@ -12,10 +12,14 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json point(const Vec2& p) { return ordered_json::array({p.x(), p.y()}); }
+ordered_json point(const Vec2& p) {
+  return ordered_json::array({p.x(), p.y()});
+}
 
 // Timings are measurements: a few significant digits are all they carry.
-double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+double rounded(double v, double unit) {
+  return std::round(v / unit) * unit;
+}
 
 }  // namespace
 

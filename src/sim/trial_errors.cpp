@@ -50,12 +50,14 @@ TrialPolicy::TrialPolicy(SplitMix64& rng, const ModelWorld& world, const Vec2& v
   } else if (u < 0.6) {
     kind_ = kSwitching;
     switches_ = 1 + static_cast<int>(rng.next() % 4);
-    for (int i = 0; i < switches_; ++i) times_[static_cast<std::size_t>(i)] = rng.uniform(0.0, scale);
+    for (int i = 0; i < switches_; ++i)
+      times_[static_cast<std::size_t>(i)] = rng.uniform(0.0, scale);
     std::sort(times_.begin(), times_.begin() + switches_);
     // Equal draws are vanishingly rare; keep the times strictly increasing.
     for (int i = 1; i < switches_; ++i)
-      times_[static_cast<std::size_t>(i)] = std::max(
-          times_[static_cast<std::size_t>(i)], std::nextafter(times_[static_cast<std::size_t>(i - 1)], kInf));
+      times_[static_cast<std::size_t>(i)] =
+          std::max(times_[static_cast<std::size_t>(i)],
+                   std::nextafter(times_[static_cast<std::size_t>(i - 1)], kInf));
     if (times_[0] <= 0.0) times_[0] = 1e-9 * scale;
   } else if (u < 0.85) {
     kind_ = kRandom;
@@ -86,8 +88,8 @@ double TrialPolicy::choose(const PolicyEvent& event) {
     case kConstant:
       return s_;
     case kSwitching: {
-      const auto passed = std::upper_bound(times_.begin(), times_.begin() + switches_, event.time) -
-                          times_.begin();
+      const auto passed =
+          std::upper_bound(times_.begin(), times_.begin() + switches_, event.time) - times_.begin();
       return passed % 2 == 0 ? s_ : -s_;
     }
     case kRandom:
@@ -146,8 +148,10 @@ Vec2 TrialNormalSensor::sense(const Vec2& a, const Vec2& b) {
   Vec2 n = a;
   if (a != b) {
     const double u = rng_.uniform();
-    if (u < 0.4) n = a;
-    else if (u < 0.8) n = b;
+    if (u < 0.4)
+      n = a;
+    else if (u < 0.8)
+      n = b;
     else {
       const Vec2 m = (1.0 - (u - 0.8) / 0.2) * a + ((u - 0.8) / 0.2) * b;
       n = m.norm() > 1e-12 ? Vec2(m.normalized()) : a;

@@ -52,8 +52,7 @@ class TrialPolicy final : public VelocityPolicy {
   };
   /// Draws a policy for a motion in `world` with commanded unit direction `v` and cone θ;
   /// `scale` is the length (= time) over which motions happen (the bounds' diagonal).
-  TrialPolicy(SplitMix64& rng, const ModelWorld& world, const Vec2& v, double theta,
-              double scale);
+  TrialPolicy(SplitMix64& rng, const ModelWorld& world, const Vec2& v, double theta, double scale);
 
   void reset() override;
   double choose(const PolicyEvent& event) override;

@@ -58,3 +58,33 @@ add_test(NAME app_plan_missing_scene COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe
          "-DARGS=plan;${CMAKE_CURRENT_BINARY_DIR}/no_such_scene.yaml" -DEXPECT_RC=2
          -DEXPECT_MESSAGE=no_such_scene.yaml
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# `viscon simulate`: a plan that succeeds, stress failures, and bad input.
+set(sim_data ${PROJECT_SOURCE_DIR}/tests/sim/data)
+add_test(NAME app_simulate COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DSCENE=${sim_data}/fig3.yaml -DPLAN=${sim_data}/fig3_vision.json
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/simulate
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_simulate.cmake)
+function(viscon_simulate_error name message)
+  add_test(NAME app_simulate_${name} COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+           "-DARGS=simulate;${ARGN}" -DEXPECT_RC=2 "-DEXPECT_MESSAGE=${message}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+set(fig3_args ${sim_data}/fig3.yaml --plan ${sim_data}/fig3_vision.json --seed 1)
+viscon_simulate_error(other_scene "not for scene 'wide_hole'"
+                      ${sim_data}/wide_hole.yaml --plan ${sim_data}/fig3_vision.json
+                      --trials 10 --seed 1)
+viscon_simulate_error(unknown_surface "unknown surface 'Z'"
+                      ${sim_data}/fig3.yaml --plan ${CMAKE_CURRENT_SOURCE_DIR}/data/plan_unknown_surface.json
+                      --trials 10 --seed 1)
+viscon_simulate_error(malformed_plan "malformed_plan.json:7:1: malformed JSON"
+                      ${sim_data}/fig3.yaml --plan ${CMAKE_CURRENT_SOURCE_DIR}/data/malformed_plan.json
+                      --trials 10 --seed 1)
+viscon_simulate_error(missing_plan "no_such_plan.json: cannot read"
+                      ${sim_data}/fig3.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/no_such_plan.json
+                      --trials 10 --seed 1)
+viscon_simulate_error(zero_trials "--trials: expected a positive number" ${fig3_args} --trials 0)
+viscon_simulate_error(negative_trials "--trials: expected a positive number" ${fig3_args} --trials -5)
+viscon_simulate_error(unknown_world "unknown world 'moon'" ${fig3_args} --trials 10 --world moon)
+viscon_simulate_error(physics_world "not available yet" ${fig3_args} --trials 10 --world physics)
+viscon_simulate_error(bad_inflate "--inflate" ${fig3_args} --trials 10 --inflate 0)
+viscon_simulate_error(no_plan_option "--plan" ${sim_data}/fig3.yaml --trials 10 --seed 1)

@@ -13,8 +13,8 @@
 namespace viscon {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
+using ::testing::HasSubstr;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -71,7 +71,14 @@ Plan everyKind() {
   stick.expected_segments = {{{0, 0}, {1, 0}}};
   stick.preimage = rectangle(0, 0, 1, 1);
 
-  p.steps = {visual, along, normal, region, stick};
+  PlanStep converge;
+  converge.action = PlanStep::Action::kVisualCompliant;
+  converge.velocity = Vec2::Zero();
+  converge.stop = StopOn::kStick;
+  converge.expected_segments = {{{0.4, 0}, {0.6, 0}}};
+  converge.preimage_segments = {{{0, 0}, {1, 0}}, {{1, 0}, {1, 1}}};
+
+  p.steps = {visual, along, normal, region, stick, converge};
   return p;
 }
 
@@ -86,9 +93,13 @@ std::string errorOf(const std::string& text) {
 }
 
 // The plan as a JSON value, to edit.
-json base() { return json::parse(planToJson(everyKind())); }
+json base() {
+  return json::parse(planToJson(everyKind()));
+}
 
-std::string errorOfJson(const json& j) { return errorOf(j.dump()); }
+std::string errorOfJson(const json& j) {
+  return errorOf(j.dump());
+}
 
 bool sameSet(const PolygonSet& a, const PolygonSet& b) {
   return a.difference(b).empty() && b.difference(a).empty();
@@ -135,11 +146,15 @@ TEST(PlanReader, ReadsAPlannerFile) {
   const Plan p = readPlanFile(std::string(VISCON_SIM_TEST_DATA) + "/fig3_vision.json");
   EXPECT_EQ(p.scene, "fig3");
   EXPECT_EQ(p.status, PlanStatus::kFound);
-  ASSERT_EQ(p.steps.size(), 2u);
+  ASSERT_EQ(p.steps.size(), 3u);
   EXPECT_EQ(p.steps[0].stop, StopOn::kCrossing);
-  EXPECT_EQ(p.steps[0].stop_surface, "B");
-  EXPECT_EQ(p.steps[1].stop, StopOn::kStick);
+  EXPECT_EQ(p.steps[0].stop_surface, "A");
+  EXPECT_EQ(p.steps[1].action, PlanStep::Action::kAlongSurface);
+  EXPECT_EQ(p.steps[1].surface, "A");
+  EXPECT_FALSE(p.steps[1].toward_camera);
+  EXPECT_EQ(p.steps[2].stop, StopOn::kStick);
   EXPECT_GT(p.steps[0].preimage.area(), 0.5);
+  EXPECT_GT(p.steps[1].preimageSize(), 0.5);
 }
 
 TEST(PlanReader, MalformedJsonNamesTheFileAndLine) {
@@ -175,13 +190,10 @@ TEST(PlanReader, RejectsUnknownNames) {
   EXPECT_THAT(errorOfJson(j), HasSubstr("sensing[2]: unknown sensing 'sonar'"));
 }
 
-TEST(PlanReader, RejectsWhatThisVersionCannotExecute) {
+TEST(PlanReader, RejectsTimePredicates) {
   json j = base();
   j["steps"][4]["terminate"] = {{"on", "time"}, {"seconds", 2}};
   EXPECT_THAT(errorOfJson(j), HasSubstr("steps[4].terminate.on: 'time' is not supported"));
-  j = base();
-  j["steps"][1]["action"] = "visual_compliant";
-  EXPECT_THAT(errorOfJson(j), HasSubstr("steps[1].action: 'visual_compliant' is not supported"));
 }
 
 TEST(PlanReader, RejectsMissingAndWrongFields) {
@@ -202,7 +214,8 @@ TEST(PlanReader, RejectsMissingAndWrongFields) {
   EXPECT_THAT(errorOfJson(j), HasSubstr("scene: got number; expected a string"));
   j = base();
   j["steps"][2]["terminate"]["cone_deg"] = 95;
-  EXPECT_THAT(errorOfJson(j), HasSubstr("steps[2].terminate.cone_deg: got 95; expected degrees in [0, 90)"));
+  EXPECT_THAT(errorOfJson(j),
+              HasSubstr("steps[2].terminate.cone_deg: got 95; expected degrees in [0, 90)"));
   j = base();
   j["steps"][2]["terminate"].erase("normal");
   EXPECT_THAT(errorOfJson(j), HasSubstr("steps[2].terminate.normal: missing"));
@@ -219,9 +232,13 @@ TEST(PlanReader, RejectsBadGeometry) {
   j["steps"][0]["velocity"] = {0, 0};
   EXPECT_THAT(errorOfJson(j), HasSubstr("steps[0].velocity: zero vector"));
   j["steps"][0]["velocity"] = {1, 0, 0};
-  EXPECT_THAT(errorOfJson(j), HasSubstr("steps[0].velocity: got an array of 3 values; expected [x, y]"));
+  EXPECT_THAT(errorOfJson(j),
+              HasSubstr("steps[0].velocity: got an array of 3 values; expected [x, y]"));
   j["steps"][0]["velocity"] = {1, "up"};
   EXPECT_THAT(errorOfJson(j), HasSubstr("steps[0].velocity[1]: got string; expected a number"));
+  j = base();
+  j["steps"][5]["target"] = {0.5};
+  EXPECT_THAT(errorOfJson(j), HasSubstr("steps[5].target: got an array of 1 values"));
   j = base();
   j["steps"][0]["expected"]["segments"][0] = {{0.5, 0.5}, {0.5, 0.5}};
   EXPECT_THAT(errorOfJson(j), HasSubstr("steps[0].expected.segments[0]: zero length"));

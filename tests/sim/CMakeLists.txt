@@ -8,7 +8,6 @@ viscon_add_test(sim_allocation_test SOURCES allocation_test.cpp
 # The plan executor, Monte Carlo and the results file (plans in data/, README.md there).
 set(sim_test_paths
     VISCON_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    VISCON_PLANNING_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/planning/data"
     VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 viscon_add_test(sim_executor_test SOURCES executor_test.cpp LIBS viscon::sim viscon::io GTest::gmock)
 target_compile_definitions(sim_executor_test PRIVATE ${sim_test_paths})

@@ -20,7 +20,13 @@ using ::testing::HasSubstr;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Scene fig3() { return readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene; }
+// The scenes and plans of tests/sim/data (README.md there).
+Scene simScene(const std::string& name) {
+  return readSceneFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".yaml").scene;
+}
+Scene fig3() {
+  return simScene("fig3");
+}
 Plan simPlan(const std::string& name) {
   return readPlanFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".json");
 }
@@ -110,7 +116,7 @@ Plan regionPlan() {
 }
 
 TEST(Executor, RejectsAPlanForAnotherScene) {
-  const Scene wide = readSceneFile(std::string(VISCON_PLANNING_TEST_DATA) + "/wide_hole.yaml").scene;
+  const Scene wide = simScene("wide_hole");
   EXPECT_THAT(errorOf(wide, simPlan("fig3_vision")),
               HasSubstr("the plan is for scene 'fig3', not for scene 'wide_hole'"));
 }
@@ -119,9 +125,8 @@ TEST(Executor, RejectsAnUnknownSurface) {
   Plan p = simPlan("fig3_vision");
   p.steps[0].stop_surface = "Z";
   EXPECT_THAT(errorOf(fig3(), p),
-              HasSubstr("plan step 1: unknown surface 'Z'; the scene's features are A, B"));
-  p = simPlan("friction_vision");
-  p.scene = "fig3";
+              HasSubstr("plan step 1: unknown surface 'Z'; the scene's features are A"));
+  p = simPlan("fig3_vision");
   p.steps[1].surface = "C";
   EXPECT_THAT(errorOf(fig3(), p), HasSubstr("plan step 2: unknown surface 'C'"));
 }
@@ -134,8 +139,13 @@ TEST(Executor, RejectsPlansWithNothingToExecute) {
   p.steps.clear();
   EXPECT_THAT(errorOf(fig3(), p), HasSubstr("the plan has no steps"));
   p = simPlan("fig3_vision");
-  p.steps[1].expected_segments.clear();
-  EXPECT_THAT(errorOf(fig3(), p), HasSubstr("plan step 2: no expected set"));
+  p.steps[2].expected_segments.clear();
+  EXPECT_THAT(errorOf(fig3(), p), HasSubstr("plan step 3: no expected set"));
+  p = simPlan("fig3_vision");
+  p.steps[2].action = PlanStep::Action::kVisualCompliant;
+  p.steps[2].expected_segments = {{{0.9, 1.4}, {0.95, 1.45}}};  // behind the camera's view
+  EXPECT_THAT(errorOf(fig3(), p), HasSubstr("plan step 3: the goal"));
+  EXPECT_THAT(errorOf(fig3(), p), HasSubstr("is not in the camera's view"));
 }
 
 TEST(Executor, RejectsSensingThePlanDoesNotList) {
@@ -149,7 +159,8 @@ TEST(Executor, RejectsAnInflatedConePast90Degrees) {
   o.inflate = 9.0;  // 10° × 9 = 90°
   EXPECT_THAT(errorOf(fig3(), simPlan("fig3_vision"), o), HasSubstr("not below 90 degrees"));
   o.inflate = 0.0;
-  EXPECT_THAT(errorOf(fig3(), simPlan("fig3_vision"), o), HasSubstr("inflate must be finite and > 0"));
+  EXPECT_THAT(errorOf(fig3(), simPlan("fig3_vision"), o),
+              HasSubstr("inflate must be finite and > 0"));
 }
 
 TEST(Executor, TrialsAreDeterministicAndIndependent) {
@@ -193,7 +204,7 @@ TEST(Executor, VisualCrossingFiresInsideTheResolutionBand) {
   const SceneCamera& c = *scene.camera;
   const Camera2D camera = Camera2D::fromCentre(c.center, c.look, c.focal_length,
                                                LineSensor::fromSize(c.width, c.pixels));
-  const double feature = camera.project(scene.feature("B")->point).image.xi;
+  const double feature = camera.project(scene.feature("A")->point).image.xi;
   const double pixel = camera.sensor().pixel_width;
   for (const double k : {1.0, 2.0}) {
     ExecutorOptions o;
@@ -280,6 +291,44 @@ TEST(Executor, PositionPredicateFiresWithinEpsilon) {
   EXPECT_GT(outside, 0);
 }
 
+// Goal-driven vision + force (paper §5, fig4): from a contact on the pocket's floor or on
+// the left block's wall, the servo slides along the contact, across the concave corner,
+// and stops where P̂'s image is the goal's within K visual_px pixels.
+TEST(Executor, VisionForceConvergesOnTheGoalsImage) {
+  const Scene scene = simScene("fig4");
+  const SceneCamera& c = *scene.camera;
+  const Camera2D camera = Camera2D::fromCentre(c.center, c.look, c.focal_length,
+                                               LineSensor::fromSize(c.width, c.pixels));
+  const double goal = camera.project(Vec2(0.0, 0.0)).image.xi;
+  const double pixel = camera.sensor().pixel_width;
+  for (const double k : {1.0, 2.0}) {
+    ExecutorOptions o;
+    o.inflate = k;
+    const Executor e(scene, simPlan("fig4_vision"), o);
+    int from_wall = 0, succeeded = 0;
+    for (std::uint64_t i = 0; i < 2000; ++i) {
+      const TrialResult t = e.runTrial(13, i, true);
+      if (k == 1.0) {
+        ASSERT_TRUE(t.success) << t.detail;
+      }
+      if (!t.success) continue;
+      ++succeeded;
+      ASSERT_EQ(t.step_ends.size(), 2u);
+      EXPECT_NEAR(t.point.y(), 0.0, 1e-12);
+      EXPECT_LE(std::abs(camera.project(t.point).image.xi - goal) / pixel, k * (1 + 1e-9));
+      if (std::abs(t.step_ends[0].x() + 0.3) < 1e-12 && t.step_ends[0].y() > 1e-9) {
+        ++from_wall;
+        // It went down the wall into the corner, then along the floor.
+        EXPECT_NE(std::find(t.path.begin(), t.path.end(), Vec2(-0.3, 0.0)), t.path.end());
+      }
+    }
+    EXPECT_GT(succeeded, 1000);
+    if (k == 2.0) {
+      EXPECT_GT(from_wall, 0);
+    }
+  }
+}
+
 TEST(Executor, FailureReasonsHaveStableCodes) {
   EXPECT_EQ(toString(FailureReason::kStartNotFree), "start_not_free");
   EXPECT_EQ(toString(FailureReason::kOutsideExpected), "outside_expected");
@@ -287,6 +336,8 @@ TEST(Executor, FailureReasonsHaveStableCodes) {
   EXPECT_EQ(toString(FailureReason::kStuck), "stuck");
   EXPECT_EQ(toString(FailureReason::kBudget), "budget");
   EXPECT_EQ(toString(FailureReason::kMissedGoal), "missed_goal");
+  EXPECT_EQ(toString(FailureReason::kLostContact), "lost_contact");
+  EXPECT_EQ(toString(FailureReason::kOutOfView), "out_of_view");
 }
 
 }  // namespace

@@ -604,5 +604,119 @@ TEST(MotionTask, AgreesWithProjectedEulerWithoutFriction) {
   EXPECT_GT(with_contacts, 30);
 }
 
+// ---------------------------------------------------------------------------------------
+// What a run is told besides its start (RunContext), and shifted watched sets.
+
+// A point dropped on a 45° ramp hanging above a floor slides off the ramp's lower corner
+// and falls onto the floor.
+struct RampScene {
+  CSpace cs = pointSpace(Box({-1, -0.2}, {1, 1.5}),
+                         {Polygon::rectangle(Box({-1, -0.2}, {1, 0})),
+                          Polygon({{-0.3, 0.3}, {0.0, 0.3}, {-0.3, 0.6}}, "ramp")});
+  ModelWorld world{cs};
+};
+
+// A force sensor that reports one fixed normal, whatever it touches.
+class FixedSensor final : public NormalSensor {
+ public:
+  explicit FixedSensor(const Vec2& n) : n_(n) {}
+  void reset() override { resets++; }
+  Vec2 sense(const Vec2&, const Vec2&) override {
+    ++calls;
+    return n_;
+  }
+  int calls = 0, resets = 0;
+
+ private:
+  Vec2 n_;
+};
+
+TEST(MotionTask, NormalConditionEndsOnlyOnContactsWithThatNormal) {
+  const RampScene s;
+  const MotionModel m = motionOf({0, -1}, 0.0);
+  ConstantPolicy down(0.0);
+  // Any contact: the ramp at x = -0.15 (its hypotenuse is x + y = 0.3).
+  const Outcome ramp = MotionTask(s.world, m, stopOn(StopOn::kContact), {}).run({-0.15, 1}, down);
+  EXPECT_NEAR(ramp.point.y(), 0.45, 1e-12);
+  // Only normals within 5° of +y: the ramp (45° off) is compliant; the point slides down it,
+  // leaves at its corner (0, 0.3) and ends on the floor below.
+  Termination floor = stopOn(StopOn::kContact);
+  floor.normal = Vec2(0, 2);  // any length
+  floor.normal_cone = 5.0 * kDeg;
+  const MotionTask task(s.world, m, floor, {});
+  RunOptions record;
+  record.record_path = true;
+  const Outcome out = task.run({-0.15, 1}, down, record);
+  EXPECT_EQ(out.point, Vec2(0, 0));
+  ASSERT_GE(out.path.size(), 4u);
+  EXPECT_NEAR(out.path[1].y(), 0.45, 1e-12);  // touched the ramp first
+  EXPECT_EQ(out.path[2], Vec2(0, 0.3));       // its corner
+  // A sensor that reads +y everywhere ends the motion at the ramp, the first contact.
+  FixedSensor up(Vec2(0, 1));
+  RunContext context;
+  context.normal_sensor = &up;
+  const Outcome sensed = task.run({-0.15, 1}, down, {}, context);
+  EXPECT_NEAR(sensed.point.y(), 0.45, 1e-12);
+  EXPECT_EQ(up.calls, 1);
+  EXPECT_EQ(up.resets, 1);
+  // One reading -y everywhere never fires: the point ends stuck on the floor.
+  FixedSensor wrong(Vec2(0, -1));
+  context.normal_sensor = &wrong;
+  EXPECT_EQ(task.run({-0.15, 1}, down, {}, context).status, RunStatus::kStuck);
+  EXPECT_GE(wrong.calls, 3);  // ramp, its corner, the floor
+}
+
+TEST(MotionTask, ContinuesFromWhereAPreviousRunStopped) {
+  // A slanted edge whose hit points are rounded, so they need not lie on it exactly.
+  const CSpace cs =
+      pointSpace(Box({0, 0}, {10, 10}), {Polygon({{1, 1}, {9, 1}, {9, 1 + 8.0 / 3.0}}, "wedge")});
+  const ModelWorld world(cs);
+  const MotionTask drop(world, motionOf({0, -1}, 0.0), stopOn(StopOn::kContact), {});
+  const MotionTask again(world, motionOf({0.3, -1}, 0.0), stopOn(StopOn::kContact), {});
+  ConstantPolicy down(0.0);
+  int off_edge = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Outcome first = drop.run({1.5 + 0.0371 * k, 9}, down);
+    ASSERT_EQ(first.status, RunStatus::kOutsideGoal);
+    ASSERT_FALSE(first.contact.free());
+    off_edge += world.locate(first.point) != Containment::kBoundary;
+    // Told the contact, a guarded move starting there ends at once, where it started.
+    RunContext context;
+    context.contact = first.contact;
+    const Outcome second = again.run(first.point, down, {}, context);
+    EXPECT_EQ(second.status, RunStatus::kOutsideGoal);
+    EXPECT_EQ(second.time, 0.0);
+    EXPECT_EQ(second.point, first.point);
+    EXPECT_EQ(second.contact.edge, first.contact.edge);
+  }
+  EXPECT_GT(off_edge, 0);  // why the contact must be passed on
+}
+
+TEST(MotionTask, ShiftedWatchMovesTheWatchedSetOnly) {
+  const BlockScene s;
+  ConstantPolicy down(0.0);
+  Termination term = stopOn(StopOn::kRegion);
+  term.region = PolygonSet(Box({4, 4}, {6, 6}));
+  const MotionTask task(s.world, motionOf({0, -1}, 0.0), term, {});
+  EXPECT_NEAR(task.run({5, 9}, down).point.y(), 6.0, 1e-12);
+  // A sensed position with error e = (0, −0.5) reads inside Q once x ∈ Q − e.
+  const MotionTask shifted = task.shiftedWatch({0.0, 0.5});
+  const Outcome out = shifted.run({5, 9}, down);
+  EXPECT_EQ(out.status, RunStatus::kOutsideGoal);  // no goal: the predicate fired
+  EXPECT_NEAR(out.point.y(), 6.5, 1e-12);
+  EXPECT_NEAR(task.run({5, 9}, down).point.y(), 6.0, 1e-12);  // the original is unchanged
+  // Sliding into a shifted region along the block's top.
+  Termination on_top = stopOn(StopOn::kRegion);
+  on_top.region = PolygonSet(Box({5, 2}, {6, 4}));
+  const MotionTask slide(s.world, motionOf({1, -1}, 0.0), on_top, {});
+  EXPECT_NEAR(slide.shiftedWatch({0.5, 0}).run({2, 4}, down).point.x(), 5.5,
+              2 * s.world.tolerance());
+  // Crossing segments move too.
+  Termination cross = stopOn(StopOn::kCrossing);
+  cross.crossings = {{{0.5, 5}, {9.5, 5}}};
+  const MotionTask line(s.world, motionOf({0, -1}, 0.0), cross, {});
+  EXPECT_NEAR(line.shiftedWatch({0, 1}).run({5, 9}, down).point.y(), 6.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace viscon

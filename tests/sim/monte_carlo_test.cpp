@@ -19,10 +19,13 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Scene sceneFile(const std::string& path) { return readSceneFile(path).scene; }
-Scene fig3() { return sceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml"); }
-Scene planningScene(const std::string& name) {
-  return sceneFile(std::string(VISCON_PLANNING_TEST_DATA) + "/" + name + ".yaml");
+// The scenes and plans of tests/sim/data (README.md there): the plans were made on these
+// copies of the scenes, so the tests stay valid when the example scenes change.
+Scene simScene(const std::string& name) {
+  return readSceneFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".yaml").scene;
+}
+Scene fig3() {
+  return simScene("fig3");
 }
 Plan simPlan(const std::string& name) {
   return readPlanFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".json");
@@ -54,28 +57,37 @@ TEST(MonteCarlo, Fig3VisionPlanSucceedsInEveryTrial) {
   EXPECT_GT(r.ms_per_trial, 0.0);
 }
 
+TEST(MonteCarlo, Fig4VisionForcePlanSucceedsInEveryTrial) {
+  expectAllSucceed(monteCarlo(simScene("fig4"), simPlan("fig4_vision"), 10000));
+}
+
 TEST(MonteCarlo, TypeTwoPlanSucceedsInEveryTrial) {
-  expectAllSucceed(monteCarlo(planningScene("friction"), simPlan("friction_vision"), 10000));
+  expectAllSucceed(monteCarlo(simScene("friction"), simPlan("friction_vision"), 10000));
 }
 
 TEST(MonteCarlo, ForceOnlyPlansSucceedInEveryTrial) {
-  expectAllSucceed(monteCarlo(planningScene("wide_hole"), simPlan("wide_hole_force"), 10000));
+  expectAllSucceed(monteCarlo(simScene("wide_hole"), simPlan("wide_hole_force"), 10000));
   expectAllSucceed(
-      monteCarlo(planningScene("start_above_hole"), simPlan("start_above_hole_force"), 10000));
+      monteCarlo(simScene("start_above_hole"), simPlan("start_above_hole_force"), 10000));
 }
 
-// The planner as it is now: its fig3 plans, vision + force and (when it finds one)
-// force-only, executed as they come out of the search.
+// The planner as it is now: its plans for the example fig3, vision + force and (when it
+// finds one) force-only, executed as they come out of the search.
 TEST(MonteCarlo, PlansTheSearchFindsOnFig3Succeed) {
-  const Scene scene = fig3();
+  const Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene;
   const Plan vision = plan(scene);
   ASSERT_EQ(vision.status, PlanStatus::kFound) << vision.message;
   expectAllSucceed(monteCarlo(scene, vision, 10000));
-  PlannerOptions force;
+  PlannerOptions force;  // a quick search (the planner's tests search more widely)
   force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
+  force.uniform_directions = 16;
+  force.critical_directions = 8;
+  force.max_steps = 5;
   const Plan f = plan(scene, force);
-  if (f.status == PlanStatus::kFound) expectAllSucceed(monteCarlo(scene, f, 10000));
-  else EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
+  if (f.status == PlanStatus::kFound)
+    expectAllSucceed(monteCarlo(scene, f, 10000));
+  else
+    EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
 }
 
 TEST(MonteCarlo, InflatedErrorsProduceReportedFailures) {
@@ -111,13 +123,13 @@ TEST(MonteCarlo, InflatedErrorsProduceReportedFailures) {
 // A known bad plan (tests/sim/data/README.md): Type II along the ray through the hole's rim
 // corner A. The executor detects the landings on the block's top at step 2.
 TEST(MonteCarlo, TypeTwoThroughTheFeatureCornerIsCaught) {
-  const MonteCarloResults r = monteCarlo(planningScene("wide_hole"), simPlan("wide_hole_vision"), 2000);
+  const MonteCarloResults r = monteCarlo(simScene("wide_hole"), simPlan("wide_hole_vision"), 2000);
   EXPECT_GT(r.failures.size(), 0u);
   for (const TrialFailure& f : r.failures) {
     EXPECT_EQ(f.step, 2);
     EXPECT_EQ(f.reason, FailureReason::kOutsideExpected);
-    EXPECT_NEAR(f.point.y(), 0.4, 1e-9);           // on the block's top ...
-    EXPECT_NEAR(f.point.x(), -0.15, 2e-3);         // ... within the band's width of A
+    EXPECT_NEAR(f.point.y(), 0.4, 1e-9);    // on the block's top ...
+    EXPECT_NEAR(f.point.x(), -0.15, 2e-3);  // ... within the band's width of A
   }
 }
 

@@ -36,7 +36,8 @@ TEST(ResultsJson, WritesTheDesignFormat) {
   EXPECT_EQ(j["successes"], 8);
   ASSERT_EQ(j["failures"].size(), 2u);
   // trials − successes == len(failures)
-  EXPECT_EQ(j["trials"].get<int>() - j["successes"].get<int>(), static_cast<int>(j["failures"].size()));
+  EXPECT_EQ(j["trials"].get<int>() - j["successes"].get<int>(),
+            static_cast<int>(j["failures"].size()));
   const auto& f = j["failures"][0];
   EXPECT_EQ(f["trial"], 3);
   EXPECT_EQ(f["step"], 2);

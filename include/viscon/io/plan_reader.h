@@ -16,10 +16,10 @@ namespace viscon {
 /// other than "viscon-plan/1", a missing required key (scene, status, sensing, steps, and
 /// per step action, terminate, expected, and the keys its action and predicate need), a
 /// value of the wrong type or out of range (a zero or non-finite velocity, a cone_deg outside
-/// [0, 90)), an unknown status, sensing, action, direction or terminate.on, an action or
-/// predicate the format names but this version cannot execute (visual_compliant, time), and
-/// an invalid polygon in a region. Unknown keys are ignored (preimage_area and
-/// preimage_length are derived from the preimage).
+/// [0, 90)), an unknown status, sensing, action, direction or terminate.on, the predicate
+/// `time` (which Plan cannot hold), and an invalid polygon in a region. Unknown keys are
+/// ignored (preimage_area and preimage_length are derived from the preimage, a
+/// visual_compliant step's `target` from its expected set; a target [x, y] is validated).
 ///
 /// Round trip: parsePlanJson(planToJson(p)) has p's status, scene, sensing, planning_ms,
 /// message, backprojections and steps; regions are the same point sets (their polygons are

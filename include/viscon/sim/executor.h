@@ -21,7 +21,7 @@ struct ExecutorOptions {
   /// K: multiplies every error bound — start radius ρ, control cone θ, position sensing ε,
   /// force-normal error δ and visual_px. Finite, > 0; K θ must stay below 90°.
   double inflate = 1.0;
-  /// Safety caps for each step's run in the model world.
+  /// Safety caps for each step's run in the model world (record_path is set per trial).
   RunOptions run;
 
   bool isValid(std::string* why = nullptr) const;
@@ -36,9 +36,11 @@ enum class FailureReason {
   kStuck,            ///< it stuck while its predicate does not watch sticking
   kBudget,           ///< RunOptions::max_events or max_time ran out
   kMissedGoal,       ///< the last step ended in its expected set but not in the scene goal
+  kLostContact,      ///< vision + force: no contact to keep, or the contact turned convex
+  kOutOfView,        ///< vision + force: P̂ left the camera's field of view
 };
 /// A stable snake_case code for files: "start_not_free", "outside_expected", "bounds",
-/// "stuck", "budget", "missed_goal".
+/// "stuck", "budget", "missed_goal", "lost_contact", "out_of_view".
 std::string_view toString(FailureReason reason);
 
 /// The outcome of one trial.
@@ -76,17 +78,28 @@ struct TrialResult {
 ///   visual_px pixels (30 % at an extreme), constant over the step, so the sensed image
 ///   crosses the feature's image exactly where the true configuration crosses the projection
 ///   ray at image offset η: a witness segment inside the resolution band, located exactly by
-///   the event-driven world (never late);
+///   the event-driven world (never late). Where that ray is hidden behind an obstacle but
+///   the feature's own ray is not (beyond an occluding feature such as a rim corner, one side
+///   of the band is hidden), P̂ vanishes or appears at the feature's image as it crosses the
+///   feature's ray, and that is the crossing;
 /// - Type II (kAlongSurface): the servo holds the image of P̂ inside the band — P̂ moves on
 ///   the straight line from the step's start (image offset η0, the crossing's error) to
 ///   where the projection ray at a drawn offset η1 ∈ [−K, K] · visual_px first meets the
 ///   free-space boundary, so its image offset stays between η0 and η1; it stops at the first
-///   contact.
+///   contact;
+/// - goal-driven vision + force (kVisualCompliant, paper §5): the servo keeps the contact and
+///   slides along the contact edges, across concave corners, toward the goal centre's image,
+///   and stops (the stick predicate) where the sensed image error vanishes: where the true
+///   image is the goal's minus an error η ∈ [−K, K] · visual_px pixels. Its force controller
+///   commands the edge's tangent tilted into the edge by up to Kθ; with friction it sticks at
+///   once if that tilt reaches 90° − atan μ. A convex corner (contact lost) or P̂ leaving the
+///   field of view is a failure.
 /// Sticking and contact are sensed exactly (the force sensor sees them).
 ///
 /// The check after each step is the simulator's ground truth (the true configuration),
 /// against the terminal set the planner proved: within 1e-7 × the bounds' diagonal of the
-/// step's expected segments for contact and stick steps; for visual steps within 2 w
+/// step's expected segments for steps that end on contact or stick (Type II and vision +
+/// force included); for visual steps within 2 w
 /// (w: the surface's band half-width at K = 1) of the expected segments along and across
 /// them, or in the next step's preimage; for position steps in the expected region or
 /// within ε of the sensed region Q. The last step must also end in the scene goal.
@@ -96,8 +109,9 @@ class Executor {
   /// scene (names differ), a plan whose status is not "found" or that has no steps, a step
   /// naming a surface the scene lacks (or one out of the camera's view, or a scene without a
   /// camera), a step with no expected set, a step using vision or position sensing that the
-  /// plan's sensing does not list, or invalid options. Building costs one makeProblem(scene)
-  /// (the C-space) and a few exact set operations per step.
+  /// plan's sensing does not list, a visual_compliant step whose goal is out of view, or
+  /// invalid options. Building costs one makeProblem(scene) (the C-space) and a few exact
+  /// set operations per step.
   Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& options = {});
   ~Executor();
   Executor(Executor&&) noexcept;

@@ -53,9 +53,9 @@ struct MonteCarloResults {
   std::vector<TrialFailure> failures;
   std::uint64_t seed = 0;
   double inflate = 1.0;
-  int threads = 1;           ///< worker threads used
-  double wall_ms = 0.0;      ///< elapsed time of the trials (all threads together)
-  double ms_per_trial = 0.0; ///< wall_ms / trials (throughput, not latency)
+  int threads = 1;            ///< worker threads used
+  double wall_ms = 0.0;       ///< elapsed time of the trials (all threads together)
+  double ms_per_trial = 0.0;  ///< wall_ms / trials (throughput, not latency)
   std::vector<TrialPath> paths;
 
   double successRate() const { return trials ? double(successes) / double(trials) : 0.0; }

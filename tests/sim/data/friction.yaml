@@ -1,0 +1,32 @@
+# Coulomb friction 0.5 everywhere.
+version: 1
+name: friction
+world:
+  bounds: [-1.0, -0.2, 1.0, 1.5]
+  obstacles:
+    - {name: table, polygon: [[-1.0, -0.2], [1.0, -0.2], [1.0, 0.0], [-1.0, 0.0]]}
+    - name: block
+      polygon: [[-0.5, 0], [0.35, 0], [0.35, 0.4], [0.05, 0.4], [0.05, 0.2], [-0.05, 0.2], [-0.05, 0.4], [-0.5, 0.4]]
+robot:
+  point: [0.0, 0.0]
+camera:
+  center: [-0.85, 1.2]
+  look: [0.6, -0.8]
+  focal_length: 0.05
+  pixels: 1024
+  width: 0.04
+features:
+  - {name: A, point: [-0.05, 0.4]}
+  - {name: B, point: [0.05, 0.4]}
+uncertainty:
+  start: {center: [0.7, 1.2], radius: 0.1}
+  control_cone_deg: 10
+  position_sensing: 0.1
+  force_normal_deg: 5
+  friction: 0.5
+  visual_px: 1.0
+goal:
+  edge: {from: [-0.05, 0.2], to: [0.05, 0.2]}
+planner:
+  sensing: [force, position, vision]
+  max_steps: 8
