@@ -693,6 +693,8 @@ Plan Search::run(const std::string& name) {
   for (int depth = 1;; ++depth) {
     plan.levels = depth;
     if (o_.progress) o_.progress(depth, level.size(), backprojections_);
+    // A level cut short by the time budget proves nothing.
+    const bool cut_short = timedOut();
     // Found? The largest preimage at this depth that contains the start ball.
     const Node* best = nullptr;
     for (const Node& n : level)
@@ -705,6 +707,7 @@ Plan Search::run(const std::string& name) {
         plan.steps.push_back(nodes_[static_cast<std::size_t>(k)].step);
       return finish(PlanStatus::kFound, "");
     }
+    if (cut_short) return finish(PlanStatus::kTimeout, "the planning time budget ran out");
     if (level.empty())
       return finish(pruned_ ? PlanStatus::kStepLimit : PlanStatus::kInfeasible,
                     pruned_ ? "no plan found; the search was pruned (beam " +

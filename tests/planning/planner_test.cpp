@@ -22,7 +22,7 @@ PlannerOptions quick(bool vision) {
   o.critical_directions = 8;
   o.beam = 8;
   o.max_steps = 5;
-  o.timeout_s = 60.0;
+  o.timeout_s = 3600.0;  // statuses must not depend on the machine's speed (or a sanitizer)
   if (!vision) o.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
   return o;
 }
@@ -131,7 +131,9 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
   const Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene;
-  const Plan vision = plan(scene);
+  PlannerOptions defaults;
+  defaults.timeout_s = 3600.0;
+  const Plan vision = plan(scene, defaults);
   ASSERT_EQ(vision.status, PlanStatus::kFound) << vision.message;
   EXPECT_LE(vision.steps.size(), 3u);
   checkChain(scene, vision);
@@ -147,6 +149,7 @@ TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
   PlannerOptions force;
   force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
   force.beam = 32;
+  force.timeout_s = 3600.0;
   const Plan f = plan(scene, force);
   if (f.status == PlanStatus::kFound) EXPECT_GE(f.steps.size(), 5u);
   else EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
