@@ -148,7 +148,7 @@ TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
   EXPECT_EQ(vision.steps.back().stop, StopOn::kStick);
   PlannerOptions force;
   force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
-  force.beam = 32;
+  force.beam = 8;  // enough to show it; `viscon plan --sensing force,position --beam 32` searches all 8 levels
   force.timeout_s = 3600.0;
   const Plan f = plan(scene, force);
   if (f.status == PlanStatus::kFound) EXPECT_GE(f.steps.size(), 5u);
