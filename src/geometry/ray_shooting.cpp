@@ -1,5 +1,7 @@
 #include "viscon/geometry/ray_shooting.h"
 
+#include "viscon/geometry/segment_distance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -161,6 +163,13 @@ std::optional<RayHit> RayShooter::shoot(const Vec2& p, const Vec2& d) const {
     if (cx < 0 || cx >= nx_ || cy < 0 || cy >= ny_) break;
   }
   return best;
+}
+
+double distanceToSegment(const Vec2& p, const Segment& s) {
+  const Vec2 e = s.b - s.a;
+  const double len2 = e.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((p - s.a).dot(e) / len2, 0.0, 1.0) : 0.0;
+  return (s.a + u * e - p).norm();
 }
 
 }  // namespace viscon

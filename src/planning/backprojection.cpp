@@ -26,6 +26,7 @@
 
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
+#include "viscon/geometry/segment_distance.h"
 #include "viscon/geometry/subdivision.h"
 
 namespace viscon {
@@ -55,14 +56,6 @@ double ccwAngle(double a, double b) {
 bool inArc(double x, double a, double width, double slack) {
   const double off = ccwAngle(a - slack, x);
   return off <= width + 2.0 * slack;
-}
-
-double pointSegmentDistance(const Vec2& p, const Segment& s) {
-  const Vec2 d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  double t = len2 > 0.0 ? (p - s.a).dot(d) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return (p - (s.a + t * d)).norm();
 }
 
 // The graph of cells: nodes are faces, edges, vertices of the subdivision and two sinks.
@@ -201,7 +194,7 @@ void Builder::validateGoal() {
       for (const BoundaryEdge& be : cspace_.boundaryEdges()) {
         if (be.kind != BoundaryEdge::kObstacle) continue;
         const Segment es{be.a, be.b};
-        if (pointSegmentDistance(s.a, es) <= tol_ && pointSegmentDistance(s.b, es) <= tol_) {
+        if (distanceToSegment(s.a, es) <= tol_ && distanceToSegment(s.b, es) <= tol_) {
           on = true;
           break;
         }
@@ -230,7 +223,7 @@ std::vector<LabeledSegment> Builder::baseSegments() const {
       bool along = false;
       for (const Segment& w : term_.crossings) {
         if ((w.a - w.b).norm() <= tol_) continue;
-        if (pointSegmentDistance(g.a, w) > tol_ || pointSegmentDistance(g.b, w) > tol_) continue;
+        if (distanceToSegment(g.a, w) > tol_ || distanceToSegment(g.b, w) > tol_) continue;
         along = true;
         const Vec2 n = rotateCcw90((w.b - w.a).normalized());
         for (const Vec2& p : {g.a, g.b})
@@ -248,7 +241,7 @@ std::vector<LabeledSegment> Builder::baseSegments() const {
       for (const Vec2& p : {s.a, s.b}) {
         for (const BoundaryEdge& be : cspace_.boundaryEdges()) {
           if (be.kind != BoundaryEdge::kObstacle) continue;
-          if (pointSegmentDistance(p, Segment{be.a, be.b}) > tol_) continue;
+          if (distanceToSegment(p, Segment{be.a, be.b}) > tol_) continue;
           if ((p - be.a).norm() <= tol_ || (p - be.b).norm() <= tol_) continue;
           out.push_back({Segment{p - m * be.normal, p + m * be.normal}, kMarker});
         }
@@ -343,8 +336,8 @@ bool Builder::goalContactEdge(const Subdivision& s, std::size_t e) const {
   const Vec2 a = s.point(s.source(2 * e)), b = s.point(s.target(2 * e));
   const Vec2 mid = 0.5 * (a + b);
   for (const Segment& g : goal_.segments)
-    if (pointSegmentDistance(mid, g) <= tol_ && pointSegmentDistance(a, g) <= tol_ &&
-        pointSegmentDistance(b, g) <= tol_)
+    if (distanceToSegment(mid, g) <= tol_ && distanceToSegment(a, g) <= tol_ &&
+        distanceToSegment(b, g) <= tol_)
       return true;
   return false;
 }

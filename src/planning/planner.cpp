@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/planning/backprojection.h"
+#include "viscon/geometry/segment_distance.h"
 #include "viscon/planning/critical_directions.h"
 #include "viscon/surfaces/point_surface2d.h"
 
@@ -238,6 +240,34 @@ PlanningProblem makeProblem(const Scene& scene) {
 
 namespace {
 
+// The commanded directions tried for a goal: `uniform` evenly spaced ones, plus at most
+// `critical_cap` (an even subsample) of the scene's edge-critical directions (no vertex
+// pairs), each taken 1e-4 rad to both sides: the structure is constant between critical
+// directions, so one direction just beside each stands for it.
+std::vector<Vec2> candidateDirections(const PlanningProblem& p, const std::vector<Segment>& goals,
+                                      int uniform, std::size_t critical_cap) {
+  std::vector<double> angles;
+  const int m = std::max(4, uniform);
+  for (int i = 0; i < m; ++i) angles.push_back(-kPi + (i + 0.5) * 2.0 * kPi / m);
+  CriticalDirectionOptions co;
+  co.vertex_pairs = false;
+  std::vector<double> extra;
+  for (const double a : criticalDirections(p.cspace.boundaryEdges(), goals,
+                                           p.motion.cone_half_angle, p.motion.friction, co)) {
+    extra.push_back(wrapAngle(a + 1e-4));
+    extra.push_back(wrapAngle(a - 1e-4));
+  }
+  if (extra.size() > critical_cap) {
+    std::vector<double> sub;
+    for (std::size_t i = 0; i < critical_cap; ++i) sub.push_back(extra[i * extra.size() / critical_cap]);
+    extra = std::move(sub);
+  }
+  angles.insert(angles.end(), extra.begin(), extra.end());
+  std::vector<Vec2> out;
+  for (const double a : angles) out.emplace_back(std::cos(a), std::sin(a));
+  return out;
+}
+
 struct Node {
   int parent = -1;  // the node whose preimage this step's terminal set lies in (next step)
   int depth = 1;    // steps from here to the goal
@@ -308,31 +338,8 @@ std::string key(const char* kind, int surface, const std::vector<Segment>& segs,
 }
 
 std::vector<Vec2> Search::directions(const std::vector<Segment>& goals) const {
-  std::vector<double> angles;
-  const int m = std::max(4, o_.uniform_directions);
-  for (int i = 0; i < m; ++i) angles.push_back(-kPi + (i + 0.5) * 2.0 * kPi / m);
-  // Critical directions from the edges (no vertex pairs): each splits the circle, and the
-  // structure is constant in between, so one direction just to each side stands for it.
-  CriticalDirectionOptions co;
-  co.vertex_pairs = false;
-  const std::vector<double> crit = criticalDirections(
-      p_.cspace.boundaryEdges(), goals, p_.motion.cone_half_angle, p_.motion.friction, co);
-  std::vector<double> extra;
-  for (const double a : crit) {
-    extra.push_back(wrapAngle(a + 1e-4));
-    extra.push_back(wrapAngle(a - 1e-4));
-  }
-  // Keep at most options.critical_directions of them (an even subsample).
-  const std::size_t cap = static_cast<std::size_t>(std::max(0, o_.critical_directions));
-  if (extra.size() > cap) {
-    std::vector<double> sub;
-    for (std::size_t i = 0; i < cap; ++i) sub.push_back(extra[i * extra.size() / cap]);
-    extra = std::move(sub);
-  }
-  angles.insert(angles.end(), extra.begin(), extra.end());
-  std::vector<Vec2> out;
-  for (const double a : angles) out.emplace_back(std::cos(a), std::sin(a));
-  return out;
+  return candidateDirections(p_, goals, o_.uniform_directions,
+                             static_cast<std::size_t>(std::max(0, o_.critical_directions)));
 }
 
 void Search::backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
@@ -576,14 +583,8 @@ void Search::expand(int index, std::vector<Node>& out) {
 namespace {
 
 bool segmentCovered(const Segment& s, const std::vector<Segment>& by, double tol) {
-  const auto onSeg = [&](const Vec2& p, const Segment& c) {
-    const Vec2 e = c.b - c.a;
-    const double len2 = e.squaredNorm();
-    const double t = std::clamp((p - c.a).dot(e) / len2, 0.0, 1.0);
-    return (p - (c.a + t * e)).norm() <= tol;
-  };
   for (const Segment& c : by)
-    if (onSeg(s.a, c) && onSeg(s.b, c)) return true;
+    if (distanceToSegment(s.a, c) <= tol && distanceToSegment(s.b, c) <= tol) return true;
   return false;
 }
 
@@ -888,27 +889,18 @@ VisionForcePreimage visionForcePreimage(const PlanningProblem& p, const PlannerO
   const std::vector<Segment> converging = visionForceConvergence(p);
   const Box& b = p.cspace.bounds();
   const double tol = 1e-9 * (b.hi() - b.lo()).norm();
-  const std::vector<BoundaryEdge>& edges = p.cspace.boundaryEdges();
   // The compliant move: the direction with the largest sticking preimage.
   VisionForcePreimage out;
   double best = -1.0;
   Termination stick;
   stick.on = StopOn::kStick;
-  CriticalDirectionOptions co;
-  co.vertex_pairs = false;
-  std::vector<double> angles;
-  const int m = std::max(4, o.uniform_directions);
-  for (int i = 0; i < m; ++i) angles.push_back(-kPi + (i + 0.5) * 2.0 * kPi / m);
-  for (const double a : criticalDirections(edges, p.goal.segments, p.motion.cone_half_angle,
-                                           p.motion.friction, co)) {
-    angles.push_back(wrapAngle(a + 1e-4));
-    angles.push_back(wrapAngle(a - 1e-4));
-  }
   BackprojectionOptions bo;
   bo.weak = false;
-  for (const double a : angles) {
+  // Every critical direction (no cap) besides the uniform ones.
+  for (const Vec2& v : candidateDirections(p, p.goal.segments, o.uniform_directions,
+                                           std::numeric_limits<std::size_t>::max())) {
     MotionModel mm = p.motion;
-    mm.velocity = Vec2(std::cos(a), std::sin(a));
+    mm.velocity = v;
     const Backprojection bp = backproject(p.cspace, mm, stick, p.goal, bo);
     const double area = bp.strong.area();
     if (area <= best) continue;

@@ -31,13 +31,6 @@ std::pair<double, double> linearRange(double c0, double c1, double lo, double hi
 
 }  // namespace
 
-double distanceToSegment(const Vec2& p, const Segment& s) {
-  const Vec2 e = s.b - s.a;
-  const double len2 = e.squaredNorm();
-  const double u = len2 > 0.0 ? std::clamp((p - s.a).dot(e) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + u * e - p).norm();
-}
-
 RingSet::RingSet(const PolygonSet& region) {
   for (const PolygonWithHoles& p : region.polygons()) {
     addRing(p.outer().vertices(), false, segments_);

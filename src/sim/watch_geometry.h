@@ -9,11 +9,11 @@
 #include "viscon/geometry/box.h"
 #include "viscon/geometry/polygon_set.h"
 #include "viscon/geometry/ray_shooting.h"
+#include "viscon/geometry/segment_distance.h"
 
 namespace viscon::sim_detail {
 
-/// Distance from p to the closed segment s.
-double distanceToSegment(const Vec2& p, const Segment& s);
+using viscon::distanceToSegment;  // geometry/segment_distance.h
 
 /// A closed region given by its boundary segments, oriented with the region on the left
 /// (outer rings counter-clockwise, holes clockwise). Queries are exact for these (rounded)
