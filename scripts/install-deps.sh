@@ -15,6 +15,7 @@ packages=(
   libcairo2-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libtbb-dev
+  libmujoco-dev libqhull-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev googletest libgmock-dev libbenchmark-dev
 )
 

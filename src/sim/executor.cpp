@@ -126,7 +126,7 @@ struct Executor::Impl {
       : scene(s), plan(p), options(o), problem(makeProblem(s)), world(problem.cspace) {}
 
   TrialResult run(std::uint64_t seed, bool record) const;
-  bool inTerminalSet(const PreparedStep& p, const Vec2& x) const;
+  bool inTerminalSet(const PreparedStep& p, const Vec2& x, double slack = 0.0) const;
   double distanceToTerminalSet(const PreparedStep& p, const Vec2& x) const;
 
   Scene scene;
@@ -308,22 +308,47 @@ TrialResult Executor::runTrial(std::uint64_t seed, std::uint64_t trial, bool rec
   return impl_->run(trialSeed(seed, trial), record_path);
 }
 
-bool Executor::Impl::inTerminalSet(const PreparedStep& p, const Vec2& x) const {
+bool Executor::Impl::inTerminalSet(const PreparedStep& p, const Vec2& x, double slack) const {
+  const double tol = tolerance + slack;
   switch (p.kind) {
     case PreparedStep::kCrossing: {
-      const double w = 2.0 * p.band + tolerance;
+      const double w = 2.0 * p.band + tol;
       for (const Segment& s : p.expected)
         if (inRectangle(x, s, w)) return true;
-      return !p.next_preimage.empty() && p.next_preimage.containsWithin(x, tolerance);
+      return !p.next_preimage.empty() && p.next_preimage.containsWithin(x, tol);
     }
     case PreparedStep::kRegion:
       // Q = P ⊖ ε fires somewhere in Q ⊕ ε ⊆ P (DESIGN §6, subgoals).
-      return p.expected_region.containsWithin(x, tolerance) ||
-             p.stop_region.containsWithin(x, problem.position_sensing + tolerance);
+      return p.expected_region.containsWithin(x, tol) ||
+             p.stop_region.containsWithin(x, problem.position_sensing + tol);
     default:
-      return distanceToSegments(x, p.expected) <= tolerance ||
-             p.expected_region.containsWithin(x, tolerance);
+      return distanceToSegments(x, p.expected) <= tol ||
+             p.expected_region.containsWithin(x, tol);
   }
+}
+
+bool Executor::inTerminalSet(int step, const Vec2& x, double slack) const {
+  VISCON_CHECK(step >= 0 && step < static_cast<int>(impl_->steps.size()), "step out of range");
+  return impl_->inTerminalSet(impl_->steps[static_cast<std::size_t>(step)], x, slack);
+}
+
+double Executor::distanceToTerminalSet(int step, const Vec2& x) const {
+  VISCON_CHECK(step >= 0 && step < static_cast<int>(impl_->steps.size()), "step out of range");
+  return impl_->distanceToTerminalSet(impl_->steps[static_cast<std::size_t>(step)], x);
+}
+
+bool Executor::inGoal(const Vec2& x, double slack) const {
+  const Impl& m = *impl_;
+  return m.problem.goal_is_region ? m.goal_region.containsWithin(x, m.tolerance + slack)
+                                  : distanceToSegments(x, m.goal_segments) <= m.tolerance + slack;
+}
+
+Vec2 Executor::startCentre() const {
+  return impl_->problem.start;
+}
+
+double Executor::startRadius() const {
+  return impl_->start_radius;
 }
 
 double Executor::Impl::distanceToTerminalSet(const PreparedStep& p, const Vec2& x) const {

@@ -125,6 +125,16 @@ class Executor {
   /// The seed of trial `trial` of a run seeded `seed` (a 64-bit hash of both).
   static std::uint64_t trialSeed(std::uint64_t seed, std::uint64_t trial);
 
+  /// The checks runTrial applies, for executors in other worlds (the physics world):
+  /// is x in the terminal set of step `step` (0-based) as described above, with every
+  /// tolerance widened by `slack` metres? Its distance from that set; is x in the scene goal?
+  bool inTerminalSet(int step, const Vec2& x, double slack = 0.0) const;
+  double distanceToTerminalSet(int step, const Vec2& x) const;
+  bool inGoal(const Vec2& x, double slack = 0.0) const;
+  /// The start ball's centre c*_init (configuration coordinates) and the inflated radius.
+  Vec2 startCentre() const;
+  double startRadius() const;
+
   const Scene& scene() const;
   const Plan& plan() const;
   const ExecutorOptions& options() const;

@@ -1,0 +1,68 @@
+// Plans executed in the physics world (DESIGN §7): every trial runs the plan step by step in
+// MuJoCo, ends each step only on sensed quantities — the filtered contact force, the sensed
+// position (true + error ≤ Kε), and the camera's rendered 1-D image read by the vision
+// pipeline (viscon/sim/line_image.h) — and checks after each step, on the simulator's ground
+// truth, that it ended in the terminal set the planner proved (Executor's checks, widened by
+// the physics tolerance). An independent check that plans do not depend on the planner's
+// own model of motion.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "viscon/physics/planar_world.h"
+#include "viscon/sim/executor.h"
+#include "viscon/sim/monte_carlo.h"
+
+namespace viscon::physics {
+
+/// How the trials run. Errors are drawn inside the scene's bounds times `inflate`.
+struct PhysicsOptions {
+  double inflate = 1.0;  ///< K, as ExecutorOptions::inflate
+  PlanarWorldOptions world;
+  /// Vision from rendered images (MuJoCo offscreen, the vision pipeline); false: the
+  /// geometric shortcut (eq. 1 of the true P̂ plus an image error η ∈ [−K, K] visual_px).
+  bool rendered = true;
+  double camera_rate = 100.0;  ///< frames per simulated second (> 0)
+  /// Servo gain of Type II and of vision + force, 1/s.
+  double servo_gain = 40.0;
+  /// Safety cap on simulated time per step, in units of diagonal / speed.
+  double max_time = 20.0;
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// A Plan prepared for trials in the physics world of its Scene. Validates the plan against
+/// the scene exactly as Executor does (same InputError messages). Trials may run in
+/// parallel: each thread builds its own MuJoCo world.
+class PhysicsExecutor {
+ public:
+  PhysicsExecutor(const Scene& scene, const Plan& plan, const PhysicsOptions& options = {});
+  ~PhysicsExecutor();
+
+  /// Trial `trial` of the run seeded `seed` in `world` (which must be built from this
+  /// executor's scene, see makeWorld()). Deterministic given (seed, trial).
+  TrialResult runTrial(PlanarWorld& world, std::uint64_t seed, std::uint64_t trial,
+                       bool record_path = false) const;
+  /// A world for this executor's scene and options (one per thread).
+  PlanarWorld makeWorld() const;
+  /// The tolerance added to the executor's checks: the point robot's sphere radius (its
+  /// centre stops that far from a contact edge) plus 5e-4 × the bounds' diagonal (soft
+  /// contacts penetrate, and the force filter reacts within a few steps).
+  double slack() const;
+  const Executor& model() const;
+  const PhysicsOptions& options() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Monte Carlo in the physics world: `options.trials` trials over TBB worker threads (each
+/// with its own world), results in the model world's format with world = "physics".
+MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
+                                       const MonteCarloOptions& options);
+
+}  // namespace viscon::physics

@@ -1,0 +1,91 @@
+// The physics world of a planar task (DESIGN §7): the scene extruded into 3-D in MuJoCo.
+// The robot rides on two slide joints (x, y) driven by velocity actuators F = k_v (v* − v),
+// which is the generalized damper; obstacles are convex prisms (a polygon's ear-clipped
+// triangles, or the polygon itself when convex); the workspace bounds are four invisible
+// walls; friction is the scene's μ; the scene's camera is a MuJoCo camera in the plane
+// whose middle image row is the 1-D image, rendered offscreen.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viscon/common/types.h"
+#include "viscon/physics/mujoco_simulation.h"
+#include "viscon/scene/scene.h"
+#include "viscon/sim/line_image.h"
+
+namespace viscon::physics {
+
+/// Parameters of the extrusion. Zero means "derived from the scene" as documented.
+struct PlanarWorldOptions {
+  /// Commanded speed |v*| in scene units per second; 0: 0.1 × the bounds' diagonal per s.
+  double speed = 0.0;
+  /// Radius of the point robot's sphere (and of P̂'s marker); 0: defaultRobotRadius().
+  double robot_radius = 0.0;
+  double timestep = 5e-4;       ///< MuJoCo step, s
+  double actuator_time = 2e-3;  ///< m / k_v of the damper, s (≥ 4 timesteps)
+  double contact_time = 1e-3;   ///< contact stiffness: MuJoCo solref time constant, s
+  int image_rows = 9;           ///< rendered rows; the middle one is read (odd)
+  int samples = 8;              ///< multisampling of the offscreen buffer
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// What the force sensor reads: the total contact force on the robot.
+struct PlanarTouch {
+  bool obstacle = false;  ///< some obstacle pushes on the robot
+  bool bounds = false;    ///< a bounds wall does
+  /// Net force of the obstacles on the robot in the plane, newtons; its direction is the
+  /// sensed contact normal (into free space).
+  Vec2 force = Vec2::Zero();
+};
+
+/// One planar scene in MuJoCo. Not thread-safe: one world per thread.
+class PlanarWorld {
+ public:
+  /// Throws InputError for an invalid scene or options, or when MuJoCo rejects the model.
+  explicit PlanarWorld(const Scene& scene, const PlanarWorldOptions& options = {});
+  ~PlanarWorld();
+  PlanarWorld(PlanarWorld&&) noexcept;
+  PlanarWorld& operator=(PlanarWorld&&) noexcept;
+
+  /// The generated MJCF text.
+  const std::string& mjcf() const;
+  Simulation& simulation();
+  const PlanarWorldOptions& options() const;  ///< with the derived values filled in
+  /// Puts the robot's reference point at q at rest (no command).
+  void place(const Vec2& q);
+  /// Ground truth (never shown to an executor's predicates): the reference point.
+  Vec2 position() const;
+  Vec2 velocity() const;
+  /// The commanded velocity v* of the damper.
+  void command(const Vec2& v);
+  void step(int n = 1);
+  double time() const;
+  PlanarTouch touch() const;
+  /// k_v: the damper's gain, N s / m (mass 1 kg).
+  double gain() const;
+
+  /// Offscreen rendering of the camera's middle row into `image` (depth, grey level, marker
+  /// coverage: the marker is pure emissive red, everything else grey). Throws InputError
+  /// when the scene has no camera or rendering is unavailable (offscreenAvailable()).
+  /// `with_robot` false hides the robot (and its marker) for this frame.
+  void renderLine(LineImage& image, bool with_robot = true);
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The point robot's radius (also P̂'s marker's): its image about 0.9 pixels wide at the
+/// features' mean distance from the camera, clamped to [1e-4, 2e-3] × the bounds' diagonal
+/// (2e-3 × the diagonal without a camera).
+double defaultRobotRadius(const Scene& scene);
+
+/// Ear-clipping triangulation of a simple counter-clockwise polygon: index triples.
+std::vector<std::array<int, 3>> triangulate(const std::vector<Vec2>& polygon);
+
+}  // namespace viscon::physics

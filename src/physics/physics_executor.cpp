@@ -1,0 +1,605 @@
+// Plans in the physics world: sensed termination in MuJoCo, checked on ground truth.
+#include "viscon/physics/physics_executor.h"
+
+#include <mujoco/mujoco.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <random>
+
+#include "viscon/common/check.h"
+#include "viscon/common/error.h"
+#include "viscon/geometry/segment_distance.h"
+#include "viscon/physics/offscreen_renderer.h"
+
+namespace viscon::physics {
+
+namespace {
+
+// Frames in a row without P̂'s image before a servo gives up.
+constexpr int kMissingFrames = 10;
+
+Vec2 rotate(const Vec2& v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+}
+
+std::string fmt(const Vec2& p) {
+  char b[64];
+  std::snprintf(b, sizeof b, "(%.4g, %.4g)", p.x(), p.y());
+  return b;
+}
+
+// A trial's random numbers.
+struct Rng {
+  explicit Rng(std::uint64_t seed) : g(seed) {}
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
+  // Uniform in [−r, r], or ±r with probability `extreme`.
+  double symmetric(double r, double extreme) {
+    if (uniform(0, 1) < extreme) return uniform(0, 1) < 0.5 ? -r : r;
+    return uniform(-r, r);
+  }
+  Vec2 inDisc(double r, double rim) {
+    const double a = uniform(0, 2 * std::numbers::pi);
+    const double rho = uniform(0, 1) < rim ? r : r * std::sqrt(uniform(0, 1));
+    return Vec2(rho * std::cos(a), rho * std::sin(a));
+  }
+  std::mt19937_64 g;
+};
+
+// The control error of one move: a direction inside the cone, changing at switch times.
+struct ConePolicy {
+  std::vector<double> times;   // switch instants (relative to the step start)
+  std::vector<double> angles;  // angle in force from times[i]
+  std::string kind;
+  double at(double t) const {
+    std::size_t i = 0;
+    while (i + 1 < times.size() && t >= times[i + 1]) ++i;
+    return angles[i];
+  }
+  double lastSwitch() const { return times.back(); }
+};
+
+ConePolicy drawPolicy(Rng& rng, double theta, double period) {
+  ConePolicy p;
+  const double u = rng.uniform(0, 1);
+  p.times.push_back(0.0);
+  if (u < 0.2) {
+    p.kind = "cone extreme −θ";
+    p.angles.push_back(-theta);
+  } else if (u < 0.4) {
+    p.kind = "cone extreme +θ";
+    p.angles.push_back(theta);
+  } else if (u < 0.7) {
+    p.kind = "constant direction";
+    p.angles.push_back(rng.uniform(-theta, theta));
+  } else {
+    p.kind = "switching between the extremes";
+    double t = 0.0;
+    double a = rng.uniform(0, 1) < 0.5 ? -theta : theta;
+    p.angles.push_back(a);
+    const int switches = 1 + static_cast<int>(rng.uniform(0, 4));
+    for (int k = 0; k < switches; ++k) {
+      t += rng.uniform(0.05, 0.5) * period;
+      a = -a;
+      p.times.push_back(t);
+      p.angles.push_back(a);
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+bool PhysicsOptions::isValid(std::string* why) const {
+  const auto bad = [&](const std::string& w) {
+    if (why) *why = w;
+    return false;
+  };
+  if (!(std::isfinite(inflate) && inflate > 0)) return bad("inflate must be finite and > 0");
+  if (!(std::isfinite(camera_rate) && camera_rate > 0)) return bad("camera_rate must be > 0");
+  if (!(std::isfinite(servo_gain) && servo_gain > 0)) return bad("servo_gain must be > 0");
+  if (!(std::isfinite(max_time) && max_time > 0)) return bad("max_time must be > 0");
+  return world.isValid(why);
+}
+
+struct PhysicsExecutor::Impl {
+  Impl(const Scene& s, const Plan& p, const PhysicsOptions& o)
+      : scene(s), plan(p), options(o), model(s, p, [&] {
+          ExecutorOptions e;
+          e.inflate = o.inflate;
+          return e;
+        }()) {}
+  Scene scene;
+  Plan plan;
+  PhysicsOptions options;
+  Executor model;
+  std::optional<Camera2D> camera;
+  std::vector<double> feature_px;  // predicted image of each feature (calibrated camera)
+  RayShooter obstacles{{Segment{Vec2(1e30, 1e30), Vec2(2e30, 1e30)}}};  // the map's edges
+  PlanarWorldOptions world;        // with the derived values
+  double diagonal = 1.0;
+  double slack = 0.0;
+};
+
+PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const PhysicsOptions& options) {
+  std::string why;
+  if (!options.isValid(&why)) throw InputError("physics options: " + why);
+  impl_ = std::make_unique<Impl>(scene, plan, options);
+  Impl& m = *impl_;
+  m.diagonal = std::hypot(scene.bounds.width(), scene.bounds.height());
+  m.world = options.world;
+  if (m.world.speed == 0) m.world.speed = 0.1 * m.diagonal;
+  if (m.world.robot_radius == 0) m.world.robot_radius = defaultRobotRadius(scene);
+  m.slack = (scene.robot.isPoint() ? m.world.robot_radius : 0.0) + 5e-4 * m.diagonal;
+  {
+    std::vector<Segment> edges;
+    for (const SceneObstacle& o : scene.obstacles)
+      for (std::size_t i = 0; i < o.polygon.size(); ++i)
+        edges.push_back({o.polygon[i], o.polygon[(i + 1) % o.polygon.size()]});
+    if (!edges.empty()) m.obstacles = RayShooter(std::move(edges));
+  }
+  if (scene.camera) {
+    m.camera.emplace(sceneCamera(scene));
+    for (const SceneFeature& f : scene.features)
+      m.feature_px.push_back(m.camera->projectToPixel(f.point).value_or(std::nan("")));
+  }
+  if (options.rendered && scene.camera) {
+    bool vision = false;
+    for (const PlanStep& s : plan.steps)
+      vision = vision || s.stop == StopOn::kCrossing || s.action != PlanStep::Action::kMove;
+    if (vision && !offscreenAvailable(&why))
+      throw InputError("the plan uses vision, and rendered images need offscreen rendering: " +
+                       why + " (or run with the geometric image model)");
+  }
+}
+
+PhysicsExecutor::~PhysicsExecutor() = default;
+
+PlanarWorld PhysicsExecutor::makeWorld() const {
+  return PlanarWorld(impl_->scene, impl_->world);
+}
+double PhysicsExecutor::slack() const {
+  return impl_->slack;
+}
+const Executor& PhysicsExecutor::model() const {
+  return impl_->model;
+}
+const PhysicsOptions& PhysicsExecutor::options() const {
+  return impl_->options;
+}
+
+TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::uint64_t trial,
+                                      bool record) const {
+  const Impl& m = *impl_;
+  const Scene& scene = m.scene;
+  const double K = m.options.inflate;
+  const SceneUncertainty& u = scene.uncertainty;
+  const double theta = K * u.control_cone_deg * std::numbers::pi / 180.0;
+  const double eps = K * u.position_sensing;
+  const double delta = K * u.force_normal_deg * std::numbers::pi / 180.0;
+  const double visual_px = K * u.visual_px;
+  const double speed = m.world.speed;
+  const double h = w.options().timestep;
+  const int frame_steps = std::max(1, static_cast<int>(std::lround(1.0 / (m.options.camera_rate * h))));
+  const double max_time = m.options.max_time * m.diagonal / speed;
+  const double f_contact = 0.02 * w.gain() * speed;  // 2 % of a head-on push
+  const double v_stuck = 0.01 * speed;
+  const int window = std::max(4, static_cast<int>(std::lround(0.01 / h)));  // 10 ms
+  Rng rng(Executor::trialSeed(seed, trial));
+  TrialResult r;
+  const Vec2 start = m.model.startCentre() + rng.inDisc(m.model.startRadius(), 0.2);
+  const auto fail = [&](int step, FailureReason reason, const Vec2& at, const Vec2& sensed,
+                        std::string detail) {
+    r.success = false;
+    r.step = step;
+    r.reason = reason;
+    r.point = at;
+    r.sensed = sensed;
+    r.detail = std::move(detail);
+    return r;
+  };
+  w.place(start);
+  w.step(1);
+  if (w.touch().obstacle || w.touch().bounds) {
+    // Not free: in the physics world the robot's body overlaps an obstacle.
+    return fail(1, FailureReason::kStartNotFree, start, start,
+                "the start " + fmt(start) + " is not in free space (the robot touches an obstacle)");
+  }
+  if (record) r.path.push_back(start);
+  const long record_every = std::max(1L, static_cast<long>(0.01 * m.diagonal / (speed * h)));
+  long ticks = 0;
+
+  // The features' images, measured once with the robot hidden (the camera and features are
+  // static), from a rendered frame; predicted from the calibrated camera otherwise.
+  std::vector<double> feature_px = m.feature_px;
+  LineImage image;
+  const bool rendered = m.options.rendered && m.camera.has_value();
+  const auto measure = [&](bool with_robot) {
+    w.renderLine(image, with_robot);
+    return readLineImage(*m.camera, image);
+  };
+  bool features_measured = false;
+
+  // Filtered sensors: the contact force averaged over the last `window` steps.
+  std::deque<Vec2> forces;
+  std::deque<double> speeds;
+  Vec2 force_sum = Vec2::Zero();
+  double speed_sum = 0.0;
+  bool bounds = false;
+  const auto sense = [&] {
+    const PlanarTouch t = w.touch();
+    bounds = t.bounds;
+    forces.push_back(t.force);
+    force_sum += t.force;
+    const double v = w.velocity().norm();
+    speeds.push_back(v);
+    speed_sum += v;
+    if (static_cast<int>(forces.size()) > window) {
+      force_sum -= forces.front();
+      forces.pop_front();
+      speed_sum -= speeds.front();
+      speeds.pop_front();
+    }
+  };
+  const auto filteredForce = [&] { return Vec2(force_sum / double(std::max<std::size_t>(forces.size(), 1))); };
+  const auto inContact = [&] { return filteredForce().norm() > f_contact; };
+  const auto stuck = [&] {
+    return static_cast<int>(speeds.size()) >= window && speed_sum / double(speeds.size()) < v_stuck;
+  };
+  const auto advance = [&] {
+    w.step(1);
+    sense();
+    ++ticks;
+    if (record && ticks % record_every == 0) r.path.push_back(w.position());
+  };
+
+  for (std::size_t k = 0; k < m.plan.steps.size(); ++k) {
+    const PlanStep& s = m.plan.steps[k];
+    const int number = static_cast<int>(k + 1);
+    const std::string name = "step " + std::to_string(number);
+    const Vec2 e = rng.inDisc(eps, 0.3);  // position sensing error of this step
+    const double t0 = w.time();
+    std::string seen;
+    const auto report = [&](const std::string& what) {
+      return name + " " + what + " (sensed position " + fmt(w.position() + e) + seen + ")";
+    };
+    bool done = false;
+    FailureReason reason = FailureReason::kBudget;
+    std::string why;
+
+    if (s.action == PlanStep::Action::kMove) {
+      const ConePolicy policy = drawPolicy(rng, theta, m.diagonal / speed);
+      seen = ", policy " + policy.kind;
+      // Normal condition: the sensed normal rotated by an error in [−Kδ, Kδ].
+      const double normal_error = rng.symmetric(delta, 0.3);
+      int feature = -1;
+      double eta = 0.0, last_w = std::nan("");
+      std::optional<Simulation::State> frame_state;
+      double last_marker = std::nan("");
+      if (s.stop == StopOn::kCrossing) {
+        for (std::size_t f = 0; f < scene.features.size(); ++f)
+          if (scene.features[f].name == s.stop_surface) feature = static_cast<int>(f);
+        VISCON_CHECK(feature >= 0 && m.camera, "a crossing of an unknown surface");
+        if (rendered && !features_measured) {
+          const LineReading empty = measure(false);
+          for (std::size_t f = 0; f < feature_px.size(); ++f)
+            if (std::isfinite(feature_px[f]))
+              feature_px[f] = measureFeature(empty, feature_px[f]).value_or(feature_px[f]);
+          features_measured = true;
+        }
+        if (!rendered) eta = rng.symmetric(visual_px, 0.3);
+      }
+      const Vec2 v0 = s.velocity.normalized();
+      // The witness of a visual crossing: P̂'s image offset from the feature's, pixels; or
+      // P̂ vanishing right next to the feature's image (it passed behind the occluding
+      // feature: the crossing of the feature's own ray).
+      struct Witness {
+        double value = std::nan("");
+        bool vanished = false;
+      };
+      double last_halfwidth = 0.0;
+      const auto witness = [&]() -> Witness {
+        Witness out;
+        const double fpx = feature_px[static_cast<std::size_t>(feature)];
+        if (!rendered) {
+          if (const auto p = m.camera->projectToPixel(w.position() + scene.robot.point))
+            out.value = *p + eta - fpx;
+          return out;
+        }
+        const LineReading reading = measure(true);
+        if (!reading.marker_px) {
+          out.vanished = std::isfinite(last_marker) &&
+                         std::abs(last_marker - fpx) < last_halfwidth + 2.0;
+          return out;
+        }
+        last_marker = *reading.marker_px;
+        last_halfwidth = 0.5 * reading.marker_coverage;
+        out.value = *reading.marker_px - fpx;
+        return out;
+      };
+      const auto crossed = [&](double before, const Witness& now) {
+        return now.vanished ||
+               (std::isfinite(before) && std::isfinite(now.value) && (before > 0) != (now.value > 0));
+      };
+      while (!done) {
+        const double t = w.time() - t0;
+        if (t > max_time) {
+          reason = FailureReason::kBudget;
+          why = "ran out of its time budget at " + fmt(w.position());
+          break;
+        }
+        w.command(speed * rotate(v0, policy.at(t)));
+        if (s.stop == StopOn::kCrossing && rendered && (ticks % frame_steps == 0))
+          frame_state = w.simulation().saveState();
+        advance();
+        if (bounds) {
+          reason = FailureReason::kBounds;
+          why = "touched the workspace bounds at " + fmt(w.position());
+          break;
+        }
+        switch (s.stop) {
+          case StopOn::kContact:
+            if (inContact()) {
+              if (s.stop_normal.isZero()) {
+                done = true;
+              } else {
+                const Vec2 n = rotate(filteredForce().normalized(), normal_error);
+                const double angle = std::acos(std::clamp(n.dot(s.stop_normal.normalized()), -1.0, 1.0));
+                if (angle <= s.stop_normal_cone) done = true;
+              }
+            }
+            break;
+          case StopOn::kStick:
+            if (inContact() && stuck()) done = true;
+            break;
+          case StopOn::kRegion:
+            if (ticks % 4 == 0 && s.stop_region.contains(w.position() + e)) done = true;
+            break;
+          case StopOn::kCrossing: {
+            if (rendered && ticks % frame_steps != 0) break;
+            const Witness now = witness();
+            if (std::isnan(last_w)) {
+              last_w = now.value;
+              break;
+            }
+            if (crossed(last_w, now)) {
+              if (rendered && frame_state) {
+                // Localise the crossing between the last two frames: restore the earlier
+                // state and step one physics step at a time, rendering each.
+                const double before = last_w;
+                w.simulation().restoreState(*frame_state);
+                for (int i = 0; i < frame_steps; ++i) {
+                  w.command(speed * rotate(v0, policy.at(w.time() - t0)));
+                  w.step(1);
+                  if (crossed(before, witness())) break;
+                }
+              }
+              done = true;
+            } else if (std::isfinite(now.value)) {
+              last_w = now.value;
+            }
+            break;
+          }
+        }
+        if (!done && s.stop != StopOn::kStick && inContact() && stuck() &&
+            w.time() - t0 > policy.lastSwitch() + 0.1) {
+          reason = FailureReason::kStuck;
+          why = "stuck at " + fmt(w.position());
+          break;
+        }
+      }
+    } else if (s.action == PlanStep::Action::kAlongSurface) {
+      // Type II: hold P̂'s image at the feature's image while moving along the ray.
+      int feature = -1;
+      for (std::size_t f = 0; f < scene.features.size(); ++f)
+        if (scene.features[f].name == s.surface) feature = static_cast<int>(f);
+      VISCON_CHECK(feature >= 0 && m.camera, "Type II along an unknown surface");
+      const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
+      const Camera2D& cam = *m.camera;
+      // The servo holds P̂'s image inside the resolution band, 0.8 visual_px to the side
+      // whose projection ray runs further before it meets an obstacle: the surface passes
+      // its feature's corner, and a robot of any size would catch on it if the image were
+      // held on the corner's own ray.
+      const double base_px = feature_px[static_cast<std::size_t>(feature)];
+      const auto reach = [&](double px) {
+        const Vec2 d = cam.rayDirection(cam.fromPixel(px));
+        const auto hit = m.obstacles.shoot(cam.centre(), d);
+        return hit ? hit->t : std::numeric_limits<double>::infinity();
+      };
+      const double side = 0.8 * u.visual_px;
+      const double target_px = reach(base_px + side) >= reach(base_px - side) ? base_px + side
+                                                                              : base_px - side;
+      Vec2 correction = Vec2::Zero();
+      int missing = 0;
+      std::optional<double> last_px;
+      while (!done) {
+        if (w.time() - t0 > max_time) {
+          reason = FailureReason::kBudget;
+          why = "ran out of its time budget at " + fmt(w.position());
+          break;
+        }
+        if (ticks % frame_steps == 0) {
+          std::optional<double> px;
+          if (rendered) {
+            px = measure(true).marker_px;
+          } else if (const auto p = cam.projectToPixel(w.position() + scene.robot.point)) {
+            px = *p + eta;
+          }
+          last_px = px;
+          // A frame without P̂ (occluded at the end of the line, or a sub-threshold marker)
+          // keeps the last command; ten in a row are a failure.
+          if (!px && ++missing > kMissingFrames) {
+            reason = FailureReason::kOutOfView;
+            why = "lost P̂'s image at " + fmt(w.position());
+            break;
+          }
+          if (px) missing = 0;
+        }
+        if (ticks % frame_steps == 0 && missing == 0) {
+          std::optional<double> px = last_px;
+          // Image error (metres on the image line) → a world correction ⊥ K at the depth of
+          // the sensed position.
+          const Vec2 sensed = w.position() + e + scene.robot.point;
+          const Projection pr = cam.project(sensed);
+          const double err = cam.fromPixel(target_px) - cam.fromPixel(*px);
+          correction = pr.ok() ? cam.correction(pr.image, err, m.options.servo_gain) : Vec2::Zero();
+        }
+        Vec2 dir = cam.rayDirection(cam.fromPixel(target_px));
+        if (s.toward_camera) dir = -dir;
+        w.command(speed * dir + correction);
+        advance();
+        if (bounds) {
+          reason = FailureReason::kBounds;
+          why = "touched the workspace bounds at " + fmt(w.position());
+          break;
+        }
+        if (inContact()) done = true;
+      }
+    } else {
+      // Goal-driven vision + force (paper §5): push into the sensed normal, slide along the
+      // tangent toward the goal's image, stop (stick) where the image error vanishes.
+      const Camera2D& cam = *m.camera;
+      const Vec2 goal = 0.5 * (s.expected_segments.front().a + s.expected_segments.front().b);
+      const double goal_px = *cam.projectToPixel(goal + scene.robot.point);
+      const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
+      const double tilt = std::abs(rng.symmetric(theta, 0.3));
+      double tangential = 0.0;
+      int lost = 0, missing = 0;
+      bool converged = false;  // the last image error measured is below a quarter pixel
+      std::optional<double> last_px;
+      while (!done) {
+        if (w.time() - t0 > max_time) {
+          reason = FailureReason::kBudget;
+          why = "ran out of its time budget at " + fmt(w.position());
+          break;
+        }
+        const Vec2 f = filteredForce();
+        if (f.norm() <= f_contact) {
+          if (++lost > window) {
+            reason = FailureReason::kLostContact;
+            why = "lost the contact at " + fmt(w.position());
+            break;
+          }
+        } else {
+          lost = 0;
+        }
+        const Vec2 n = f.norm() > 0 ? Vec2(f.normalized()) : Vec2(0, 1);
+        const Vec2 t(-n.y(), n.x());
+        if (ticks % frame_steps == 0) {
+          std::optional<double> px;
+          if (rendered) {
+            px = measure(true).marker_px;
+          } else if (const auto p = cam.projectToPixel(w.position() + scene.robot.point)) {
+            px = *p + eta;
+          }
+          last_px = px;
+          if (!px && ++missing > kMissingFrames) {
+            reason = FailureReason::kOutOfView;
+            why = "P̂ left the field of view at " + fmt(w.position());
+            break;
+          }
+          if (px) missing = 0;
+        }
+        if (ticks % frame_steps == 0 && missing == 0) {
+          std::optional<double> px = last_px;
+          // dX'_I/ds along t at the sensed position: the image Jacobian.
+          const Vec2 sensed = w.position() + e + scene.robot.point;
+          const double err = cam.fromPixel(goal_px) - cam.fromPixel(*px);
+          const Mat12 J = cam.imageJacobian(sensed);
+          const double dj = (J * t)(0, 0);
+          tangential = std::abs(dj) > 1e-12
+                           ? std::clamp(m.options.servo_gain * err / dj, -speed, speed)
+                           : 0.0;
+          converged = std::abs(*px - goal_px) < 0.25;
+          if (converged) tangential = 0.0;
+        }
+        // The force controller pushes into the contact, tilted by the control error.
+        const Vec2 push = -rotate(n, tangential >= 0 ? -tilt : tilt);
+        w.command(0.5 * speed * push + tangential * t);
+        advance();
+        if (bounds) {
+          reason = FailureReason::kBounds;
+          why = "touched the workspace bounds at " + fmt(w.position());
+          break;
+        }
+        if (converged && inContact() && stuck()) done = true;
+      }
+    }
+    const Vec2 x = w.position();
+    if (record) r.step_ends.push_back(x);
+    if (!done) return fail(number, reason, x, x + e, report(why));
+    if (!m.model.inTerminalSet(static_cast<int>(k), x, m.slack)) {
+      char d[32];
+      std::snprintf(d, sizeof d, "%.4g", m.model.distanceToTerminalSet(static_cast<int>(k), x));
+      return fail(number, FailureReason::kOutsideExpected, x, x + e,
+                  report("ended at " + fmt(x) + ", " + d + " from its expected set"));
+    }
+  }
+  const Vec2 x = w.position();
+  if (!m.model.inGoal(x, m.slack))
+    return fail(static_cast<int>(m.plan.steps.size()), FailureReason::kMissedGoal, x, x,
+                "the last step ended at " + fmt(x) + ", in its expected set but not in the goal");
+  r.success = true;
+  r.point = x;
+  r.sensed = x;
+  if (record) r.path.push_back(x);
+  return r;
+}
+
+MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
+                                       const MonteCarloOptions& options) {
+  std::string why;
+  if (!options.isValid(&why)) throw InputError("Monte Carlo options: " + why);
+  MonteCarloResults r;
+  r.world = "physics";
+  r.scene = executor.model().scene().name;
+  r.trials = options.trials;
+  r.seed = options.seed;
+  r.inflate = executor.options().inflate;
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  r.threads = arena.max_concurrency();
+  const std::size_t n = options.trials;
+  std::vector<TrialResult> results(n);
+  tbb::enumerable_thread_specific<std::unique_ptr<PlanarWorld>> worlds;
+  const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(16, n / 20 + 1));
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t first = 0; first < n; first += chunk) {
+    const std::size_t last = std::min(n, first + chunk);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          auto& world = worlds.local();
+                          if (!world) world = std::make_unique<PlanarWorld>(executor.makeWorld());
+                          for (std::size_t i = range.begin(); i != range.end(); ++i)
+                            results[i] = executor.runTrial(*world, options.seed, i,
+                                                           i < options.keep_paths);
+                        });
+    });
+    if (options.progress) options.progress(last, n);
+  }
+  r.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.ms_per_trial = r.wall_ms / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    TrialResult& t = results[i];
+    if (i < options.keep_paths) r.paths.push_back({i, t.success, t.path});
+    if (t.success) {
+      ++r.successes;
+      continue;
+    }
+    r.failures.push_back({i, t.step, t.reason, t.point, t.sensed, std::move(t.detail)});
+  }
+  VISCON_CHECK(r.trials - r.successes == r.failures.size(), "a trial neither succeeded nor failed");
+  return r;
+}
+
+}  // namespace viscon::physics

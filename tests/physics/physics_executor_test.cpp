@@ -1,0 +1,101 @@
+// Plans executed in the physics world: 100 % success inside the bounds, every failure
+// detected and reported outside them.
+#include "viscon/physics/physics_executor.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "viscon/common/error.h"
+#include "viscon/io/plan_reader.h"
+#include "viscon/io/scene_reader.h"
+#include "viscon/physics/offscreen_renderer.h"
+
+namespace viscon::physics {
+namespace {
+
+std::string data(const std::string& f) {
+  return std::string(VISCON_SIM_TEST_DATA) + "/" + f;
+}
+
+// Trials per plan: 200 (the figure); VISCON_PHYSICS_TRIALS overrides it for slow
+// (sanitizer) builds.
+std::size_t trials() {
+  if (const char* t = std::getenv("VISCON_PHYSICS_TRIALS")) return std::strtoul(t, nullptr, 10);
+  return 200;
+}
+
+MonteCarloResults run(const std::string& scene_file, const std::string& plan_file, bool rendered,
+                      double inflate, std::size_t n) {
+  const Scene scene = readSceneFile(data(scene_file)).scene;
+  const Plan plan = readPlanFile(data(plan_file));
+  PhysicsOptions o;
+  o.rendered = rendered;
+  o.inflate = inflate;
+  const PhysicsExecutor ex(scene, plan, o);
+  MonteCarloOptions mo;
+  mo.trials = n;
+  mo.seed = 5;
+  mo.keep_paths = 0;
+  const MonteCarloResults r = runPhysicsMonteCarlo(ex, mo);
+  std::printf("%s / %s (%s, K = %g): %s\n", scene_file.c_str(), plan_file.c_str(),
+              rendered ? "rendered images" : "geometric images", inflate,
+              r.briefReport().c_str());
+  for (std::size_t i = 0; i < std::min<std::size_t>(r.failures.size(), 3); ++i)
+    std::printf("  trial %zu: %s\n", r.failures[i].trial, r.failures[i].detail.c_str());
+  return r;
+}
+
+struct Case {
+  const char* scene;
+  const char* plan;
+};
+const Case kPlans[] = {{"fig3.yaml", "fig3_vision.json"},
+                       {"fig4.yaml", "fig4_vision.json"},
+                       {"wide_hole.yaml", "wide_hole_force.json"},
+                       {"wide_hole.yaml", "wide_hole_vision.json"},
+                       {"start_above_hole.yaml", "start_above_hole_force.json"},
+                       {"friction.yaml", "friction_vision.json"}};
+
+TEST(PhysicsExecutor, EveryPlanSucceedsInsideTheBoundsWithRenderedImages) {
+  std::string why;
+  if (!offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
+  for (const Case& c : kPlans) {
+    const MonteCarloResults r = run(c.scene, c.plan, true, 1.0, trials());
+    EXPECT_EQ(r.successes, r.trials) << c.scene << " " << c.plan;
+  }
+}
+
+TEST(PhysicsExecutor, InflatedErrorsFailAndEveryFailureIsReported) {
+  const MonteCarloResults r = run("fig3.yaml", "fig3_vision.json", false, 3.0, 100);
+  EXPECT_GT(r.failures.size(), 0u);
+  EXPECT_EQ(r.trials - r.successes, r.failures.size());
+  for (const TrialFailure& f : r.failures) {
+    EXPECT_GE(f.step, 1);
+    EXPECT_FALSE(f.detail.empty());
+  }
+}
+
+TEST(PhysicsExecutor, SameSeedSameResults) {
+  const MonteCarloResults a = run("fig3.yaml", "fig3_vision.json", false, 3.0, 20);
+  const MonteCarloResults b = run("fig3.yaml", "fig3_vision.json", false, 3.0, 20);
+  ASSERT_EQ(a.failures.size(), b.failures.size());
+  for (std::size_t i = 0; i < a.failures.size(); ++i) {
+    EXPECT_EQ(a.failures[i].trial, b.failures[i].trial);
+    EXPECT_EQ(a.failures[i].point, b.failures[i].point);
+  }
+}
+
+TEST(PhysicsExecutor, APlanForAnotherSceneIsRejected) {
+  const Scene scene = readSceneFile(data("fig4.yaml")).scene;
+  const Plan plan = readPlanFile(data("fig3_vision.json"));
+  try {
+    PhysicsExecutor ex(scene, plan);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fig3"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace viscon::physics
