@@ -33,11 +33,13 @@ bench: build
 	done
 
 # Sanitizer build of all tests (AddressSanitizer + UndefinedBehaviorSanitizer), at -O1 with
-# line tables only: fast to build, readable stack traces.
+# line tables only: fast to build, readable stack traces. The physics world's Monte Carlo
+# tests run 8 trials per plan there instead of 200 (its MuJoCo stepping is ~10x slower).
 asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
 	      -DVISCON_SANITIZE=ON -DVISCON_BUILD_BENCH=OFF $(CMAKE_ARGS)
 	cmake --build build-asan -j$(JOBS)
+	VISCON_PHYSICS_TRIALS=8 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build-asan --output-on-failure -j$(JOBS) --timeout 900
 

@@ -97,8 +97,12 @@ int main(int argc, char** argv) {
   simulate->add_option("--seed", sim_args.seed, "Seed S; trial i draws its errors from hash(S, i)")
       ->required();
   simulate->add_option("--world", sim_args.world,
-                       "model (exact generalized-damper kinematics) or physics (MuJoCo: not "
-                       "available yet)")
+                       "model (exact generalized-damper kinematics) or physics (MuJoCo: the "
+                       "scene extruded, velocity actuators, contact forces, a rendered camera)")
+      ->capture_default_str();
+  simulate->add_option("--images", sim_args.images,
+                       "Physics world's vision: rendered (MuJoCo offscreen frames read by the "
+                       "vision pipeline) or geometric (eq. 1 plus an image error)")
       ->capture_default_str();
   simulate->add_option("--inflate", sim_args.inflate,
                        "Multiply every error bound (start radius, cone, epsilon, delta, "

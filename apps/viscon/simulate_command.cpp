@@ -10,6 +10,7 @@
 #include "viscon/common/error.h"
 #include "viscon/io/plan_reader.h"
 #include "viscon/io/scene_reader.h"
+#include "viscon/physics/physics_executor.h"
 #include "viscon/sim/monte_carlo.h"
 #include "viscon/sim/results_json.h"
 #include "viscon/viz/plan_drawing.h"
@@ -52,12 +53,11 @@ int runSimulate(const SimulateArgs& args) {
   if (args.trials <= 0)
     throw InputError("--trials: expected a positive number of trials, got " +
                      std::to_string(args.trials));
-  if (args.world == "physics")
-    throw InputError(
-        "--world physics: the physics world (MuJoCo) is not available yet; "
-        "use --world model");
-  if (args.world != "model")
+  if (args.world != "model" && args.world != "physics")
     throw InputError("--world: unknown world '" + args.world + "'; expected model or physics");
+  if (args.images != "rendered" && args.images != "geometric")
+    throw InputError("--images: unknown image model '" + args.images +
+                     "'; expected rendered or geometric");
   if (args.threads < 0) throw InputError("--threads: expected >= 0 (0: one per core)");
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings)
@@ -82,7 +82,23 @@ int runSimulate(const SimulateArgs& args) {
   mo.seed = args.seed;
   mo.threads = args.threads;
   if (!args.quiet && isatty(fileno(stderr))) mo.progress = drawProgress;
-  const MonteCarloResults results = runMonteCarlo(executor, mo);
+  MonteCarloResults results;
+  if (args.world == "physics") {
+    physics::PhysicsOptions po;
+    po.inflate = args.inflate;
+    po.rendered = args.images == "rendered";
+    const physics::PhysicsExecutor physics_executor = [&] {
+      try {
+        return physics::PhysicsExecutor(scene, plan, po);
+      } catch (const InputError& e) {
+        throw InputError(args.plan + " against " + args.scene + " (physics world): " + e.what());
+      }
+    }();
+    mo.keep_paths = std::min<std::size_t>(mo.trials, 100);
+    results = physics::runPhysicsMonteCarlo(physics_executor, mo);
+  } else {
+    results = runMonteCarlo(executor, mo);
+  }
 
   std::printf("%s: %s\n", scene.name.c_str(), results.briefReport().c_str());
   if (!results.failures.empty()) {

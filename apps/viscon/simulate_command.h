@@ -11,7 +11,8 @@ struct SimulateArgs {
   std::string plan;        ///< plan file (viscon-plan/1 JSON)
   long long trials = 0;    ///< N > 0
   std::uint64_t seed = 1;  ///< S
-  std::string world = "model";
+  std::string world = "model";  ///< model or physics
+  std::string images = "rendered";  ///< physics world: rendered or geometric vision
   double inflate = 1.0;  ///< K: every error bound × K
   int threads = 0;       ///< 0: one per core
   std::string json;      ///< results output; empty: none

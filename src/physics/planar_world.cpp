@@ -40,16 +40,19 @@ void prism(std::ostringstream& out, const std::string& name, const std::vector<V
 double defaultRobotRadius(const Scene& scene) {
   const double diagonal = std::hypot(scene.bounds.width(), scene.bounds.height());
   if (!scene.camera) return 2e-3 * diagonal;
-  // The marker's image about 0.9 pixels wide at the features' mean distance (at the
-  // bounds' centre without features): a point in the image, as P̂ is in the paper, whose
-  // centroid is still found to a tenth of a pixel with 8× multisampling.
+  // The marker's image at least about 0.9 pixels wide wherever the task takes P̂ (the
+  // farthest of the features in view, the start and the goal from the camera): a point in
+  // the image, as P̂ is in the paper, whose centroid 8× multisampling still finds to a
+  // tenth of a pixel.
   const Camera2D cam = sceneCamera(scene);
-  double depth = 0.0;
-  for (const SceneFeature& f : scene.features) depth += std::abs(cam.depth(f.point));
-  depth = scene.features.empty()
-              ? std::abs(cam.depth(Vec2(0.5 * (scene.bounds.xmin + scene.bounds.xmax),
-                                        0.5 * (scene.bounds.ymin + scene.bounds.ymax))))
-              : depth / static_cast<double>(scene.features.size());
+  double depth = std::abs(cam.depth(scene.uncertainty.start_center + scene.robot.point));
+  for (const SceneFeature& f : scene.features)
+    if (cam.inFieldOfView(f.point)) depth = std::max(depth, std::abs(cam.depth(f.point)));
+  if (scene.goal.kind == SceneGoal::Kind::kEdge)
+    depth = std::max(depth, std::abs(cam.depth(0.5 * (scene.goal.from + scene.goal.to) +
+                                               scene.robot.point)));
+  for (const Vec2& v : scene.goal.region)
+    depth = std::max(depth, std::abs(cam.depth(v + scene.robot.point)));
   const double r = 0.45 * cam.sensor().pixel_width * depth / cam.focalLength();
   return std::clamp(r, 1e-4 * diagonal, 2e-3 * diagonal);
 }

@@ -85,6 +85,12 @@ viscon_simulate_error(missing_plan "no_such_plan.json: cannot read"
 viscon_simulate_error(zero_trials "--trials: expected a positive number" ${fig3_args} --trials 0)
 viscon_simulate_error(negative_trials "--trials: expected a positive number" ${fig3_args} --trials -5)
 viscon_simulate_error(unknown_world "unknown world 'moon'" ${fig3_args} --trials 10 --world moon)
-viscon_simulate_error(physics_world "not available yet" ${fig3_args} --trials 10 --world physics)
+viscon_simulate_error(unknown_images "unknown image model 'sonar'" ${fig3_args} --trials 10
+                      --world physics --images sonar)
+# The physics world runs the fig3 plan (vision, rendered images) with every trial succeeding.
+add_test(NAME app_simulate_physics COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=simulate;${sim_data}/fig3.yaml;--plan;${sim_data}/fig3_vision.json;--seed;3;--trials;6;--world;physics;-q"
+         -DEXPECT_RC=0 "-DEXPECT_MESSAGE=6 successes (100.00 %)"
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 viscon_simulate_error(bad_inflate "--inflate" ${fig3_args} --trials 10 --inflate 0)
 viscon_simulate_error(no_plan_option "--plan" ${sim_data}/fig3.yaml --trials 10 --seed 1)

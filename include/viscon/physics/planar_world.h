@@ -81,7 +81,7 @@ class PlanarWorld {
 };
 
 /// The point robot's radius (also P̂'s marker's): its image about 0.9 pixels wide at the
-/// features' mean distance from the camera, clamped to [1e-4, 2e-3] × the bounds' diagonal
+/// farthest of the features in view, the start centre and the goal from the camera, clamped to [1e-4, 2e-3] × the bounds' diagonal
 /// (2e-3 × the diagonal without a camera).
 double defaultRobotRadius(const Scene& scene);
 
