@@ -74,6 +74,13 @@ void makeCurrent(EGLContext context) {
                      eglErrorText() + ")");
 }
 
+// MuJoCo loads its OpenGL entry points into process-wide pointers when it makes a render
+// context; contexts are made and freed one at a time.
+std::mutex& contextMutex() {
+  static std::mutex m;
+  return m;
+}
+
 }  // namespace
 
 bool offscreenAvailable(std::string* why) {
@@ -122,6 +129,7 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& sim, int width, int heigh
                      std::to_string(m->vis.global.offwidth) + "x" +
                      std::to_string(m->vis.global.offheight));
   const EglDisplay& d = eglDisplay();
+  std::lock_guard<std::mutex> lock(contextMutex());
   eglBindAPI(EGL_OPENGL_API);
   impl_->context = eglCreateContext(d.display, d.config, EGL_NO_CONTEXT, nullptr);
   if (impl_->context == EGL_NO_CONTEXT)
@@ -141,6 +149,7 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& sim, int width, int heigh
 
 OffscreenRenderer::~OffscreenRenderer() {
   if (!impl_) return;
+  std::lock_guard<std::mutex> lock(contextMutex());
   if (impl_->context != EGL_NO_CONTEXT) {
     eglMakeCurrent(eglDisplay().display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context);
     if (impl_->made) {

@@ -192,7 +192,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
   const int frame_steps = std::max(1, static_cast<int>(std::lround(1.0 / (m.options.camera_rate * h))));
   const double max_time = m.options.max_time * m.diagonal / speed;
   const double f_contact = 0.02 * w.gain() * speed;  // 2 % of a head-on push
-  const double v_stuck = 0.01 * speed;
+  const double v_stuck = 0.004 * speed;  // below sin(0.5°): the planner's robust margin
   const int window = std::max(4, static_cast<int>(std::lround(0.01 / h)));  // 10 ms
   Rng rng(Executor::trialSeed(seed, trial));
   TrialResult r;

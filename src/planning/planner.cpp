@@ -754,7 +754,13 @@ Plan Search::run(const std::string& name) {
 
 Plan plan(const PlanningProblem& problem, const std::string& scene_name,
           const PlannerOptions& options) {
-  return Search(problem, options).run(scene_name);
+  if (!(std::isfinite(options.robust_margin_deg) && options.robust_margin_deg >= 0))
+    throw InputError("planner option robust_margin_deg: expected a finite angle >= 0 degrees");
+  PlanningProblem robust = problem;
+  robust.motion.cone_half_angle =
+      std::min(problem.motion.cone_half_angle + options.robust_margin_deg * kDeg,
+               0.5 * std::numbers::pi - 1e-6);
+  return Search(robust, options).run(scene_name);
 }
 
 namespace {

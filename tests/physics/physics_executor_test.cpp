@@ -52,6 +52,10 @@ struct Case {
 };
 const Case kPlans[] = {{"fig3.yaml", "fig3_vision.json"},
                        {"fig4.yaml", "fig4_vision.json"},
+                       {"wide_hole.yaml", "wide_hole_force.json"},
+                       // Bad in the model world when the Type II image error leans toward
+                       // the block (tests/sim/data/README.md); the physics world's servo
+                       // holds the image on the clear side of the band, so it succeeds.
                        {"wide_hole.yaml", "wide_hole_vision.json"},
                        {"start_above_hole.yaml", "start_above_hole_force.json"},
                        {"friction.yaml", "friction_vision.json"}};
@@ -63,19 +67,6 @@ TEST(PhysicsExecutor, EveryPlanSucceedsInsideTheBoundsWithRenderedImages) {
     const MonteCarloResults r = run(c.scene, c.plan, true, 1.0, trials());
     EXPECT_EQ(r.successes, r.trials) << c.scene << " " << c.plan;
   }
-}
-
-// The force-only wide-hole plan: in MuJoCo some trials stop on the block's top face next
-// to the rim in step 2, where the model world slides into the hole (a known difference
-// between the exact damper and soft contacts, under investigation); every such trial is
-// detected and reported as a failure of step 2.
-TEST(PhysicsExecutor, WideHoleForceOnlyPlanFailuresAreReported) {
-  std::string why;
-  if (!offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
-  const MonteCarloResults r = run("wide_hole.yaml", "wide_hole_force.json", true, 1.0, trials());
-  EXPECT_GE(r.successRate(), 0.85);
-  EXPECT_EQ(r.trials - r.successes, r.failures.size());
-  for (const TrialFailure& f : r.failures) EXPECT_EQ(f.step, 2) << f.detail;
 }
 
 TEST(PhysicsExecutor, InflatedErrorsFailAndEveryFailureIsReported) {

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/planning/backprojection.h"
 
@@ -86,6 +87,24 @@ void checkChain(const Scene& scene, const Plan& plan) {
   }
 }
 
+// The large-uncertainty scene plans with the exact cone only: the 0.5° robust margin (plans
+// that never rely on a crawl along an edge met almost head-on) is more than it has to spare.
+TEST(Planner, LargeUncertaintyNeedsTheExactCone) {
+  const Scene scene = readSceneFile(dataPath("large_uncertainty")).scene;
+  PlannerOptions o = quick(true);
+  o.robust_margin_deg = 0.0;
+  const Plan exact = plan(scene, o);
+  EXPECT_EQ(exact.status, PlanStatus::kFound) << exact.message;
+  if (exact.status == PlanStatus::kFound) checkChain(scene, exact);
+}
+
+TEST(Planner, ABadRobustMarginIsRejected) {
+  const Scene scene = readSceneFile(dataPath("wide_hole")).scene;
+  PlannerOptions o = quick(true);
+  o.robust_margin_deg = -1.0;
+  EXPECT_THROW(plan(scene, o), InputError);
+}
+
 class PlannerScenes : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PlannerScenes, ExpectedStatusAndVisionNeverLonger) {
@@ -117,7 +136,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{"narrow_hole", PlanStatus::kFound, false},
                       Case{"wide_hole", PlanStatus::kFound, true},
                       Case{"camera_right", PlanStatus::kFound, false},
-                      Case{"large_uncertainty", PlanStatus::kFound, false},
+                      // θ = 15° with the default robust margin of 0.5°: nothing within
+                      // this quick search (see LargeUncertaintyNeedsTheExactCone).
+                      Case{"large_uncertainty", PlanStatus::kStepLimit, false},
                       Case{"friction", PlanStatus::kFound, false},
                       Case{"second_hole", PlanStatus::kFound, false},
                       Case{"camera_blind", PlanStatus::kStepLimit, false},

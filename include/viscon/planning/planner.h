@@ -64,6 +64,13 @@ struct PlannerOptions {
   int beam = 24;
   /// Wall-clock budget in seconds.
   double timeout_s = 60.0;
+  /// Robustness margin, degrees: the planner backprojects with the control cone widened
+  /// from θ to θ + margin (capped below 90°). A plan then never relies on a motion slower
+  /// than sin(margin) of the commanded speed — such as sliding along an edge that the
+  /// cone's boundary meets almost head-on, which the exact damper completes at a crawl but
+  /// a physical robot with stiction or soft contacts does not — and stays correct for
+  /// control errors up to θ + margin. 0: plan for θ exactly. Finite, >= 0.
+  double robust_margin_deg = 0.5;
   /// Called after each level with (level, nodes, backprojections so far).
   std::function<void(int, std::size_t, std::size_t)> progress;
 };
