@@ -81,6 +81,13 @@ std::mutex& contextMutex() {
   return m;
 }
 
+// Leaves no context current on this thread: a context is current on at most one thread, so
+// every call releases it and a renderer may move between threads (a thread pool, the
+// destructor on another thread, process exit).
+void releaseCurrent() {
+  eglMakeCurrent(eglDisplay().display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 }  // namespace
 
 bool offscreenAvailable(std::string* why) {
@@ -143,8 +150,9 @@ OffscreenRenderer::OffscreenRenderer(const Simulation& sim, int width, int heigh
   mjr_makeContext(m, &impl_->render, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->render);
   impl_->made = true;
-  if (impl_->render.currentBuffer != mjFB_OFFSCREEN)
-    throw InputError("MuJoCo could not use the offscreen framebuffer");
+  const bool offscreen = impl_->render.currentBuffer == mjFB_OFFSCREEN;
+  releaseCurrent();
+  if (!offscreen) throw InputError("MuJoCo could not use the offscreen framebuffer");
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -192,6 +200,7 @@ void OffscreenRenderer::render(const Simulation& sim, int camera, Frame& frame, 
   for (int v = 0; v < n; ++v)  // flip: OpenGL's first row is the bottom one
     std::copy_n(impl_->rgb_raw.data() + static_cast<std::size_t>(n - 1 - v) * row_bytes,
                 row_bytes, frame.rgb.data() + static_cast<std::size_t>(v) * row_bytes);
+  releaseCurrent();
   frame.depth.clear();
   if (with_depth) {
     // Window depth d ∈ [0, 1] of a perspective projection with near/far planes n, f.

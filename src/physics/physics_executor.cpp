@@ -304,8 +304,10 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
       // feature: the crossing of the feature's own ray).
       struct Witness {
         double value = std::nan("");
-        bool vanished = false;
+        bool vanished = false;  // P̂ disappeared right next to the feature's image
+        bool lost = false;      // P̂ not seen, elsewhere
       };
+      bool was_visible = false;  // P̂ seen in the previous frame
       double last_halfwidth = 0.0;
       const auto witness = [&]() -> Witness {
         Witness out;
@@ -319,6 +321,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         if (!reading.marker_px) {
           out.vanished = std::isfinite(last_marker) &&
                          std::abs(last_marker - fpx) < last_halfwidth + 2.0;
+          out.lost = !out.vanished;
           return out;
         }
         last_marker = *reading.marker_px;
@@ -367,23 +370,35 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           case StopOn::kCrossing: {
             if (rendered && ticks % frame_steps != 0) break;
             const Witness now = witness();
+            const bool visible_before = was_visible;
+            was_visible = std::isfinite(now.value);
             if (std::isnan(last_w)) {
               last_w = now.value;
               break;
             }
-            if (crossed(last_w, now)) {
+            // A sign change or a disappearance next to the feature between two frames, or P̂
+            // lost since the last frame (it may have vanished behind the feature within the
+            // frame interval): localise by restoring the earlier frame's state and stepping
+            // one physics step at a time, rendering each.
+            const bool frame_crossed = crossed(last_w, now);
+            if (frame_crossed || (rendered && now.lost && visible_before)) {
+              bool found = !rendered || !frame_state;
               if (rendered && frame_state) {
-                // Localise the crossing between the last two frames: restore the earlier
-                // state and step one physics step at a time, rendering each.
                 const double before = last_w;
                 w.simulation().restoreState(*frame_state);
                 for (int i = 0; i < frame_steps; ++i) {
                   w.command(speed * rotate(v0, policy.at(w.time() - t0)));
                   w.step(1);
-                  if (crossed(before, witness())) break;
+                  const Witness sub = witness();
+                  if (crossed(before, sub)) {
+                    found = true;
+                    break;
+                  }
+                  if (sub.lost) break;  // lost elsewhere: go on from here
                 }
+                if (!found && frame_crossed) found = true;
               }
-              done = true;
+              if (found) done = true;
             } else if (std::isfinite(now.value)) {
               last_w = now.value;
             }

@@ -152,12 +152,14 @@ struct Agreement {
   double max_error = 0, sum_sq = 0;
   int sign_mismatch = 0;
   Vec2 worst = Vec2::Zero();
+  int missed = 0;  // configurations where P̂'s marker was not found
 };
 
 template <class Render>
-Agreement agreement(const Scene& scene, int configs, Render&& render, unsigned seed) {
+Agreement agreement(const Scene& scene, double marker_radius, int configs, Render&& render,
+                    unsigned seed) {
   const Camera2D cam = sceneCamera(scene);
-  LineRenderer model(scene, 2e-3 * std::hypot(scene.bounds.width(), scene.bounds.height()));
+  LineRenderer model(scene, marker_radius);
   // The features' images, measured once from the scene without the robot (they are static).
   LineImage image;
   model.renderScene(image);
@@ -190,6 +192,9 @@ Agreement agreement(const Scene& scene, int configs, Render&& render, unsigned s
     // The centroid of the marker's image is P̂'s image up to a perspective bias of order
     // (r / D)² (D: distance from the camera): keep the marker's angular radius ≤ 0.02 rad.
     if ((P - cam.centre()).norm() < 50.0 * r) continue;
+    // ... and its image at least 1.2 px wide (a smaller one may cover under ¼ pixel of the
+    // multisampled row: P̂ is then missed in that frame, which the executor tolerates).
+    if (2.0 * r * cam.focalLength() / cam.depth(P) < 1.2 * cam.sensor().pixel_width) continue;
     {  // the whole marker in view
       const Vec2 to = P - cam.centre();
       const Vec2 side = 1.5 * r * Vec2(-to.y(), to.x()).normalized();
@@ -216,7 +221,7 @@ Agreement agreement(const Scene& scene, int configs, Render&& render, unsigned s
     render(q, img);
     const LineReading reading = readLineImage(cam, img);
     if (!reading.marker_px) {
-      ADD_FAILURE() << "marker not seen at " << q.transpose();
+      ++a.missed;  // a marker about a pixel wide can fall under the detection threshold
       continue;
     }
     const double p_hat = *cam.projectToPixel(P);
@@ -238,10 +243,12 @@ Agreement agreement(const Scene& scene, int configs, Render&& render, unsigned s
 TEST(LinePipeline, ModelRendererAgreesWithProjection) {
   for (const char* name : {"fig3.yaml", "fig4.yaml"}) {
     const Scene s = readSceneFile(examples() + "/" + name).scene;
-    LineRenderer model(s, 2e-3 * std::hypot(s.bounds.width(), s.bounds.height()));
+    const double r = 2e-3 * std::hypot(s.bounds.width(), s.bounds.height());
+    LineRenderer model(s, r);
     const Agreement a = agreement(
-        s, 1000, [&](const Vec2& q, LineImage& img) { model.render(q, img); }, 7);
+        s, r, 1000, [&](const Vec2& q, LineImage& img) { model.render(q, img); }, 7);
     EXPECT_EQ(a.configs, 1000);
+    EXPECT_EQ(a.missed, 0) << name;
     EXPECT_LE(a.max_error, s.uncertainty.visual_px) << name;
     EXPECT_EQ(a.sign_mismatch, 0) << name;
     std::printf("%s model renderer: %d offsets, max error %.3f px (at %g %g), rms %.3f px\n",
@@ -257,15 +264,17 @@ TEST(LinePipeline, MujocoRendererAgreesWithProjection) {
     const Scene s = readSceneFile(examples() + "/" + name).scene;
     PlanarWorld w(s);
     const Agreement a = agreement(
-        s, 1000,
+        s, w.options().robot_radius, 1000,
         [&](const Vec2& q, LineImage& img) {
           w.place(q);
           w.renderLine(img);
         },
         11);
     EXPECT_EQ(a.configs, 1000);
+    EXPECT_LE(a.missed, 10) << name << ": P̂ missed in more than 1 % of the frames";
     EXPECT_LE(a.max_error, s.uncertainty.visual_px) << name;
     EXPECT_EQ(a.sign_mismatch, 0) << name;
+    std::printf("%s MuJoCo renderer: P̂ missed in %d of %d frames\n", name, a.missed, a.configs);
     std::printf("%s MuJoCo renderer: %d offsets, max error %.3f px (at %g %g), rms %.3f px\n",
                 name, a.measured, a.max_error, a.worst.x(), a.worst.y(),
                 std::sqrt(a.sum_sq / std::max(a.measured, 1)));
