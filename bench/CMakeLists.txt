@@ -13,10 +13,15 @@ viscon_add_bench(robot SOURCES robot_bench.cpp LIBS viscon::robot ${VISCON_KDL_L
 viscon_add_bench(geometry SOURCES geometry_bench.cpp LIBS viscon::geometry)
 # planning: backprojection, random scenes and critical directions on n-edge scenes.
 viscon_add_bench(planning SOURCES planning_bench.cpp LIBS viscon::planning)
+
 # physics: the planar physics world's rendered 1-D frame, the vision pipeline and whole trials.
 viscon_add_bench(physics SOURCES physics_bench.cpp LIBS viscon::physics viscon::io)
 target_compile_definitions(viscon_bench_physics PRIVATE
                            VISCON_SIM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/sim/data")
+
+# vision: a rendered 640×480 frame of the PUMA work cell (MuJoCo offscreen) and the marker and
+# edge extraction (OpenCV), separately and together.
+viscon_add_bench(vision SOURCES vision_bench.cpp LIBS viscon::physics viscon::vision)
 
 # control: the correction step, with ViSP's vpServo as the baseline in the same run. ViSP's
 # headers build only as C++17 (and VISPConfig.cmake sets CMAKE_CXX_STANDARD 17 in this

@@ -17,6 +17,7 @@ packages=(
   libtbb-dev
   libmujoco-dev libqhull-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev googletest libgmock-dev libbenchmark-dev
+  chromium
 )
 
 missing=()

@@ -31,6 +31,8 @@ viscon_add_module(scene SOURCES scene/scene.cpp PUBLIC_DEPS viscon::common)
 add_subdirectory(planning)
 add_subdirectory(sim)
 add_subdirectory(physics)
+add_subdirectory(vision)
+add_subdirectory(servo)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 viscon_add_module(io SOURCES io/scene_reader.cpp io/plan_json.cpp io/plan_reader.cpp
@@ -44,5 +46,5 @@ add_library(viscon::viscon ALIAS viscon)
 target_link_libraries(viscon INTERFACE viscon::common viscon::geometry viscon::camera
                       viscon::surfaces
                       viscon::robot viscon::control viscon::scene viscon::io viscon::viz
-                      viscon::planning viscon::sim viscon::physics)
+                      viscon::planning viscon::sim viscon::physics viscon::vision viscon::servo)
 install(TARGETS viscon EXPORT visconTargets)

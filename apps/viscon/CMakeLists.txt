@@ -1,6 +1,9 @@
 find_package(CLI11 REQUIRED)
-add_executable(viscon_app main.cpp demo_fig1.cpp svg_writer.cpp render_command.cpp
-               plan_command.cpp simulate_command.cpp)
+add_executable(viscon_app main.cpp demo_command.cpp demo_report.cpp demo_physics.cpp
+               demo_servo.cpp progress.cpp plan_text.cpp render_command.cpp
+               plan_command.cpp simulate_command.cpp servo_command.cpp)
+target_compile_definitions(viscon_app PRIVATE
+                           VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 set_target_properties(viscon_app PROPERTIES OUTPUT_NAME viscon)
 target_link_libraries(viscon_app PRIVATE viscon::viscon CLI11::CLI11 viscon_build_flags)
 target_include_directories(viscon_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

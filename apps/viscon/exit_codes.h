@@ -8,5 +8,8 @@ inline constexpr int kExitInternal = 1;  ///< an internal error (a bug): please 
 inline constexpr int kExitBadInput = 2;  ///< bad input or usage: the message says what
 inline constexpr int kExitNoPlan = 3;    ///< `plan`: no plan exists or none was found
 inline constexpr int kExitTrialsFailed = 4;  ///< `simulate`: some trials failed (reported)
+/// `servo`: the task did not succeed (tracking band left, no convergence, image lost,
+/// degenerate view, unreachable start, time limit); the printed outcome says which.
+inline constexpr int kExitServoFailed = 5;
 
 }  // namespace viscon::app

@@ -5,10 +5,11 @@
 #include <exception>
 #include <string>
 
-#include "demo_fig1.h"
+#include "demo_command.h"
 #include "exit_codes.h"
 #include "plan_command.h"
 #include "render_command.h"
+#include "servo_command.h"
 #include "simulate_command.h"
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
@@ -20,19 +21,30 @@ int main(int argc, char** argv) {
   CLI::App app{
       "viscon: robot motion planning and execution with visual and physical constraints.\n"
       "Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no plan, 4 some "
-      "simulated trials failed.",
+      "simulated trials failed, 5 a servo task did not succeed.",
       "viscon"};
   app.set_version_flag("--version", std::string("viscon ") + VISCON_VERSION);
   app.require_subcommand(0, 1);
 
-  std::string demo_out = "out/demo";
-  bool quiet = false;
+  DemoArgs demo_args;
   CLI::App* demo = app.add_subcommand(
-      "demo", "Reproduce the paper's Fig. 1: a camera, an edge, its image and points on its "
-              "visual constraint surface; printed and written as DIR/fig1.svg.");
-  demo->add_option("--out", demo_out, "Output folder (created if missing)")
+      "demo", "The paper's experiments end to end: Figs. 1-4 from real computation, fig3 and "
+              "fig4 planned with vision + force and force only, every found plan simulated, "
+              "the servo examples; writes DIR/report.html (self-contained), the PNG and SVG "
+              "figures and the plan and results files, and prints a summary table. Exit 0, "
+              "4 when some trial of a found plan failed.");
+  demo->add_option("--out", demo_args.out, "Output folder (created if missing)")
       ->capture_default_str();
-  demo->add_flag("-q,--quiet", quiet, "Print only the summary");
+  demo->add_option("--examples", demo_args.examples,
+                   "Folder with fig3.yaml and fig4.yaml (default: ./examples, else the source "
+                   "tree's)");
+  demo->add_option("--trials", demo_args.trials, "Model-world Monte Carlo trials per plan")
+      ->capture_default_str();
+  demo->add_option("--physics-trials", demo_args.physics_trials,
+                   "Physics-world trials per plan, when the physics world is available")
+      ->capture_default_str();
+  demo->add_option("--seed", demo_args.seed, "Seed of the trials")->capture_default_str();
+  demo->add_flag("-q,--quiet", demo_args.quiet, "No progress on stderr; only the summary");
 
   std::string validate_scene;
   bool strict = false;
@@ -51,6 +63,9 @@ int main(int argc, char** argv) {
                 "folder). Exit 0 when written, 2 on bad input.");
   render->add_option("SCENE", render_args.scene, "Scene file (YAML, docs/SCENE_FORMAT.md)")
       ->required();
+  render->add_option("--plan", render_args.plan,
+                     "Draw this plan (viscon-plan/1 JSON) over the scene: each step's preimage "
+                     "shaded, its commanded cone and its expected set");
   render->add_option("--svg", render_args.svg, "Write the picture as SVG to this file");
   render->add_option("--png", render_args.png, "Write the picture as PNG (144 dpi) to this file");
   render->add_flag("--cspace", render_args.cspace,
@@ -76,6 +91,11 @@ int main(int argc, char** argv) {
   plan->add_option("--directions", plan_args.directions,
                    "Uniformly spaced commanded directions tried per subgoal (critical "
                    "directions of the scene are added)")
+      ->capture_default_str();
+  plan->add_option("--margin", plan_args.margin_deg,
+                   "Robust margin, degrees: plan for the control cone widened by this much, so "
+                   "that no step relies on a crawl along an edge met almost head-on "
+                   "(docs/planning.md); 0 plans for the scene's cone exactly")
       ->capture_default_str();
   plan->add_flag("--vision-force", plan_args.vision_force,
                  "Also report the one-step preimage of the goal with and without goal-driven "
@@ -116,6 +136,27 @@ int main(int argc, char** argv) {
                        "(successes green, failures red) as SVG");
   simulate->add_flag("-q,--quiet", sim_args.quiet, "No progress bar");
 
+  ServoArgs servo_args;
+  CLI::App* servo = app.add_subcommand(
+      "servo", "Run a PUMA 560 visual servo task (Type I, Type II, visual guarded stop or vision "
+               "+ force; docs/SERVO_TASKS.md) with a wrong kinematic and camera model, in MuJoCo "
+               "with rendered frames and OpenCV feature extraction or in the kinematic world. "
+               "Prints the image tracking error (max, RMS, final, px), the drift without visual "
+               "correction, the DLS damping, frames and time. Exit 0 when the task succeeded, 5 "
+               "when it did not, 2 on bad input.");
+  servo->add_option("TASK", servo_args.task, "Task file (YAML, docs/SERVO_TASKS.md)")->required();
+  servo->add_option("--json", servo_args.json, "Write the report (viscon-servo/1 JSON) to this file");
+  servo->add_option("--frames", servo_args.frames,
+                    "Write rendered PNG frames of the first run, with the extracted marker and "
+                    "edges drawn on them, into this folder (physics world)");
+  servo->add_option("--frame-every", servo_args.frame_every, "Write every n-th rendered frame")
+      ->capture_default_str();
+  servo->add_option("--world", servo_args.world,
+                    "auto (physics when offscreen rendering is available, else kinematic), "
+                    "physics (MuJoCo + rendered camera + OpenCV) or kinematic")
+      ->capture_default_str();
+  servo->add_flag("-q,--quiet", servo_args.quiet, "Print only the outcome line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -124,7 +165,12 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*demo) return runFig1Demo(demo_out, quiet);
+    if (*demo) {
+      struct ReleaseCaches {
+        ~ReleaseCaches() { viscon::releaseDrawingCaches(); }
+      } release;
+      return runDemo(demo_args);
+    }
     if (*render) {
       // The viscon process owns Cairo: free its font caches when the picture is written.
       struct ReleaseCaches {
@@ -144,6 +190,7 @@ int main(int argc, char** argv) {
       } release;
       return runSimulate(sim_args);
     }
+    if (*servo) return runServo(servo_args);
     if (*validate) {
       const viscon::SceneReadResult r = viscon::readSceneFile(validate_scene);
       for (const std::string& w : r.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());

@@ -6,12 +6,13 @@
 #include <sstream>
 
 #include "exit_codes.h"
+#include "plan_text.h"
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/io/plan_json.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/planning/planner.h"
-#include "viscon/viz/plan_drawing.h"
+#include "viscon/viz/plan_picture.h"
 #include "viscon/viz/scene_drawing.h"
 
 namespace viscon::app {
@@ -33,34 +34,6 @@ std::vector<Sensing> parseSensingList(const std::string& text) {
   return out;
 }
 
-std::string describe(const PlanStep& s) {
-  std::string what;
-  if (s.action == PlanStep::Action::kMove) {
-    what = "move v* = " + format(s.velocity);
-  } else if (s.action == PlanStep::Action::kVisualCompliant) {
-    what = "goal-driven vision + force: keep the contact, drive P̂'s image to the goal's";
-  } else {
-    what = std::string("Type II along surface ") + s.surface + (s.toward_camera ? " toward" : " away from") +
-           " the camera";
-  }
-  std::string until;
-  switch (s.stop) {
-    case StopOn::kContact:
-      until = s.stop_normal.norm() > 0 ? "contact with sensed normal " + format(s.stop_normal)
-                                       : "first contact";
-      break;
-    case StopOn::kStick: until = "sticking"; break;
-    case StopOn::kCrossing: until = "crossing visual surface " + s.stop_surface; break;
-    case StopOn::kRegion: until = "sensed position in a region"; break;
-  }
-  char size[64];
-  if (s.action == PlanStep::Action::kMove)
-    std::snprintf(size, sizeof size, "preimage area %.4g m^2", s.preimageSize());
-  else
-    std::snprintf(size, sizeof size, "preimage length %.4g m", s.preimageSize());
-  return what + ", until " + until + " (" + size + ")";
-}
-
 }  // namespace
 
 int runPlan(const PlanArgs& args) {
@@ -75,6 +48,9 @@ int runPlan(const PlanArgs& args) {
   if (args.directions < 4) throw InputError("--directions: expected at least 4 directions");
   options.beam = args.beam;
   options.uniform_directions = args.directions;
+  if (!(std::isfinite(args.margin_deg) && args.margin_deg >= 0.0 && args.margin_deg < 45.0))
+    throw InputError("--margin: expected an angle in [0, 45) degrees");
+  options.robust_margin_deg = args.margin_deg;
   if (!args.quiet)
     options.progress = [](int level, std::size_t nodes, std::size_t bps) {
       std::fprintf(stderr, "  level %d: %zu preimage(s), %zu backprojection(s) so far\n", level,
@@ -83,18 +59,14 @@ int runPlan(const PlanArgs& args) {
   const PlanningProblem problem = makeProblem(scene);
   const Plan plan = viscon::plan(problem, scene.name, options);
 
-  std::string sensing;
-  for (const Sensing s : plan.sensing) {
-    if (!sensing.empty()) sensing += ',';
-    sensing += toString(s);
-  }
+  const std::string sensing = sensingList(plan.sensing);
   std::printf("%s: %s with sensing [%s] in %.1f ms (%zu backprojections, %d level(s))\n",
               scene.name.c_str(), std::string(toString(plan.status)).c_str(), sensing.c_str(),
               plan.planning_ms, plan.backprojections, plan.levels);
   if (plan.status == PlanStatus::kFound) {
     std::printf("%zu step(s):\n", plan.steps.size());
     for (std::size_t i = 0; i < plan.steps.size(); ++i)
-      std::printf("  %zu. %s\n", i + 1, describe(plan.steps[i]).c_str());
+      std::printf("  %zu. %s\n", i + 1, describeStep(plan.steps[i]).c_str());
   } else {
     std::printf("no plan: %s\n", plan.message.c_str());
   }
@@ -113,34 +85,7 @@ int runPlan(const PlanArgs& args) {
   }
   if (!args.svg.empty() || !args.png.empty()) {
     Canvas canvas = renderScene(scene);
-    std::vector<PreimageDrawing> pre;
-    std::vector<VelocityConeDrawing> cones;
-    const double size = 0.08 * std::max(scene.bounds.width(), scene.bounds.height());
-    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-      const PlanStep& s = plan.steps[i];
-      if (s.action == PlanStep::Action::kMove && !s.preimage.empty())
-        pre.push_back(PreimageDrawing{static_cast<int>(i + 1), s.preimage.polygons(), ""});
-      // The cone at a representative point of where the step starts.
-      Vec2 apex = problem.start;
-      if (i > 0) {
-        const PlanStep& prev = plan.steps[i - 1];
-        if (!prev.expected_segments.empty())
-          apex = 0.5 * (prev.expected_segments.front().a + prev.expected_segments.front().b);
-        else if (!prev.expected_region.empty())
-          apex = 0.5 * (prev.expected_region.boundingBox().lo() + prev.expected_region.boundingBox().hi());
-      }
-      if (s.action == PlanStep::Action::kVisualCompliant) continue;  // no commanded cone
-      VelocityConeDrawing cone;
-      cone.apex = apex;
-      cone.velocity = s.velocity;
-      cone.half_angle = s.action == PlanStep::Action::kMove ? problem.motion.cone_half_angle : 0.0;
-      cone.length = size;
-      cone.label = std::to_string(i + 1);
-      cone.label.insert(0, 1, 'v');
-      cones.push_back(cone);
-    }
-    drawPreimages(canvas, pre);
-    drawVelocityCones(canvas, cones);
+    drawPlan(canvas, scene, plan);
     if (!args.svg.empty()) {
       canvas.writeSvg(args.svg);
       std::printf("wrote %s\n", args.svg.c_str());

@@ -14,6 +14,7 @@ struct PlanArgs {
   double timeout_s = 60.0;
   int beam = 24;
   int directions = 32;
+  double margin_deg = 0.5;  ///< PlannerOptions::robust_margin_deg
   bool quiet = false;
   bool vision_force = false;  ///< also report the Fig. 4 one-step preimage comparison
 };

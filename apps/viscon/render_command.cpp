@@ -4,7 +4,10 @@
 #include <filesystem>
 
 #include "exit_codes.h"
+#include "viscon/common/error.h"
+#include "viscon/io/plan_reader.h"
 #include "viscon/io/scene_reader.h"
+#include "viscon/viz/plan_picture.h"
 #include "viscon/viz/scene_drawing.h"
 
 namespace viscon::app {
@@ -17,9 +20,19 @@ int runRender(const RenderArgs& args) {
   SceneDrawOptions options;
   options.cspace = args.cspace;
   SceneDrawReport report;
-  const Canvas canvas = renderScene(read.scene, options, &report);
+  Canvas canvas = renderScene(read.scene, options, &report);
   for (const std::string& note : report.notes)
     std::fprintf(stderr, "viscon: note: %s\n", note.c_str());
+  if (!args.plan.empty()) {
+    const Plan plan = readPlanFile(args.plan);
+    if (plan.scene != read.scene.name)
+      throw InputError(args.plan + ": the plan is for scene '" + plan.scene + "', not for scene '" +
+                       read.scene.name + "' of " + args.scene);
+    const PlanDrawReport drawn = drawPlan(canvas, read.scene, plan);
+    std::printf("drew plan %s (%s, %zu step(s)): %d preimage(s), %d cone(s), %d expected set(s)\n",
+                args.plan.c_str(), std::string(toString(plan.status)).c_str(), plan.steps.size(),
+                drawn.preimages, drawn.cones, drawn.expected_sets);
+  }
 
   std::string svg = args.svg;
   if (svg.empty() && args.png.empty())

@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
 
@@ -63,6 +64,12 @@ const EglDisplay& eglDisplay() {
       d.why = "EGL cannot bind the desktop OpenGL API";
       return;
     }
+    // Tear EGL down before the drivers' own exit handlers run, not after.
+    std::atexit([] {
+      eglMakeCurrent(d.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglTerminate(d.display);
+      eglReleaseThread();
+    });
   });
   return d;
 }
@@ -74,8 +81,10 @@ void makeCurrent(EGLContext context) {
                      eglErrorText() + ")");
 }
 
-// MuJoCo loads its OpenGL entry points into process-wide pointers when it makes a render
-// context; contexts are made and freed one at a time.
+// MuJoCo loads its OpenGL entry points into process-wide pointers whenever it makes a
+// render context, so no thread may call through them meanwhile: every use of MuJoCo's
+// renderer (make, render, read back, free) holds this lock. Rendering is serialised across
+// threads; Mesa's rasteriser is itself multi-threaded, and physics stepping stays parallel.
 std::mutex& contextMutex() {
   static std::mutex m;
   return m;
@@ -86,6 +95,9 @@ std::mutex& contextMutex() {
 // destructor on another thread, process exit).
 void releaseCurrent() {
   eglMakeCurrent(eglDisplay().display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  // Drop this thread's EGL state too (the dispatch layer keeps per-thread references that
+  // would otherwise outlive worker threads of a pool until process exit).
+  eglReleaseThread();
 }
 
 }  // namespace
@@ -178,6 +190,7 @@ void OffscreenRenderer::render(const Simulation& sim, int camera, Frame& frame, 
   if (rows < 0 || rows > height_)
     throw InputError("rows " + std::to_string(rows) + ": expected 0 to " +
                      std::to_string(height_));
+  std::lock_guard<std::mutex> lock(contextMutex());
   makeCurrent(impl_->context);
   impl_->camera.type = mjCAMERA_FIXED;
   impl_->camera.fixedcamid = camera;

@@ -16,7 +16,9 @@ namespace viscon::physics {
 
 namespace {
 
-bool positiveFinite(double v) { return std::isfinite(v) && v > 0; }
+bool positiveFinite(double v) {
+  return std::isfinite(v) && v > 0;
+}
 
 void requirePositiveField(double v, const char* field) {
   if (!positiveFinite(v))
@@ -29,14 +31,20 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
-std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+std::string vec(const Vec3& v) {
+  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+}
 std::string quat(const Mat3& r) {
   const Eigen::Quaterniond q(r);
   return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
 }
 
-Mat3 rotZ(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
-Mat3 rotX(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
+Mat3 rotZ(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
+Mat3 rotX(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
+}
 
 // A box geom of the work cell (static, touchable by the tool tip).
 void cellBox(std::ostringstream& out, const char* name, const Vec3& centre, const Vec3& half,
@@ -110,8 +118,7 @@ void PumaWorldOptions::validate() const {
   requirePositiveField(timestep, "physics world timestep");
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     throw InputError("physics world image size: expected 16..8192 pixels per side");
-  if (samples < 0 || samples > 16)
-    throw InputError("physics world samples: expected 0..16");
+  if (samples < 0 || samples > 16) throw InputError("physics world samples: expected 0..16");
 }
 
 std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOptions& options) {
@@ -123,9 +130,11 @@ std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOp
                      std::to_string(options.width) + "x" + std::to_string(options.height));
   if (std::abs(s.pixel_width - s.pixel_height) > 1e-9 * s.pixel_width)
     throw InputError("physics world camera: MuJoCo renders square pixels only");
-  if (std::abs(s.cx - 0.5 * (s.pixels_u - 1)) > 1e-9 || std::abs(s.cy - 0.5 * (s.pixels_v - 1)) > 1e-9)
-    throw InputError("physics world camera: MuJoCo renders with the principal point at the "
-                     "image centre");
+  if (std::abs(s.cx - 0.5 * (s.pixels_u - 1)) > 1e-9 ||
+      std::abs(s.cy - 0.5 * (s.pixels_v - 1)) > 1e-9)
+    throw InputError(
+        "physics world camera: MuJoCo renders with the principal point at the "
+        "image centre");
   const double fovy_deg =
       2.0 * std::atan(0.5 * s.height() / camera.focalLength()) * 180.0 / std::numbers::pi;
 
@@ -163,8 +172,7 @@ std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOp
 
   // The work cell: table, the block (a square ring around its hole), the goal mark.
   const double t = 0.025;
-  cellBox(out, "table",
-          Vec3(cell.table_centre.x(), cell.table_centre.y(), cell.table_top - t),
+  cellBox(out, "table", Vec3(cell.table_centre.x(), cell.table_centre.y(), cell.table_top - t),
           Vec3(cell.table_half_size.x(), cell.table_half_size.y(), t), "0.55 0.47 0.38 1",
           cell.friction);
   const Vec3 bs = cell.block_size;
@@ -180,9 +188,10 @@ std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOp
           Vec3(0.5 * cell.hole_size, 0.5 * wall_y, h), block_rgba, cell.friction);
   cellBox(out, "block_wall_ny", Vec3(bc.x(), bc.y() - 0.5 * (bs.y() - wall_y), zc),
           Vec3(0.5 * cell.hole_size, 0.5 * wall_y, h), block_rgba, cell.friction);
-  out << "    <geom name=\"goal_mark\" type=\"cylinder\" material=\"goal\" rgba=\"0 0.85 0 1\" pos=\""
-      << vec(Vec3(cell.goal_mark.x(), cell.goal_mark.y(), cell.table_top + 0.0002))
-      << "\" size=\"" << num(cell.goal_mark_radius) << " 0.0002\"/>\n";
+  out << "    <geom name=\"goal_mark\" type=\"cylinder\" material=\"goal\" rgba=\"0 0.85 0 1\" "
+         "pos=\""
+      << vec(Vec3(cell.goal_mark.x(), cell.goal_mark.y(), cell.table_top + 0.0002)) << "\" size=\""
+      << num(cell.goal_mark_radius) << " 0.0002\"/>\n";
   // The arm's pedestal, down from the shoulder to the floor (visual only).
   out << "    <geom name=\"pedestal\" type=\"cylinder\" fromto=\"0 0 -0.1 0 0 -0.9\" size=\"0.09\" "
          "rgba=\"0.5 0.5 0.52 1\"/>\n";
@@ -203,8 +212,8 @@ std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOp
     out << "<inertial pos=\"" << vec(0.5 * a_end) << "\" mass=\"" << num(mass)
         << "\" diaginertia=\"" << vec(Vec3::Constant(0.01 * mass)) << "\"/>";
     const double r = i < 3 ? 0.045 : 0.03;
-    out << "<geom type=\"cylinder\" fromto=\"0 0 " << num(-r) << " 0 0 " << num(r)
-        << "\" size=\"" << num(r + 0.01) << "\" rgba=\"0.6 0.6 0.63 1\"/>";
+    out << "<geom type=\"cylinder\" fromto=\"0 0 " << num(-r) << " 0 0 " << num(r) << "\" size=\""
+        << num(r + 0.01) << "\" rgba=\"0.6 0.6 0.63 1\"/>";
     capsule(out, Vec3::Zero(), d_end, r);
     capsule(out, d_end, a_end, r);
     out << "\n";
@@ -223,8 +232,8 @@ std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOp
       out << "<geom name=\"tool_shaft\" type=\"capsule\" fromto=\"0 0 0 "
           << vec(p * (1.0 - (options.marker_radius + 0.002) / p.norm()))
           << "\" size=\"0.004\" rgba=\"0.3 0.3 0.32 1\"/>";
-    out << "<geom name=\"tip\" type=\"sphere\" material=\"marker\" rgba=\"1 0 0 1\" pos=\"" << vec(p)
-        << "\" size=\"" << num(options.marker_radius)
+    out << "<geom name=\"tip\" type=\"sphere\" material=\"marker\" rgba=\"1 0 0 1\" pos=\""
+        << vec(p) << "\" size=\"" << num(options.marker_radius)
         << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"" << num(cell.friction)
         << " 0.005 0.0001\"/>";
     out << "<site name=\"phat\" pos=\"" << vec(p) << "\" size=\"0.001\"/></body>\n";
@@ -284,9 +293,13 @@ void PumaWorld::command(const JointVector& q_ref, const JointVector& qdot) {
   }
 }
 
-void PumaWorld::step(int steps) { sim_->step(steps); }
+void PumaWorld::step(int steps) {
+  sim_->step(steps);
+}
 
-double PumaWorld::time() const { return sim_->time(); }
+double PumaWorld::time() const {
+  return sim_->time();
+}
 
 Vec3 PumaWorld::truePoint() const {
   const double* p = sim_->data()->site_xpos + 3 * site_id_;

@@ -11,7 +11,8 @@ find_library(VISCON_FONTCONFIG_LIBRARY NAMES fontconfig HINTS ${VISCON_CAIRO_LIB
 viscon_add_module(viz
   SOURCES page_transform.cpp scale_bar.cpp canvas.cpp canvas_painter.cpp
           drawing_geometry.cpp scene_drawing.cpp plan_drawing.cpp process_caches.cpp
-  PUBLIC_DEPS viscon::geometry viscon::scene
-  PRIVATE_DEPS viscon::camera viscon::surfaces ${VISCON_CAIRO_LIBRARY}
+          plan_picture.cpp paper_figures.cpp html_report.cpp
+  PUBLIC_DEPS viscon::geometry viscon::scene viscon::camera viscon::planning
+  PRIVATE_DEPS viscon::surfaces ${VISCON_CAIRO_LIBRARY}
                ${VISCON_FONTCONFIG_LIBRARY})
 target_include_directories(viscon_viz SYSTEM PRIVATE ${VISCON_CAIRO_INCLUDE_DIRS})

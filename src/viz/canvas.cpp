@@ -181,6 +181,16 @@ void Canvas::writePng(const std::string& path, double pixels_per_point) const {
   writeFile(path, detail::renderPng(impl_->content, pixels_per_point), "PNG");
 }
 
+std::string Canvas::svg() const {
+  return detail::renderSvg(impl_->content);
+}
+
+std::string Canvas::png(double pixels_per_point) const {
+  if (!std::isfinite(pixels_per_point) || !(pixels_per_point > 0))
+    throw InputError("PNG resolution must be > 0 pixels per point");
+  return detail::renderPng(impl_->content, pixels_per_point);
+}
+
 std::pair<int, int> Canvas::pngSize(double pixels_per_point) const {
   return detail::pngPixelSize(impl_->content, pixels_per_point);
 }

@@ -10,9 +10,16 @@ add_test(NAME app_unknown_option COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
 add_test(NAME app_unknown_subcommand COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          -DARGS=frobnicate -DEXPECT_RC=2
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME app_demo_fig1 COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
-         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/demo
+# `viscon demo`: the report and its agreement with the files it wrote; then the report in
+# headless Chromium (skipped where Chromium is absent).
+add_test(NAME app_demo COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/demo -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_demo.cmake)
+set_tests_properties(app_demo PROPERTIES FIXTURES_SETUP demo_report TIMEOUT 900)
+add_test(NAME app_report_browser COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/demo
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report_browser.cmake)
+set_tests_properties(app_report_browser PROPERTIES FIXTURES_REQUIRED demo_report TIMEOUT 400
+                     SKIP_REGULAR_EXPRESSION "SKIPPED: Chromium not found")
 add_test(NAME app_validate_ok COMMAND ${viscon_exe} validate ${PROJECT_SOURCE_DIR}/tests/io/data/peg_in_hole.yaml)
 set_tests_properties(app_validate_ok PROPERTIES PASS_REGULAR_EXPRESSION "scene 'peg_in_hole' is valid")
 add_test(NAME app_validate_missing COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
@@ -33,6 +40,16 @@ add_test(NAME app_render_malformed COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
 add_test(NAME app_render_missing_scene COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          "-DARGS=render;${CMAKE_CURRENT_BINARY_DIR}/no_such_scene.yaml" -DEXPECT_RC=2
          -DEXPECT_MESSAGE=no_such_scene.yaml
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# `viscon render --plan`: a plan's steps over its scene; a plan for another scene is bad input.
+add_test(NAME app_render_plan COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DSCENE=${PROJECT_SOURCE_DIR}/tests/sim/data/fig3.yaml
+         -DPLAN=${PROJECT_SOURCE_DIR}/tests/sim/data/fig3_vision.json
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/render_plan
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_plan.cmake)
+add_test(NAME app_render_plan_other_scene COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=render;${PROJECT_SOURCE_DIR}/tests/sim/data/wide_hole.yaml;--plan;${PROJECT_SOURCE_DIR}/tests/sim/data/fig3_vision.json;--svg;${CMAKE_CURRENT_BINARY_DIR}/other.svg"
+         -DEXPECT_RC=2 "-DEXPECT_MESSAGE=is for scene 'fig3'"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 # `viscon plan`: the Fig. 3 plan, no plan (exit 3), invalid start/goal and bad options (2).
 add_test(NAME app_plan_fig3 COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
@@ -94,3 +111,21 @@ add_test(NAME app_simulate_physics COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 viscon_simulate_error(bad_inflate "--inflate" ${fig3_args} --trials 10 --inflate 0)
 viscon_simulate_error(no_plan_option "--plan" ${sim_data}/fig3.yaml --trials 10 --seed 1)
+# `viscon servo`: an example task with its report, PNG frames, bad input (2), failure (5).
+add_test(NAME app_servo COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -DOUT=${CMAKE_CURRENT_BINARY_DIR}/servo
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_servo.cmake)
+set_tests_properties(app_servo PROPERTIES TIMEOUT 120)
+add_test(NAME app_servo_malformed COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=servo;${CMAKE_CURRENT_SOURCE_DIR}/data/malformed_servo_task.yaml"
+         -DEXPECT_RC=2 "-DEXPECT_MESSAGE=servo.camera_rate: expected a number"
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_servo_missing_task COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=servo;${CMAKE_CURRENT_BINARY_DIR}/no_such_task.yaml" -DEXPECT_RC=2
+         -DEXPECT_MESSAGE=no_such_task.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_servo_unknown_world COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=servo;${PROJECT_SOURCE_DIR}/examples/servo_type1.yaml;--world;moon" -DEXPECT_RC=2
+         "-DEXPECT_MESSAGE=unknown world 'moon'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME app_servo_degenerate COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=servo;${CMAKE_CURRENT_SOURCE_DIR}/data/servo_degenerate.yaml;--world;kinematic"
+         -DEXPECT_RC=5 -DEXPECT_MESSAGE=degenerate -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -27,15 +27,15 @@ struct CellEdge {
 /// block_size, a square through-hole of side hole_size in the middle); the goal mark is a
 /// thin green disc on the table top.
 struct WorkCell {
-  double table_top = -0.15;                   ///< z of the table top
-  Vec2 table_centre = Vec2(0.70, -0.15);      ///< x, y of the table's centre
-  Vec2 table_half_size = Vec2(0.35, 0.45);    ///< half extents in x, y (> 0)
-  Vec2 block_centre = Vec2(0.50, 0.02);       ///< x, y of the block's centre
-  Vec3 block_size = Vec3(0.16, 0.16, 0.06);   ///< full extents x, y and height (> 0)
-  double hole_size = 0.05;                    ///< side of the square hole, < block x and y
-  Vec2 goal_mark = Vec2(0.66, -0.22);         ///< x, y of the goal mark's centre
-  double goal_mark_radius = 0.008;            ///< metres (> 0)
-  double friction = 0.3;                      ///< sliding friction, tool tip on the cell
+  double table_top = -0.15;                  ///< z of the table top
+  Vec2 table_centre = Vec2(0.70, -0.15);     ///< x, y of the table's centre
+  Vec2 table_half_size = Vec2(0.35, 0.45);   ///< half extents in x, y (> 0)
+  Vec2 block_centre = Vec2(0.50, 0.02);      ///< x, y of the block's centre
+  Vec3 block_size = Vec3(0.16, 0.30, 0.06);  ///< full extents x, y and height (> 0)
+  double hole_size = 0.05;                   ///< side of the square hole, < block x and y
+  Vec2 goal_mark = Vec2(0.66, -0.22);        ///< x, y of the goal mark's centre
+  double goal_mark_radius = 0.008;           ///< metres (> 0)
+  double friction = 0.3;                     ///< sliding friction, tool tip on the cell
 
   /// Throws InputError naming the field unless every size is finite and positive, the hole
   /// fits inside the block, the block and goal mark lie on the table.
@@ -58,18 +58,22 @@ struct WorkCell {
 /// kv, target q̇): τ = kp (q_ref − q) + kv (q̇_cmd − q̇), with q_ref the integral of the
 /// commanded q̇. Gravity is off: the joint servo is taken to compensate it exactly, as the
 /// PUMA's own joint controllers do, so that what remains is the servo's lag and compliance.
+/// kv is small on purpose: with the tool pressed on the table the velocity feed-forward
+/// pushes with about kv/ℓ² · v_n (ℓ ~ 0.5 m the lever), a direct path from a force law's
+/// commanded normal speed to the sensed force; kv = 30 keeps that path's gain below 1 for
+/// the vision + force law's k_f = 0.005 (m/s)/N (docs/SERVO_TASKS.md).
 struct PumaWorldOptions {
   WorkCell cell;
   Vec3 point_in_tool = Vec3(0, 0, 0.1);  ///< P̂ in the tool frame: the marker's centre
   double marker_radius = 0.008;          ///< the red marker sphere at P̂ (metres, > 0); it is
                                          ///< also the contact geometry of the tool tip
   double kp = 2000;                      ///< N·m/rad (> 0)
-  double kv = 120;                       ///< N·m·s/rad (> 0)
+  double kv = 30;                        ///< N·m·s/rad (> 0); see above
   double armature = 0.1;                 ///< reflected rotor inertia per joint, kg·m² (> 0)
   double timestep = 0.0005;              ///< MuJoCo step, seconds (> 0)
   int width = 640;                       ///< offscreen buffer / rendered image, pixels
   int height = 480;
-  int samples = 4;                       ///< multisampling of the rendered image
+  int samples = 4;  ///< multisampling of the rendered image
 
   /// Throws InputError naming the field unless every option is valid.
   void validate() const;

@@ -102,6 +102,10 @@ class Canvas {
   /// pixels_per_point) pixels on a white background (pixels_per_point > 0; 2 gives
   /// 144 dpi). InputError naming `path` when it cannot be written.
   void writePng(const std::string& path, double pixels_per_point = 2.0) const;
+  /// The SVG document writeSvg() writes, as text (for embedding, e.g. in an HTML page).
+  std::string svg() const;
+  /// The PNG file writePng() writes, as bytes. InputError unless pixels_per_point > 0.
+  std::string png(double pixels_per_point = 2.0) const;
   /// Pixel size writePng() gives: {width, height}.
   std::pair<int, int> pngSize(double pixels_per_point = 2.0) const;
 

@@ -37,6 +37,7 @@ struct ScenePalette {
                                     Color::hex(0x90be6d, 0.25), Color::hex(0xb5838d, 0.25)};
   Color cone_fill = Color::hex(0xf77f00, 0.25);
   Color cone_stroke = Color::hex(0xd35400);
+  Color expected = Color::hex(0x3a0ca3);  ///< terminal sets that plan steps end in
   Color success = Color::hex(0x2b9348);
   Color failure = Color::hex(0xe63946);
   Color text = Color::hex(0x212529);

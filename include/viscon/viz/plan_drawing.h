@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "viscon/common/types.h"
@@ -19,6 +20,17 @@ struct PreimageDrawing {
   int step = 1;                          ///< plan step, 1-based; picks the colour
   std::vector<PolygonWithHoles> region;  ///< its pieces
   std::string label;                     ///< drawn inside the largest piece; empty: "P<step>"
+  /// A one-dimensional preimage (a Type II step's piece of surface, a vision + force
+  /// step's contact edges), drawn as thick strokes in the step's colour.
+  std::vector<std::pair<Vec2, Vec2>> segments = {};
+};
+/// The terminal set a plan step was proven to end in (DESIGN §6, the plan's `expected`):
+/// segments (contact, stick, visual crossings) or a region (position predicates),
+/// configuration coordinates, metres.
+struct ExpectedSetDrawing {
+  int step = 1;  ///< plan step, 1-based
+  std::vector<std::pair<Vec2, Vec2>> segments;
+  std::vector<PolygonWithHoles> region;
 };
 
 /// A commanded velocity with its control uncertainty cone (DESIGN §4): every actual
@@ -38,7 +50,9 @@ struct TrajectoryDrawing {
 };
 
 /// Shades each preimage (layer::kRegions, step colours cycling through
-/// palette.preimages, labelled) and adds a legend entry per step.
+/// palette.preimages, labelled) and adds a legend entry per step. One-dimensional pieces
+/// (PreimageDrawing::segments) are drawn as 4-point strokes on layer::kSurfaces + 1,
+/// labelled at their longest piece when the step has no region.
 void drawPreimages(Canvas& canvas, const std::vector<PreimageDrawing>& preimages,
                    const ScenePalette& palette = {});
 
@@ -47,6 +61,11 @@ void drawPreimages(Canvas& canvas, const std::vector<PreimageDrawing>& preimages
 void drawVelocityCones(Canvas& canvas, const std::vector<VelocityConeDrawing>& cones,
                        const ScenePalette& palette = {});
 
+/// Draws each step's expected set (layer::kMarkers − 1): segments as dark strokes with
+/// end ticks, regions as dashed outlines, labelled "E<step>" at their largest piece; one
+/// legend entry.
+void drawExpectedSets(Canvas& canvas, const std::vector<ExpectedSetDrawing>& sets,
+                      const ScenePalette& palette = {});
 /// Draws trajectories (layer::kMotion): successes in palette.success ending in a dot,
 /// failures in palette.failure ending in a cross; one legend entry for successes and one
 /// for failures (when there are any).

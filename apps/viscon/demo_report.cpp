@@ -1,0 +1,344 @@
+#include "demo_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "plan_text.h"
+#include "viscon/common/check.h"
+#include "viscon/version.h"
+#include "viscon/viz/html_report.h"
+
+namespace viscon::app {
+
+namespace {
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+std::string full(double v) {
+  return fmt("%.17g", v);
+}
+std::string count(std::size_t n) {
+  return std::to_string(n);
+}
+
+std::string rate(const MonteCarloResults& m) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%zu / %zu (%.2f %%)", m.successes, m.trials,
+                100.0 * m.successRate());
+  return buf;
+}
+
+std::string seconds(double ms) {
+  return fmt(ms >= 10000 ? "%.1f s" : "%.2f s", ms / 1000.0);
+}
+
+const DemoFigure* figure(const DemoResults& r, const std::string& id) {
+  for (const DemoFigure& f : r.figures)
+    if (f.id == id) return &f;
+  return nullptr;
+}
+
+void addFigure(HtmlReport& page, const DemoResults& r, const std::string& id) {
+  if (const DemoFigure* f = figure(r, id))
+    page.figure(f->canvas, f->id, f->caption + " (" + f->id + ".png, " + f->id + ".svg)");
+}
+
+HtmlTable stepsTable(const DemoPlanRun& run) {
+  HtmlTable t;
+  t.caption = run.scene + ", " + run.sensing + ": " + count(run.plan.steps.size()) + " step(s)";
+  t.header = {"step", "action", "terminates on", "preimage"};
+  for (std::size_t i = 0; i < run.plan.steps.size(); ++i) {
+    const PlanStep& s = run.plan.steps[i];
+    const std::string k = "step." + run.key + "." + count(i + 1);
+    t.rows.push_back({HtmlCell(count(i + 1)), HtmlCell(describeAction(s), k + ".action"),
+                      HtmlCell(describeTermination(s)),
+                      HtmlCell(describePreimage(s), k + ".preimage", full(s.preimageSize()))});
+  }
+  return t;
+}
+
+std::string statusText(const Plan& p) {
+  std::string s(toString(p.status));
+  if (p.status != PlanStatus::kFound && !p.message.empty()) s += ": " + p.message;
+  return s;
+}
+
+std::string physicsFailures(const MonteCarloResults& m) {
+  std::string out;
+  for (const std::string& f : m.failureSummary()) out += (out.empty() ? "" : "; ") + f;
+  for (std::size_t i = 0; i < m.failures.size() && i < 3; ++i)
+    out += "; trial " + count(m.failures[i].trial) + ": " + m.failures[i].detail;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+const DemoPlanRun* DemoResults::find(const std::string& key) const {
+  for (const DemoPlanRun& p : plans)
+    if (p.key == key) return &p;
+  return nullptr;
+}
+
+std::string reportHtml(const DemoResults& r) {
+  HtmlReport page("viscon demo: visual constraints in robot motion planning");
+  page.heading("viscon demo: visual and physical constraints in motion planning", 1);
+  page.paragraph(
+      "The experiments of Hutchinson, \u201cExploiting Visual Constraints in Robot Motion "
+      "Planning\u201d, run end to end by viscon " +
+      std::string(VISCON_VERSION) +
+      ": every figure and number on this page was computed by the run described here.");
+  page.paragraph("Command: " + r.command + ". Machine: " + r.machine + ". Total wall time " +
+                 fmt("%.1f s", r.total_s) + ". Model-world trials per plan: " + count(r.trials) +
+                 ", seed " + std::to_string(r.seed) + ".");
+
+  // The comparison.
+  page.heading("Vision + force against force only", 2, "comparison");
+  HtmlTable cmp;
+  cmp.header = {"scene",
+                "sensing",
+                "status",
+                "steps",
+                "planning time",
+                "backprojections",
+                "model world: successes",
+                "physics world"};
+  for (const DemoPlanRun& p : r.plans) {
+    const bool found = p.plan.status == PlanStatus::kFound;
+    const std::string k = "plan." + p.key;
+    std::vector<HtmlCell> row{
+        HtmlCell(p.scene), HtmlCell(p.sensing),
+        HtmlCell(std::string(toString(p.plan.status)), k + ".status"),
+        found ? HtmlCell(count(p.plan.steps.size()), k + ".steps", count(p.plan.steps.size()))
+              : HtmlCell("none within " + std::string(p.plan.status == PlanStatus::kTimeout
+                                                          ? "the time budget"
+                                                          : "the search limits"),
+                         k + ".steps", "0"),
+        // The value as the plan file rounds it (to the microsecond).
+        HtmlCell(seconds(p.plan.planning_ms), k + ".planning_ms",
+                 full(std::round(p.plan.planning_ms * 1000.0) / 1000.0)),
+        HtmlCell(count(p.plan.backprojections), k + ".backprojections")};
+    if (p.model)
+      row.push_back(
+          HtmlCell(rate(*p.model), "mc." + p.key + ".successes", count(p.model->successes)));
+    else
+      row.push_back(HtmlCell(found ? "not run" : "\u2014 (no plan)"));
+    if (p.physics)
+      row.push_back(HtmlCell(rate(*p.physics), "physics." + p.key + ".successes",
+                             count(p.physics->successes)));
+    else
+      row.push_back(HtmlCell(found ? "not run" : "\u2014 (no plan)", "physics." + p.key));
+    cmp.rows.push_back(std::move(row));
+  }
+  page.table(cmp);
+  page.paragraph(
+      "Force only is the same planner with sensing [force, position] (no visual surfaces). "
+      "The planner searches breadth first, so a found plan has the fewest steps within its "
+      "action set and search limits; a status other than found names why there is none.");
+
+  // Figs. 1 and 2.
+  page.heading("Fig. 1: a visual constraint surface", 2, "fig1-section");
+  addFigure(page, r, "fig1");
+  page.heading("Fig. 2: image displacement and world correction", 2, "fig2-section");
+  HtmlTable f2;
+  f2.header = {"quantity", "value"};
+  f2.rows = {
+      {HtmlCell("p\u2032: X\u2032_I of P\u0302"), HtmlCell(fmt("%.6f m", r.fig2.actual_xi))},
+      {HtmlCell("p\u0302\u2032: desired X\u2032_I"), HtmlCell(fmt("%.6f m", r.fig2.desired_xi))},
+      {HtmlCell("image displacement \u1e57\u2032"),
+       HtmlCell(fmt("%.6f m", r.fig2.image_error), "fig2.image_error", full(r.fig2.image_error))},
+      {HtmlCell("X\u2032_K of P\u0302"), HtmlCell(fmt("%.5f", r.fig2.xk))},
+      {HtmlCell("world correction \u1e57 (gain 1)"),
+       HtmlCell(format(r.fig2.correction) + " m", "fig2.correction")},
+      {HtmlCell("image residual after the correction"),
+       HtmlCell(fmt("%.2e m", r.fig2.residual), "fig2.residual", full(r.fig2.residual))}};
+  page.table(f2);
+  addFigure(page, r, "fig2");
+
+  // Fig. 3.
+  page.heading("Fig. 3: a plan with a visual constraint surface", 2, "fig3-section");
+  if (const DemoPlanRun* p = r.find("fig3.vision")) {
+    if (p->plan.status == PlanStatus::kFound) {
+      page.table(stepsTable(*p));
+      if (p->plan.steps.size() != 3)
+        page.paragraph(
+            "The paper draws a 3-step plan (cross S_A, a Type II motion along S_A, a "
+            "compliant slide to G). viscon's breadth-first planner returns the plan "
+            "with the fewest steps it finds, here " +
+            count(p->plan.steps.size()) + " step(s): it is drawn as computed.");
+    } else {
+      page.paragraph("No vision + force plan: " + statusText(p->plan));
+    }
+  }
+  if (const DemoPlanRun* p = r.find("fig3.force"))
+    page.paragraph(
+        "Force only: " +
+        (p->plan.status == PlanStatus::kFound ? count(p->plan.steps.size()) + " step(s)"
+                                              : statusText(p->plan)) +
+        " (" + seconds(p->plan.planning_ms) + ", " + count(p->plan.backprojections) +
+        " backprojections). The paper argues a force-only strategy needs at least five steps.");
+  addFigure(page, r, "fig3");
+  addFigure(page, r, "fig3_trials");
+
+  // Fig. 4.
+  page.heading("Fig. 4: vision + force enlarges the preimage", 2, "fig4-section");
+  if (r.fig4) {
+    const VisionForcePreimage& v = *r.fig4;
+    const double a0 = v.area_without.area(), a1 = v.area_with.area();
+    HtmlTable t;
+    t.caption = "One-step preimage of G for v* = " + format(v.velocity);
+    t.header = {"", "area", "contact edges from which the step succeeds"};
+    t.rows = {
+        {HtmlCell("compliant move alone"),
+         HtmlCell(fmt("%.4g m\u00b2", a0), "fig4.area_without", full(a0)),
+         HtmlCell(fmt("%.4g m", v.length_without), "fig4.length_without", full(v.length_without))},
+        {HtmlCell("with goal-driven vision + force"),
+         HtmlCell(fmt("%.4g m\u00b2", a1), "fig4.area_with", full(a1)),
+         HtmlCell(fmt("%.4g m", v.length_with), "fig4.length_with", full(v.length_with))},
+        {HtmlCell("ratio (with / without)"),
+         HtmlCell(fmt("%.3g", a0 > 0 ? a1 / a0 : 0.0), "fig4.area_ratio"),
+         HtmlCell(fmt("%.3g", v.length_without > 0 ? v.length_with / v.length_without : 0.0))}};
+    page.table(t);
+  }
+  addFigure(page, r, "fig4_without");
+  addFigure(page, r, "fig4_with");
+  if (const DemoPlanRun* p = r.find("fig4.vision"); p && p->plan.status == PlanStatus::kFound)
+    page.table(stepsTable(*p));
+  if (const DemoPlanRun* p = r.find("fig4.force"))
+    page.paragraph("Force only: " +
+                   (p->plan.status == PlanStatus::kFound ? count(p->plan.steps.size()) + " step(s)"
+                                                         : statusText(p->plan)) +
+                   " (" + seconds(p->plan.planning_ms) + ").");
+  addFigure(page, r, "fig4_plan");
+
+  // Simulation.
+  page.heading("Execution: Monte Carlo trials", 2, "simulation");
+  HtmlTable mc;
+  mc.header = {"plan",
+               "world",
+               "trials",
+               "successes",
+               "failures by step and reason",
+               "ms per trial",
+               "trials per second",
+               "threads"};
+  for (const DemoPlanRun& p : r.plans) {
+    if (!p.model) continue;
+    const MonteCarloResults& m = *p.model;
+    std::string failures;
+    for (const std::string& f : m.failureSummary()) failures += (failures.empty() ? "" : "; ") + f;
+    mc.rows.push_back(
+        {HtmlCell(p.scene + ", " + p.sensing), HtmlCell(m.world),
+         HtmlCell(count(m.trials), "mc." + p.key + ".trials", count(m.trials)), HtmlCell(rate(m)),
+         HtmlCell(failures.empty() ? "none" : failures), HtmlCell(fmt("%.4f", m.ms_per_trial)),
+         HtmlCell(fmt("%.0f", m.trialsPerSecond())), HtmlCell(std::to_string(m.threads))});
+    if (p.physics) {
+      const MonteCarloResults& ph = *p.physics;
+      mc.rows.push_back(
+          {HtmlCell(p.scene + ", " + p.sensing), HtmlCell(ph.world),
+           HtmlCell(count(ph.trials), "physics." + p.key + ".trials", count(ph.trials)),
+           HtmlCell(rate(ph)), HtmlCell(physicsFailures(ph)),
+           HtmlCell(fmt("%.4f", ph.ms_per_trial)), HtmlCell(fmt("%.0f", ph.trialsPerSecond())),
+           HtmlCell(std::to_string(ph.threads))});
+    }
+  }
+  page.table(mc);
+  page.paragraph(
+      "Every trial draws its start in the start ball and its control, position, force "
+      "and image errors inside the scene's bounds (docs/simulation.md); a trial succeeds "
+      "when every step ends in the set the planner proved for it and the last in G. "
+      "The physics world (MuJoCo: rigid bodies, soft contacts, a velocity actuator as "
+      "the generalized damper, the camera rendered offscreen) is an independent check "
+      "of the planner's model; its failures, if any, are listed as they occurred.");
+  std::string physics_note;
+  for (const DemoPlanRun& p : r.plans)
+    if (!p.physics && !p.physics_note.empty()) physics_note = p.physics_note;
+  if (!physics_note.empty())
+    page.rawHtml("<p class=\"viscon-note\" id=\"physics-world\">physics world: not run \u2014 " +
+                 escapeHtml(physics_note) + ".</p>");
+
+  // Servo examples.
+  page.heading("PUMA 560 visual servo examples", 2, "servo");
+  if (r.servo) {
+    HtmlTable t;
+    t.header = {"example",        "law",       "world",   "outcome", "success",
+                "simulated time", "wall time", "tracking"};
+    for (const ServoExampleRun& s : *r.servo)
+      t.rows.push_back({HtmlCell(s.name), HtmlCell(s.law), HtmlCell(s.world),
+                        HtmlCell(s.status, "servo." + s.name + ".outcome"),
+                        HtmlCell(s.success ? "yes" : "no", "servo." + s.name + ".success"),
+                        HtmlCell(fmt("%.3f s", s.simulated_s)), HtmlCell(fmt("%.1f ms", s.wall_ms)),
+                        HtmlCell(s.summary)});
+    page.table(t);
+  } else {
+    page.rawHtml(
+        "<p class=\"viscon-note\" id=\"servo-not-available\">servo examples: not available "
+        "\u2014 " +
+        escapeHtml(r.servo_note) + ".</p>");
+  }
+
+  // Timings and files.
+  page.heading("Timings", 2, "timings");
+  HtmlTable tt;
+  tt.header = {"phase", "wall time"};
+  for (const auto& [name, s] : r.phases)
+    tt.rows.push_back({HtmlCell(name), HtmlCell(fmt("%.2f s", s))});
+  tt.rows.push_back(
+      {HtmlCell("total"), HtmlCell(fmt("%.1f s", r.total_s), "total_s", full(r.total_s))});
+  page.table(tt);
+  std::string files;
+  for (const DemoFigure& f : r.figures) files += (files.empty() ? "" : ", ") + f.id + ".png";
+  for (const DemoPlanRun& p : r.plans) {
+    files += ", " + p.plan_file;
+    if (!p.model_file.empty()) files += ", " + p.model_file;
+    if (!p.physics_file.empty()) files += ", " + p.physics_file;
+  }
+  page.paragraph("Files next to this report: " + files + ".");
+  return page.html();
+}
+
+std::string summaryTable(const DemoResults& r) {
+  std::string out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "\n%-6s %-15s %-11s %-6s %-10s %-24s %s\n", "scene", "sensing",
+                "status", "steps", "planning", "model world", "physics world");
+  out += buf;
+  for (const DemoPlanRun& p : r.plans) {
+    const bool found = p.plan.status == PlanStatus::kFound;
+    std::snprintf(buf, sizeof buf, "%-6s %-15s %-11s %-6s %-10s %-24s %s\n", p.scene.c_str(),
+                  p.sensing.c_str(), std::string(toString(p.plan.status)).c_str(),
+                  found ? count(p.plan.steps.size()).c_str() : "-",
+                  seconds(p.plan.planning_ms).c_str(), p.model ? rate(*p.model).c_str() : "-",
+                  p.physics ? rate(*p.physics).c_str() : (found ? "not run" : "-"));
+    out += buf;
+  }
+  if (r.fig4) {
+    const double a0 = r.fig4->area_without.area(), a1 = r.fig4->area_with.area();
+    std::snprintf(buf, sizeof buf,
+                  "Fig. 4 preimage of G: %.4g m^2 without vision + force, %.4g m^2 with (x%.3g)\n",
+                  a0, a1, a0 > 0 ? a1 / a0 : 0.0);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "Fig. 1: %d surface samples on the edge's image (max %.1e px); "
+                "Fig. 2: correction residual %.1e m\n",
+                r.fig1.samples, r.fig1.max_deviation_px, r.fig2.residual);
+  out += buf;
+  if (!r.servo)
+    out += "servo examples: not available (" + r.servo_note + ")\n";
+  else
+    out += "servo examples: " + count(r.servo->size()) + " run(s)\n";
+  for (const DemoPlanRun& p : r.plans)
+    if (!p.physics && !p.physics_note.empty()) {
+      out += "physics world: not run (" + p.physics_note + ")\n";
+      break;
+    }
+  std::snprintf(buf, sizeof buf, "total %.1f s\n", r.total_s);
+  out += buf;
+  return out;
+}
+
+}  // namespace viscon::app

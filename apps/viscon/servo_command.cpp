@@ -1,0 +1,78 @@
+#include "servo_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "exit_codes.h"
+#include "viscon/common/error.h"
+#include "viscon/physics/offscreen_renderer.h"
+#include "viscon/servo/servo_task.h"
+#include "viscon/vision/frame_overlay.h"
+
+namespace viscon::app {
+
+int runServo(const ServoArgs& args) {
+  if (args.frame_every < 1) throw InputError("--frame-every: expected a positive number");
+  const ServoTask task = readServoTask(args.task);
+
+  ServoRunOptions options;
+  std::string why;
+  if (args.world == "physics") {
+    options.world = ServoWorld::kPhysics;
+    if (!physics::offscreenAvailable(&why))
+      throw InputError("--world physics: offscreen rendering is unavailable: " + why);
+  } else if (args.world == "kinematic") {
+    options.world = ServoWorld::kKinematic;
+  } else if (args.world == "auto") {
+    options.world =
+        physics::offscreenAvailable(&why) ? ServoWorld::kPhysics : ServoWorld::kKinematic;
+    if (options.world == ServoWorld::kKinematic)
+      std::fprintf(stderr,
+                   "viscon: note: offscreen rendering is unavailable (%s); running the "
+                   "kinematic world instead\n",
+                   why.c_str());
+  } else {
+    throw InputError("--world: unknown world '" + args.world +
+                     "' (expected auto, physics or kinematic)");
+  }
+  if (!args.frames.empty()) {
+    if (options.world != ServoWorld::kPhysics)
+      std::fprintf(stderr, "viscon: note: --frames needs the physics world; no frames written\n");
+    std::error_code ec;
+    std::filesystem::create_directories(args.frames, ec);
+    if (ec) throw InputError(args.frames + ": cannot create the frames folder: " + ec.message());
+    options.on_frame = [&](const ServoFrameOut& f) {
+      if (f.index % args.frame_every != 0) return;
+      vision::Overlay o;
+      if (f.marker) o.markers.push_back(*f.marker);
+      if (f.target) o.targets.push_back(*f.target);
+      for (const auto& [a, b] : f.edges) o.lines.push_back({a, b});
+      o.points = f.edge_points;
+      o.caption = f.caption;
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05ld.png", f.index);
+      vision::writeOverlayPng((std::filesystem::path(args.frames) / name).string(),
+                              vision::ImageView{f.width, f.height, f.rgb}, o);
+    };
+  }
+  if (!args.quiet)
+    std::printf("viscon servo: task '%s' (%s) in the %s world\n", task.name.c_str(),
+                std::string(toString(task.law)).c_str(),
+                std::string(toString(options.world)).c_str());
+  const ServoReport report = runServoTask(task, options);
+  if (args.quiet) {
+    std::printf("task '%s': %s — %s\n", report.task.c_str(),
+                std::string(toString(report.outcome)).c_str(), report.message.c_str());
+  } else {
+    std::fputs(report.summary().c_str(), stdout);
+  }
+  if (!args.json.empty()) {
+    std::ofstream out(args.json);
+    out << report.json();
+    if (!out) throw InputError(args.json + ": cannot write the report");
+  }
+  return report.outcome == ServoOutcome::kSuccess ? kExitOk : kExitServoFailed;
+}
+
+}  // namespace viscon::app

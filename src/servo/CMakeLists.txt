@@ -1,0 +1,10 @@
+# servo: PUMA 560 visual servo tasks (paper §3–5) end to end: the physics servo simulation
+# (MuJoCo arm, rendered camera, vision pipeline), task files and the runner behind
+# `viscon servo` (DESIGN §7, §8).
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+viscon_add_module(servo
+  SOURCES physics_servo_simulation.cpp servo_task.cpp servo_runner.cpp task_reader.cpp
+          servo_report.cpp
+  PUBLIC_DEPS viscon::control viscon::physics viscon::vision
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
