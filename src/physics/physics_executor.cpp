@@ -32,12 +32,6 @@ Vec2 rotate(const Vec2& v, double a) {
   return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
 }
 
-std::string fmt(const Vec2& p) {
-  char b[64];
-  std::snprintf(b, sizeof b, "(%.4g, %.4g)", p.x(), p.y());
-  return b;
-}
-
 // A trial's random numbers.
 struct Rng {
   explicit Rng(std::uint64_t seed) : g(seed) {}
@@ -140,13 +134,7 @@ PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const Phy
   if (m.world.speed == 0) m.world.speed = 0.1 * m.diagonal;
   if (m.world.robot_radius == 0) m.world.robot_radius = defaultRobotRadius(scene);
   m.slack = (scene.robot.isPoint() ? m.world.robot_radius : 0.0) + 5e-4 * m.diagonal;
-  {
-    std::vector<Segment> edges;
-    for (const SceneObstacle& o : scene.obstacles)
-      for (std::size_t i = 0; i < o.polygon.size(); ++i)
-        edges.push_back({o.polygon[i], o.polygon[(i + 1) % o.polygon.size()]});
-    if (!edges.empty()) m.obstacles = RayShooter(std::move(edges));
-  }
+  if (!scene.obstacles.empty()) m.obstacles = RayShooter(obstacleEdges(scene));
   if (scene.camera) {
     m.camera.emplace(sceneCamera(scene));
     for (const SceneFeature& f : scene.features)
@@ -209,10 +197,10 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
   };
   w.place(start);
   w.step(1);
-  if (w.touch().obstacle || w.touch().bounds) {
+  if (const PlanarTouch touch = w.touch(); touch.obstacle || touch.bounds) {
     // Not free: in the physics world the robot's body overlaps an obstacle.
     return fail(1, FailureReason::kStartNotFree, start, start,
-                "the start " + fmt(start) + " is not in free space (the robot touches an obstacle)");
+                "the start " + format(start) + " is not in free space (the robot touches an obstacle)");
   }
   if (record) r.path.push_back(start);
   const long record_every = std::max(1L, static_cast<long>(0.01 * m.diagonal / (speed * h)));
@@ -270,7 +258,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
     const double t0 = w.time();
     std::string seen;
     const auto report = [&](const std::string& what) {
-      return name + " " + what + " (sensed position " + fmt(w.position() + e) + seen + ")";
+      return name + " " + what + " (sensed position " + format(Vec2(w.position() + e)) + seen + ")";
     };
     bool done = false;
     FailureReason reason = FailureReason::kBudget;
@@ -337,7 +325,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         const double t = w.time() - t0;
         if (t > max_time) {
           reason = FailureReason::kBudget;
-          why = "ran out of its time budget at " + fmt(w.position());
+          why = "ran out of its time budget at " + format(w.position());
           break;
         }
         w.command(speed * rotate(v0, policy.at(t)));
@@ -346,7 +334,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         advance();
         if (bounds) {
           reason = FailureReason::kBounds;
-          why = "touched the workspace bounds at " + fmt(w.position());
+          why = "touched the workspace bounds at " + format(w.position());
           break;
         }
         switch (s.stop) {
@@ -408,7 +396,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         if (!done && s.stop != StopOn::kStick && inContact() && stuck() &&
             w.time() - t0 > policy.lastSwitch() + 0.1) {
           reason = FailureReason::kStuck;
-          why = "stuck at " + fmt(w.position());
+          why = "stuck at " + format(w.position());
           break;
         }
       }
@@ -439,7 +427,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
       while (!done) {
         if (w.time() - t0 > max_time) {
           reason = FailureReason::kBudget;
-          why = "ran out of its time budget at " + fmt(w.position());
+          why = "ran out of its time budget at " + format(w.position());
           break;
         }
         if (ticks % frame_steps == 0) {
@@ -454,7 +442,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           // keeps the last command; ten in a row are a failure.
           if (!px && ++missing > kMissingFrames) {
             reason = FailureReason::kOutOfView;
-            why = "lost P̂'s image at " + fmt(w.position());
+            why = "lost P̂'s image at " + format(w.position());
             break;
           }
           if (px) missing = 0;
@@ -474,7 +462,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         advance();
         if (bounds) {
           reason = FailureReason::kBounds;
-          why = "touched the workspace bounds at " + fmt(w.position());
+          why = "touched the workspace bounds at " + format(w.position());
           break;
         }
         if (inContact()) done = true;
@@ -494,14 +482,14 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
       while (!done) {
         if (w.time() - t0 > max_time) {
           reason = FailureReason::kBudget;
-          why = "ran out of its time budget at " + fmt(w.position());
+          why = "ran out of its time budget at " + format(w.position());
           break;
         }
         const Vec2 f = filteredForce();
         if (f.norm() <= f_contact) {
           if (++lost > window) {
             reason = FailureReason::kLostContact;
-            why = "lost the contact at " + fmt(w.position());
+            why = "lost the contact at " + format(w.position());
             break;
           }
         } else {
@@ -519,7 +507,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           last_px = px;
           if (!px && ++missing > kMissingFrames) {
             reason = FailureReason::kOutOfView;
-            why = "P̂ left the field of view at " + fmt(w.position());
+            why = "P̂ left the field of view at " + format(w.position());
             break;
           }
           if (px) missing = 0;
@@ -543,7 +531,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         advance();
         if (bounds) {
           reason = FailureReason::kBounds;
-          why = "touched the workspace bounds at " + fmt(w.position());
+          why = "touched the workspace bounds at " + format(w.position());
           break;
         }
         if (converged && inContact() && stuck()) done = true;
@@ -553,16 +541,16 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
     if (record) r.step_ends.push_back(x);
     if (!done) return fail(number, reason, x, x + e, report(why));
     if (!m.model.inTerminalSet(static_cast<int>(k), x, m.slack)) {
-      char d[32];
-      std::snprintf(d, sizeof d, "%.4g", m.model.distanceToTerminalSet(static_cast<int>(k), x));
       return fail(number, FailureReason::kOutsideExpected, x, x + e,
-                  report("ended at " + fmt(x) + ", " + d + " from its expected set"));
+                  report("ended at " + format(x) + ", " +
+                         format(m.model.distanceToTerminalSet(static_cast<int>(k), x)) +
+                         " from its expected set"));
     }
   }
   const Vec2 x = w.position();
   if (!m.model.inGoal(x, m.slack))
     return fail(static_cast<int>(m.plan.steps.size()), FailureReason::kMissedGoal, x, x,
-                "the last step ended at " + fmt(x) + ", in its expected set but not in the goal");
+                "the last step ended at " + format(x) + ", in its expected set but not in the goal");
   r.success = true;
   r.point = x;
   r.sensed = x;

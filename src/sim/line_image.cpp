@@ -85,6 +85,14 @@ void LineImage::resize(int n) {
   marker.assign(size, 0.0f);
 }
 
+std::vector<Segment> obstacleEdges(const Scene& scene) {
+  std::vector<Segment> s;
+  for (const SceneObstacle& o : scene.obstacles)
+    for (std::size_t i = 0; i < o.polygon.size(); ++i)
+      s.push_back({o.polygon[i], o.polygon[(i + 1) % o.polygon.size()]});
+  return s;
+}
+
 Camera2D sceneCamera(const Scene& scene) {
   if (!scene.camera) throw InputError("scene '" + scene.name + "': vision needs a camera");
   const SceneCamera& c = *scene.camera;
@@ -272,11 +280,8 @@ LineRenderer::LineRenderer(const Scene& scene, double marker_radius, int supersa
       radius_(marker_radius),
       supersample_(supersample),
       shooter_([&] {
-        std::vector<Segment> s;
-        for (const SceneObstacle& o : scene.obstacles)
-          for (std::size_t i = 0; i < o.polygon.size(); ++i)
-            s.push_back({o.polygon[i], o.polygon[(i + 1) % o.polygon.size()]});
-        if (s.empty()) s.push_back({Vec2(1e30, 1e30), Vec2(2e30, 1e30)});
+        std::vector<Segment> s = obstacleEdges(scene);
+        if (s.empty()) s.push_back({Vec2(1e30, 1e30), Vec2(2e30, 1e30)});  // hit by no ray
         return s;
       }()) {
   if (!(std::isfinite(marker_radius) && marker_radius > 0))

@@ -176,13 +176,7 @@ Agreement agreement(const Scene& scene, double marker_radius, int configs, Rende
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(scene.bounds.xmin, scene.bounds.xmax),
       uy(scene.bounds.ymin, scene.bounds.ymax);
-  RayShooter shooter([&] {
-    std::vector<Segment> s;
-    for (const SceneObstacle& o : scene.obstacles)
-      for (std::size_t i = 0; i < o.polygon.size(); ++i)
-        s.push_back({o.polygon[i], o.polygon[(i + 1) % o.polygon.size()]});
-    return s;
-  }());
+  RayShooter shooter(obstacleEdges(scene));
   const double r = model.markerRadius();
   Agreement a;
   while (a.configs < configs) {

@@ -81,6 +81,9 @@ LineReading readLineImage(const Camera2D& camera, const LineImage& image,
 std::optional<double> measureFeature(const LineReading& reading, double predicted_px,
                                      double search_px = 3.0);
 
+/// The edges of the scene's obstacles in world coordinates, each polygon's in order.
+std::vector<Segment> obstacleEdges(const Scene& scene);
+
 /// The scene's camera (InputError without one).
 Camera2D sceneCamera(const Scene& scene);
 
