@@ -4,10 +4,13 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <dlfcn.h>
+#include <link.h>
 #include <mujoco/mujoco.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <mutex>
 
@@ -28,6 +31,26 @@ std::string eglErrorText() {
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "0x%04X", static_cast<unsigned>(eglGetError()));
   return buffer;
+}
+
+// Keeps the OpenGL driver that EGL loaded (Mesa's *_dri.so, libgallium) mapped until the
+// process exits. eglTerminate at exit would otherwise unload it while allocations it made
+// are still alive and while MuJoCo's process-wide GL entry points still point into it; a
+// leak checker then sees calls from an unmapped module that it can neither name nor
+// attribute (and so cannot tell driver allocations from viscon's).
+void pinLoadedDrivers() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        const char* name = info->dlpi_name;
+        if (!name || !*name) return 0;
+        if (std::strstr(name, "_dri.so") || std::strstr(name, "libgallium") ||
+            std::strstr(name, "/dri/")) {
+          // RTLD_NOLOAD: only promotes an object already loaded to "never unload".
+          dlopen(name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+        }
+        return 0;
+      },
+      nullptr);
 }
 
 // The process-wide EGL display, initialised once.
@@ -51,6 +74,7 @@ const EglDisplay& eglDisplay() {
       d.display = EGL_NO_DISPLAY;
       return;
     }
+    pinLoadedDrivers();
     const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8,
                                  EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
                                  EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,

@@ -216,6 +216,24 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
     return readLineImage(*m.camera, image);
   };
   bool features_measured = false;
+  // P̂'s image in a camera frame: rendered and extracted, or predicted from the true P̂ plus
+  // an image error η. A frame without P̂ (occluded at the end of a line, or a sub-threshold
+  // marker) keeps the last command; more than kMissingFrames in a row end the step.
+  struct MarkerTrack {
+    int missing = 0;
+    std::optional<double> px;  // the last frame's reading
+    bool fresh() const { return missing == 0 && px.has_value(); }
+  };
+  const auto readMarker = [&](MarkerTrack& track, double eta) {  // false: P̂ lost
+    track.px.reset();
+    if (rendered) {
+      track.px = measure(true).marker_px;
+    } else if (const auto p = m.camera->projectToPixel(w.position() + scene.robot.point)) {
+      track.px = *p + eta;
+    }
+    track.missing = track.px ? 0 : track.missing + 1;
+    return track.missing <= kMissingFrames;
+  };
 
   // Filtered sensors: the contact force averaged over the last `window` steps.
   std::deque<Vec2> forces;
@@ -422,8 +440,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
       const double target_px = reach(base_px + side) >= reach(base_px - side) ? base_px + side
                                                                               : base_px - side;
       Vec2 correction = Vec2::Zero();
-      int missing = 0;
-      std::optional<double> last_px;
+      MarkerTrack track;
       while (!done) {
         if (w.time() - t0 > max_time) {
           reason = FailureReason::kBudget;
@@ -431,30 +448,20 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           break;
         }
         if (ticks % frame_steps == 0) {
-          std::optional<double> px;
-          if (rendered) {
-            px = measure(true).marker_px;
-          } else if (const auto p = cam.projectToPixel(w.position() + scene.robot.point)) {
-            px = *p + eta;
-          }
-          last_px = px;
-          // A frame without P̂ (occluded at the end of the line, or a sub-threshold marker)
-          // keeps the last command; ten in a row are a failure.
-          if (!px && ++missing > kMissingFrames) {
+          if (!readMarker(track, eta)) {
             reason = FailureReason::kOutOfView;
             why = "lost P̂'s image at " + format(w.position());
             break;
           }
-          if (px) missing = 0;
-        }
-        if (ticks % frame_steps == 0 && missing == 0) {
-          std::optional<double> px = last_px;
-          // Image error (metres on the image line) → a world correction ⊥ K at the depth of
-          // the sensed position.
-          const Vec2 sensed = w.position() + e + scene.robot.point;
-          const Projection pr = cam.project(sensed);
-          const double err = cam.fromPixel(target_px) - cam.fromPixel(*px);
-          correction = pr.ok() ? cam.correction(pr.image, err, m.options.servo_gain) : Vec2::Zero();
+          if (track.fresh()) {
+            // Image error (metres on the image line) → a world correction ⊥ K at the depth
+            // of the sensed position.
+            const Vec2 sensed = w.position() + e + scene.robot.point;
+            const Projection pr = cam.project(sensed);
+            const double err = cam.fromPixel(target_px) - cam.fromPixel(*track.px);
+            correction =
+                pr.ok() ? cam.correction(pr.image, err, m.options.servo_gain) : Vec2::Zero();
+          }
         }
         Vec2 dir = cam.rayDirection(cam.fromPixel(target_px));
         if (s.toward_camera) dir = -dir;
@@ -476,9 +483,9 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
       const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
       const double tilt = std::abs(rng.symmetric(theta, 0.3));
       double tangential = 0.0;
-      int lost = 0, missing = 0;
+      int lost = 0;
+      MarkerTrack track;
       bool converged = false;  // the last image error measured is below a quarter pixel
-      std::optional<double> last_px;
       while (!done) {
         if (w.time() - t0 > max_time) {
           reason = FailureReason::kBudget;
@@ -498,32 +505,23 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         const Vec2 n = f.norm() > 0 ? Vec2(f.normalized()) : Vec2(0, 1);
         const Vec2 t(-n.y(), n.x());
         if (ticks % frame_steps == 0) {
-          std::optional<double> px;
-          if (rendered) {
-            px = measure(true).marker_px;
-          } else if (const auto p = cam.projectToPixel(w.position() + scene.robot.point)) {
-            px = *p + eta;
-          }
-          last_px = px;
-          if (!px && ++missing > kMissingFrames) {
+          if (!readMarker(track, eta)) {
             reason = FailureReason::kOutOfView;
             why = "P̂ left the field of view at " + format(w.position());
             break;
           }
-          if (px) missing = 0;
-        }
-        if (ticks % frame_steps == 0 && missing == 0) {
-          std::optional<double> px = last_px;
-          // dX'_I/ds along t at the sensed position: the image Jacobian.
-          const Vec2 sensed = w.position() + e + scene.robot.point;
-          const double err = cam.fromPixel(goal_px) - cam.fromPixel(*px);
-          const Mat12 J = cam.imageJacobian(sensed);
-          const double dj = (J * t)(0, 0);
-          tangential = std::abs(dj) > 1e-12
-                           ? std::clamp(m.options.servo_gain * err / dj, -speed, speed)
-                           : 0.0;
-          converged = std::abs(*px - goal_px) < 0.25;
-          if (converged) tangential = 0.0;
+          if (track.fresh()) {
+            // dX'_I/ds along t at the sensed position: the image Jacobian.
+            const Vec2 sensed = w.position() + e + scene.robot.point;
+            const double err = cam.fromPixel(goal_px) - cam.fromPixel(*track.px);
+            const Mat12 J = cam.imageJacobian(sensed);
+            const double dj = (J * t)(0, 0);
+            tangential = std::abs(dj) > 1e-12
+                             ? std::clamp(m.options.servo_gain * err / dj, -speed, speed)
+                             : 0.0;
+            converged = std::abs(*track.px - goal_px) < 0.25;
+            if (converged) tangential = 0.0;
+          }
         }
         // The force controller pushes into the contact, tilted by the control error.
         const Vec2 push = -rotate(n, tangential >= 0 ? -tilt : tilt);

@@ -60,14 +60,26 @@ const Case kPlans[] = {{"fig3.yaml", "fig3_vision.json"},
                        {"start_above_hole.yaml", "start_above_hole_force.json"},
                        {"friction.yaml", "friction_vision.json"}};
 
-TEST(PhysicsExecutor, EveryPlanSucceedsInsideTheBoundsWithRenderedImages) {
+// One test per plan, so that ctest runs plans side by side (a process renders one frame at
+// a time: MuJoCo's renderer is used under one lock).
+class EveryPlan : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EveryPlan, SucceedsInsideTheBoundsWithRenderedImages) {
   std::string why;
   if (!offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
-  for (const Case& c : kPlans) {
-    const MonteCarloResults r = run(c.scene, c.plan, true, 1.0, trials());
-    EXPECT_EQ(r.successes, r.trials) << c.scene << " " << c.plan;
-  }
+  const Case& c = GetParam();
+  const MonteCarloResults r = run(c.scene, c.plan, true, 1.0, trials());
+  EXPECT_EQ(r.trials, trials());
+  EXPECT_EQ(r.successes, r.trials) << c.scene << " " << c.plan;
+  EXPECT_TRUE(r.failures.empty());
 }
+
+INSTANTIATE_TEST_SUITE_P(PhysicsExecutor, EveryPlan, ::testing::ValuesIn(kPlans),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string name = info.param.plan;
+                           name = name.substr(0, name.find('.'));
+                           return name;
+                         });
 
 TEST(PhysicsExecutor, InflatedErrorsFailAndEveryFailureIsReported) {
   const MonteCarloResults r = run("fig3.yaml", "fig3_vision.json", false, 3.0, 100);
