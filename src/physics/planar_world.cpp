@@ -148,7 +148,7 @@ PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
     << "  <visual>\n"
     << "    <global offwidth=\"" << (scene.camera ? std::max(scene.camera->pixels, 16) : 16)
     << "\" offheight=\"" << std::max(m.options.image_rows, 16) << "\"/>\n"
-    << "    <quality offsamples=\"" << m.options.samples << "\"/>\n"
+    << "    <quality offsamples=\"" << m.options.samples << "\" shadowsize=\"0\"/>\n"
     << "    <headlight ambient=\"0.2 0.2 0.2\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "    <map znear=\"0.02\" zfar=\"20\"/>\n"
     << "  </visual>\n"

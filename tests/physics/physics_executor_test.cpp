@@ -75,8 +75,8 @@ TEST_P(EveryPlan, SucceedsInsideTheBoundsWithRenderedImages) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PhysicsExecutor, EveryPlan, ::testing::ValuesIn(kPlans),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           std::string name = info.param.plan;
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                           std::string name = param.param.plan;
                            name = name.substr(0, name.find('.'));
                            return name;
                          });
