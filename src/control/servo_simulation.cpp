@@ -1,5 +1,6 @@
 #include "viscon/control/servo_simulation.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -72,15 +73,56 @@ Vec3 ServoSimulation::truePoint(const JointVector& q) const {
   return arm_.pointPosition(q, point_, ws);
 }
 
-namespace {
+ImageMeasurement& FrameQueue::expose(const JointVector& q) {
+  VISCON_CHECK(count_ < ring_.size(), "FrameQueue: more than 18 frames in flight");
+  Pending& f = ring_[(head_ + count_) % ring_.size()];
+  f = Pending{};
+  f.available = static_cast<double>(exposed_) * period_ + latency_;
+  f.measurement.capture_time = static_cast<double>(exposed_) * period_;
+  f.measurement.q_at_capture = q;
+  f.measurement.frame = exposed_;
+  ++count_;
+  ++exposed_;
+  return f.measurement;
+}
 
-// A frame on its way from the camera to the controller.
-struct PendingFrame {
-  double available = 0;
-  ImageMeasurement measurement;
-};
+int FrameQueue::deliver(double t, ImageMeasurement& latest) {
+  int arrived = 0;
+  while (count_ > 0 && ring_[head_].available <= t + 1e-12) {
+    latest = ring_[head_].measurement;
+    head_ = (head_ + 1) % ring_.size();
+    --count_;
+    ++arrived;
+  }
+  return arrived;
+}
 
-}  // namespace
+bool recordServoTick(SimulationResult& result, bool record_trace, long tick, double t,
+                     const JointVector& q, const Vec3& point, const Projection& image,
+                     double normal_force, const LawCommand& cmd, bool out_of_time) {
+  result.max_damping = std::max(result.max_damping, cmd.step.damping);
+  if (record_trace) {
+    TraceSample s;
+    s.time = t;
+    s.q = q;
+    s.point = point;
+    s.image = image;
+    s.normal_force = normal_force;
+    s.image_error_px = cmd.image_error_px;
+    s.damping = cmd.step.damping;
+    result.trace.push_back(s);
+  }
+  result.time = t;
+  result.ticks = tick;
+  result.q = q;
+  result.point = point;
+  if (out_of_time) return true;
+  if (cmd.status == LawStatus::kRunning) return false;
+  result.status = cmd.status == LawStatus::kDone      ? SimulationStatus::kLawDone
+                  : cmd.status == LawStatus::kNoImage ? SimulationStatus::kNoImage
+                                                      : SimulationStatus::kDegenerate;
+  return true;
+}
 
 SimulationResult ServoSimulation::run(ServoLaw& law, const JointVector& q0) const {
   arm_.limits().check(q0, "ServoSimulation::run q0");
@@ -93,11 +135,7 @@ SimulationResult ServoSimulation::run(ServoLaw& law, const JointVector& q0) cons
   const double latency = options_.latency_frames * frame_period;
   const long max_ticks = static_cast<long>(std::ceil(options_.duration / dt - 1e-9));
 
-  // Frames in flight: at most latency_frames + 1 at once, kept in a ring.
-  std::array<PendingFrame, 18> pending{};
-  std::size_t head = 0, count = 0;
-  long captured = 0;
-
+  FrameQueue frames(frame_period, latency);
   SimulationResult result;
   if (options_.record_trace) result.trace.reserve(static_cast<std::size_t>(max_ticks) + 1);
   ServoInput input;
@@ -110,31 +148,19 @@ SimulationResult ServoSimulation::run(ServoLaw& law, const JointVector& q0) cons
     const Projection image = camera_.project(p);
 
     // Camera: expose on schedule, deliver latency later.
-    if (t + 1e-12 >= captured * frame_period) {
-      PendingFrame f;
-      f.available = captured * frame_period + latency;
-      f.measurement.capture_time = captured * frame_period;
-      f.measurement.q_at_capture = q;
-      f.measurement.frame = captured;
+    if (frames.due(t)) {
+      ImageMeasurement& m = frames.expose(q);
       const Vec2 xy(image.image.xi, image.image.xj);
       if (image.ok() && camera_.onSensor(xy)) {
         Vec2 uv = camera_.toPixel(xy);
         if (options_.noise_px > 0) uv += options_.noise_px * Vec2(noise(rng), noise(rng));
         if (options_.quantisation_px > 0)
           uv = (uv / options_.quantisation_px).array().round() * options_.quantisation_px;
-        f.measurement.valid = true;
-        f.measurement.pixel = uv;
+        m.valid = true;
+        m.pixel = uv;
       }
-      pending[(head + count) % pending.size()] = f;
-      ++count;
-      ++captured;
     }
-    while (count > 0 && pending[head].available <= t + 1e-12) {
-      input.image = pending[head].measurement;
-      ++result.frames;
-      head = (head + 1) % pending.size();
-      --count;
-    }
+    result.frames += frames.deliver(t, input.image);
 
     // Contact: a stiff frictionless table.
     double force = 0;
@@ -149,29 +175,9 @@ SimulationResult ServoSimulation::run(ServoLaw& law, const JointVector& q0) cons
 
     const bool out_of_time = tick >= max_ticks;
     const LawCommand cmd = out_of_time ? LawCommand{} : law.command(input);
-    result.max_damping = std::max(result.max_damping, cmd.step.damping);
-    if (options_.record_trace) {
-      TraceSample s;
-      s.time = t;
-      s.q = q;
-      s.point = p;
-      s.image = image;
-      s.normal_force = force;
-      s.image_error_px = cmd.image_error_px;
-      s.damping = cmd.step.damping;
-      result.trace.push_back(s);
-    }
-    result.time = t;
-    result.ticks = tick;
-    result.q = q;
-    result.point = p;
-    if (out_of_time) break;
-    if (cmd.status != LawStatus::kRunning) {
-      result.status = cmd.status == LawStatus::kDone      ? SimulationStatus::kLawDone
-                      : cmd.status == LawStatus::kNoImage ? SimulationStatus::kNoImage
-                                                          : SimulationStatus::kDegenerate;
+    if (recordServoTick(result, options_.record_trace, tick, t, q, p, image, force, cmd,
+                        out_of_time))
       break;
-    }
 
     // Zero-order hold: q̇ is constant over the tick, so this Euler step is exact.
     const JointVector next = q + dt * cmd.qdot;

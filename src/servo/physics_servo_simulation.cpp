@@ -53,11 +53,6 @@ const physics::Frame& PhysicsServoSimulation::look(const JointVector& q0) {
 
 namespace {
 
-struct PendingFrame {
-  double available = 0;
-  ImageMeasurement measurement;
-};
-
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -77,9 +72,7 @@ SimulationResult PhysicsServoSimulation::run(ServoLaw& law, const JointVector& q
   const double latency = options_.latency_frames * frame_period;
   const long max_ticks = static_cast<long>(std::ceil(options_.duration / dt - 1e-9));
 
-  std::array<PendingFrame, 18> pending{};
-  std::size_t head = 0, count = 0;
-  long captured = 0;
+  FrameQueue frames(frame_period, latency);
   bool have_last = false;
   Vec2 last_seen = Vec2::Zero();
 
@@ -96,7 +89,7 @@ SimulationResult PhysicsServoSimulation::run(ServoLaw& law, const JointVector& q
     const Vec3 p = world.truePoint();
     const Projection image = camera_.project(p);
 
-    if (t + 1e-12 >= captured * frame_period) {
+    if (frames.due(t)) {
       const auto t0 = std::chrono::steady_clock::now();
       world.render(*frame_);
       const auto t1 = std::chrono::steady_clock::now();
@@ -118,20 +111,16 @@ SimulationResult PhysicsServoSimulation::run(ServoLaw& law, const JointVector& q
       stats_.extract_seconds += seconds(t1, t2);
       ++stats_.rendered;
 
-      PendingFrame f;
-      f.available = captured * frame_period + latency;
-      f.measurement.capture_time = captured * frame_period;
-      f.measurement.q_at_capture = q;
-      f.measurement.frame = captured;
+      ImageMeasurement& measurement = frames.expose(q);
       RenderedFrame event;
-      event.index = captured;
+      event.index = measurement.frame;
       event.time = t;
       event.frame = frame_.get();
       event.marker = marker;
       if (image.ok()) event.true_pixel = camera_.toPixel(Vec2(image.image.xi, image.image.xj));
       if (marker.ok()) {
-        f.measurement.valid = true;
-        f.measurement.pixel = marker.centroid;
+        measurement.valid = true;
+        measurement.pixel = marker.centroid;
         last_seen = marker.centroid;
         have_last = true;
         if (image.ok()) {
@@ -144,16 +133,8 @@ SimulationResult PhysicsServoSimulation::run(ServoLaw& law, const JointVector& q
         have_last = false;
       }
       if (options_.on_frame) options_.on_frame(event);
-      pending[(head + count) % pending.size()] = f;
-      ++count;
-      ++captured;
     }
-    while (count > 0 && pending[head].available <= t + 1e-12) {
-      input.image = pending[head].measurement;
-      ++result.frames;
-      head = (head + 1) % pending.size();
-      --count;
-    }
+    result.frames += frames.deliver(t, input.image);
 
     const physics::TipContact contact = world.contact();
     input.time = t;
@@ -168,29 +149,9 @@ SimulationResult PhysicsServoSimulation::run(ServoLaw& law, const JointVector& q
       cmd.qdot.setZero();
       cmd.status = LawStatus::kNoImage;
     }
-    result.max_damping = std::max(result.max_damping, cmd.step.damping);
-    if (options_.record_trace) {
-      TraceSample s;
-      s.time = t;
-      s.q = q;
-      s.point = p;
-      s.image = image;
-      s.normal_force = contact.normal_force;
-      s.image_error_px = cmd.image_error_px;
-      s.damping = cmd.step.damping;
-      result.trace.push_back(s);
-    }
-    result.time = t;
-    result.ticks = tick;
-    result.q = q;
-    result.point = p;
-    if (out_of_time) break;
-    if (cmd.status != LawStatus::kRunning) {
-      result.status = cmd.status == LawStatus::kDone      ? SimulationStatus::kLawDone
-                      : cmd.status == LawStatus::kNoImage ? SimulationStatus::kNoImage
-                                                          : SimulationStatus::kDegenerate;
+    if (recordServoTick(result, options_.record_trace, tick, t, q, p, image,
+                        contact.normal_force, cmd, out_of_time))
       break;
-    }
 
     const JointVector next = q_ref + dt * cmd.qdot;
     const int violated = arm_.limits().firstViolation(next);

@@ -1,6 +1,7 @@
 // A kinematic simulation of a servo law on an arm watched by a fixed camera.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -67,6 +68,42 @@ struct SimulationResult {
   /// One line: status, time, ticks, frames, final P̂.
   std::string briefReport() const;
 };
+
+/// Frames on their way from the camera to the controller, shared by the servo simulations
+/// (this kinematic one and the MuJoCo one, servo/physics_servo_simulation.h): a frame is
+/// exposed every `frame_period` seconds and reaches the controller `latency` seconds after
+/// its exposure. At most 18 frames in flight (latency ≤ 16 frames); no heap allocation.
+class FrameQueue {
+ public:
+  FrameQueue(double frame_period, double latency) : period_(frame_period), latency_(latency) {}
+  /// Whether the next frame is to be exposed at time t.
+  bool due(double t) const { return t + 1e-12 >= static_cast<double>(exposed_) * period_; }
+  /// Exposes the due frame with the joints q then: stamps it (capture time, q, index) and
+  /// returns its measurement, not yet valid, for the caller to fill in (valid, pixel).
+  ImageMeasurement& expose(const JointVector& q);
+  /// Hands every frame that has arrived by time t to `latest` (the newest wins); returns
+  /// how many arrived.
+  int deliver(double t, ImageMeasurement& latest);
+  long exposed() const { return exposed_; }
+
+ private:
+  struct Pending {
+    double available = 0;
+    ImageMeasurement measurement;
+  };
+  std::array<Pending, 18> ring_{};
+  std::size_t head_ = 0, count_ = 0;
+  long exposed_ = 0;
+  double period_, latency_;
+};
+
+/// The bookkeeping of one servo tick, shared by the servo simulations: the largest damping,
+/// the trace sample (when `record_trace`), the time, tick, joints and P̂ of the latest tick.
+/// Returns true when the run ends here: the time is up (`out_of_time`; status stays
+/// kTimeLimit) or the law stopped (status from the law's).
+bool recordServoTick(SimulationResult& result, bool record_trace, long tick, double t,
+                     const JointVector& q, const Vec3& point, const Projection& image,
+                     double normal_force, const LawCommand& cmd, bool out_of_time);
 
 /// Runs a ServoLaw on a purely kinematic arm (DESIGN §4, §7): no dynamics, the commanded
 /// joint rates are integrated exactly over each servo period (zero-order hold, so Euler is
