@@ -185,21 +185,11 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
   Rng rng(Executor::trialSeed(seed, trial));
   TrialResult r;
   const Vec2 start = m.model.startCentre() + rng.inDisc(m.model.startRadius(), 0.2);
-  const auto fail = [&](int step, FailureReason reason, const Vec2& at, const Vec2& sensed,
-                        std::string detail) {
-    r.success = false;
-    r.step = step;
-    r.reason = reason;
-    r.point = at;
-    r.sensed = sensed;
-    r.detail = std::move(detail);
-    return r;
-  };
   w.place(start);
   w.step(1);
   if (const PlanarTouch touch = w.touch(); touch.obstacle || touch.bounds) {
     // Not free: in the physics world the robot's body overlaps an obstacle.
-    return fail(1, FailureReason::kStartNotFree, start, start,
+    return r.failed(1, FailureReason::kStartNotFree, start, start,
                 "the start " + format(start) + " is not in free space (the robot touches an obstacle)");
   }
   if (record) r.path.push_back(start);
@@ -537,9 +527,9 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
     }
     const Vec2 x = w.position();
     if (record) r.step_ends.push_back(x);
-    if (!done) return fail(number, reason, x, x + e, report(why));
+    if (!done) return r.failed(number, reason, x, x + e, report(why));
     if (!m.model.inTerminalSet(static_cast<int>(k), x, m.slack)) {
-      return fail(number, FailureReason::kOutsideExpected, x, x + e,
+      return r.failed(number, FailureReason::kOutsideExpected, x, x + e,
                   report("ended at " + format(x) + ", " +
                          format(m.model.distanceToTerminalSet(static_cast<int>(k), x)) +
                          " from its expected set"));
@@ -547,7 +537,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
   }
   const Vec2 x = w.position();
   if (!m.model.inGoal(x, m.slack))
-    return fail(static_cast<int>(m.plan.steps.size()), FailureReason::kMissedGoal, x, x,
+    return r.failed(static_cast<int>(m.plan.steps.size()), FailureReason::kMissedGoal, x, x,
                 "the last step ended at " + format(x) + ", in its expected set but not in the goal");
   r.success = true;
   r.point = x;

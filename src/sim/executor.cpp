@@ -368,18 +368,8 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
   Vec2 x = problem.start + rng.inDisc(start_radius, 0.2);
   std::optional<Contact> contact;  // unknown at the start: located exactly
   if (record) r.path.push_back(x);
-  const auto fail = [&](int step, FailureReason reason, const Vec2& at, const Vec2& sensed,
-                        std::string detail) {
-    r.success = false;
-    r.step = step;
-    r.reason = reason;
-    r.point = at;
-    r.sensed = sensed;
-    r.detail = std::move(detail);
-    return r;
-  };
   if (world.locate(x) == Containment::kOutside)
-    return fail(1, FailureReason::kStartNotFree, x, x,
+    return r.failed(1, FailureReason::kStartNotFree, x, x,
                 "the start " + format(x) + ", drawn in the start ball of radius " +
                     format(start_radius) + ", is not in free space");
 
@@ -482,35 +472,35 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
       return text + ")";
     };
     if (servo && servo->kind == sim_detail::ServoOutcome::kNotInContact)
-      return fail(p.number, FailureReason::kLostContact, out.point, sensed,
+      return r.failed(p.number, FailureReason::kLostContact, out.point, sensed,
                   p.name + " started in free space at " + format(out.point) +
                       ": there is no contact to keep" + seen());
     if (servo && servo->kind == sim_detail::ServoOutcome::kLostContact)
-      return fail(p.number, FailureReason::kLostContact, out.point, sensed,
+      return r.failed(p.number, FailureReason::kLostContact, out.point, sensed,
                   p.name + " reached the convex corner " + format(out.point) +
                       ", where it would lose contact" + seen());
     if (servo && servo->kind == sim_detail::ServoOutcome::kOutOfView)
-      return fail(p.number, FailureReason::kOutOfView, out.point, sensed,
+      return r.failed(p.number, FailureReason::kOutOfView, out.point, sensed,
                   p.name + ": P̂ left the field of view at " + format(out.point) + seen());
     switch (out.status) {
       case RunStatus::kGoal:
       case RunStatus::kOutsideGoal:
         break;
       case RunStatus::kBounds:
-        return fail(p.number, FailureReason::kBounds, out.point, sensed,
+        return r.failed(p.number, FailureReason::kBounds, out.point, sensed,
                     p.name + " touched the workspace bounds at " + format(out.point) + seen());
       case RunStatus::kStuck:
-        return fail(p.number, FailureReason::kStuck, out.point, sensed,
+        return r.failed(p.number, FailureReason::kStuck, out.point, sensed,
                     p.name + " stuck at " + format(out.point) + seen());
       case RunStatus::kBudget:
-        return fail(p.number, FailureReason::kBudget, out.point, sensed,
+        return r.failed(p.number, FailureReason::kBudget, out.point, sensed,
                     p.name + " ran out of its event budget at " + format(out.point) + seen());
       case RunStatus::kInvalidStart:
-        return fail(p.number, FailureReason::kStartNotFree, out.point, sensed,
+        return r.failed(p.number, FailureReason::kStartNotFree, out.point, sensed,
                     p.name + " started outside free space at " + format(out.point) + seen());
     }
     if (!inTerminalSet(p, out.point))
-      return fail(p.number, FailureReason::kOutsideExpected, out.point, sensed,
+      return r.failed(p.number, FailureReason::kOutsideExpected, out.point, sensed,
                   p.name + " ended at " + format(out.point) + ", " +
                       format(distanceToTerminalSet(p, out.point)) + " from its expected set" +
                       seen());
@@ -520,7 +510,7 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
   const bool in_goal = problem.goal_is_region ? goal_region.containsWithin(x, tolerance)
                                               : distanceToSegments(x, goal_segments) <= tolerance;
   if (!in_goal)
-    return fail(
+    return r.failed(
         static_cast<int>(steps.size()), FailureReason::kMissedGoal, x, x,
         "the last step ended at " + format(x) + ", in its expected set but not in the goal");
   r.success = true;

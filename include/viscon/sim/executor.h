@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -56,6 +57,19 @@ struct TrialResult {
   /// that ran ended (the failed one included).
   std::vector<Vec2> path;
   std::vector<Vec2> step_ends;
+
+  /// Marks the trial failed at `step` for `reason`, at the true configuration `at` sensed
+  /// as `sensed_at`, with one sentence of what was sensed; returns the result so far.
+  TrialResult failed(int failed_step, FailureReason why, const Vec2& at, const Vec2& sensed_at,
+                     std::string what) {
+    success = false;
+    step = failed_step;
+    reason = why;
+    point = at;
+    sensed = sensed_at;
+    detail = std::move(what);
+    return *this;
+  }
 };
 
 /// A Plan prepared for trials in the model world of its Scene. Immutable once built; trials
