@@ -1,5 +1,5 @@
 # Modules in layer order; a module links only to those above it.
-viscon_add_module(common SOURCES common/error.cpp common/check.cpp
+viscon_add_module(common SOURCES common/error.cpp common/check.cpp common/random.cpp
                   PUBLIC_DEPS Eigen3::Eigen)
 find_package(CGAL REQUIRED)
 viscon_add_module(geometry

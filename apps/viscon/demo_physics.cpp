@@ -38,9 +38,7 @@ std::optional<MonteCarloResults> runPhysicsTrials(const Scene& scene, const Plan
   mo.trials = trials;
   mo.seed = seed;
   mo.keep_paths = 0;
-  // One worker thread: with offscreen GL contexts on several worker threads the process
-  // aborts at exit in libglvnd's teardown (seen with `viscon simulate --world physics` too).
-  mo.threads = 1;
+  mo.threads = 0;  // one per core: each has its own MuJoCo world; rendering takes turns
   mo.progress = progress;
   MonteCarloResults results = physics::runPhysicsMonteCarlo(*executor, mo);
   if (!options.rendered) results.world += " (geometric image model: " + no_render + ")";

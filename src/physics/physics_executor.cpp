@@ -13,10 +13,10 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <random>
 
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
+#include "viscon/common/random.h"
 #include "viscon/geometry/segment_distance.h"
 #include "viscon/physics/offscreen_renderer.h"
 
@@ -32,22 +32,8 @@ Vec2 rotate(const Vec2& v, double a) {
   return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
 }
 
-// A trial's random numbers.
-struct Rng {
-  explicit Rng(std::uint64_t seed) : g(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
-  // Uniform in [−r, r], or ±r with probability `extreme`.
-  double symmetric(double r, double extreme) {
-    if (uniform(0, 1) < extreme) return uniform(0, 1) < 0.5 ? -r : r;
-    return uniform(-r, r);
-  }
-  Vec2 inDisc(double r, double rim) {
-    const double a = uniform(0, 2 * std::numbers::pi);
-    const double rho = uniform(0, 1) < rim ? r : r * std::sqrt(uniform(0, 1));
-    return Vec2(rho * std::cos(a), rho * std::sin(a));
-  }
-  std::mt19937_64 g;
-};
+// A trial's random numbers: the model world's generator (portable, seeded per trial).
+using Rng = SplitMix64;
 
 // The control error of one move: a direction inside the cone, changing at switch times.
 struct ConePolicy {

@@ -6,37 +6,15 @@
 #include <cstdint>
 #include <string>
 
+#include "viscon/common/random.h"
 #include "viscon/sim/model_world.h"
 #include "viscon/sim/velocity_policy.h"
 
 namespace viscon::sim_detail {
 
-/// SplitMix64 (Steele, Lea, Flood 2014): one 64-bit state, statistically strong enough for
-/// Monte Carlo, trivially seeded and copied (a trial's whole stream is its seed).
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  /// Uniform in [lo, hi).
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Uniform in the closed disc of radius r, or on its circle with probability `rim`.
-  Vec2 inDisc(double r, double rim = 0.0);
-  /// Uniform in [−r, r], or one of ±r with probability `extreme`.
-  double symmetric(double r, double extreme = 0.0);
-
- private:
-  std::uint64_t state_;
-};
-
-/// A well-mixed 64-bit hash of (a, b): trial i of a run seeded s uses mix(s, i).
-std::uint64_t mix(std::uint64_t a, std::uint64_t b);
+// The trial generator (viscon/common/random.h).
+using viscon::mix;
+using viscon::SplitMix64;
 
 /// The velocity policies a trial draws for one motion (DESIGN §7: random piecewise-constant,
 /// cone extremes, a switching adversary), in one allocation-free class so that Monte Carlo
