@@ -27,14 +27,6 @@ namespace {
 // Frames in a row without P̂'s image before a servo gives up.
 constexpr int kMissingFrames = 10;
 
-Vec2 rotate(const Vec2& v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-}
-
-// A trial's random numbers: the model world's generator (portable, seeded per trial).
-using Rng = SplitMix64;
-
 // The control error of one move: a direction inside the cone, changing at switch times.
 struct ConePolicy {
   std::vector<double> times;   // switch instants (relative to the step start)
@@ -48,7 +40,7 @@ struct ConePolicy {
   double lastSwitch() const { return times.back(); }
 };
 
-ConePolicy drawPolicy(Rng& rng, double theta, double period) {
+ConePolicy drawPolicy(SplitMix64& rng, double theta, double period) {
   ConePolicy p;
   const double u = rng.uniform(0, 1);
   p.times.push_back(0.0);
@@ -168,7 +160,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
   const double f_contact = 0.02 * w.gain() * speed;  // 2 % of a head-on push
   const double v_stuck = 0.004 * speed;  // below sin(0.5°): the planner's robust margin
   const int window = std::max(4, static_cast<int>(std::lround(0.01 / h)));  // 10 ms
-  Rng rng(Executor::trialSeed(seed, trial));
+  SplitMix64 rng(Executor::trialSeed(seed, trial));  // the model world's generator
   TrialResult r;
   const Vec2 start = m.model.startCentre() + rng.inDisc(m.model.startRadius(), 0.2);
   w.place(start);
@@ -322,7 +314,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           why = "ran out of its time budget at " + format(w.position());
           break;
         }
-        w.command(speed * rotate(v0, policy.at(t)));
+        w.command(speed * rotated(v0, policy.at(t)));
         if (s.stop == StopOn::kCrossing && rendered && (ticks % frame_steps == 0))
           frame_state = w.simulation().saveState();
         advance();
@@ -337,7 +329,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
               if (s.stop_normal.isZero()) {
                 done = true;
               } else {
-                const Vec2 n = rotate(filteredForce().normalized(), normal_error);
+                const Vec2 n = rotated(filteredForce().normalized(), normal_error);
                 const double angle = std::acos(std::clamp(n.dot(s.stop_normal.normalized()), -1.0, 1.0));
                 if (angle <= s.stop_normal_cone) done = true;
               }
@@ -369,7 +361,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
                 const double before = last_w;
                 w.simulation().restoreState(*frame_state);
                 for (int i = 0; i < frame_steps; ++i) {
-                  w.command(speed * rotate(v0, policy.at(w.time() - t0)));
+                  w.command(speed * rotated(v0, policy.at(w.time() - t0)));
                   w.step(1);
                   const Witness sub = witness();
                   if (crossed(before, sub)) {
@@ -479,7 +471,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           lost = 0;
         }
         const Vec2 n = f.norm() > 0 ? Vec2(f.normalized()) : Vec2(0, 1);
-        const Vec2 t(-n.y(), n.x());
+        const Vec2 t = rotateCcw90(n);
         if (ticks % frame_steps == 0) {
           if (!readMarker(track, eta)) {
             reason = FailureReason::kOutOfView;
@@ -500,7 +492,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           }
         }
         // The force controller pushes into the contact, tilted by the control error.
-        const Vec2 push = -rotate(n, tangential >= 0 ? -tilt : tilt);
+        const Vec2 push = -rotated(n, tangential >= 0 ? -tilt : tilt);
         w.command(0.5 * speed * push + tangential * t);
         advance();
         if (bounds) {

@@ -21,15 +21,6 @@ void MotionModel::validate() const {
 
 Vec2 MotionModel::unitVelocity() const { return velocity.normalized(); }
 
-namespace {
-// R(angle) v, then nudged outward (away from `centre`) by a few ulps of the angle so that
-// the rounded direction lies at or outside the exact cone boundary.
-Vec2 rotated(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-}
-}  // namespace
-
 ConeDirections coneDirections(const MotionModel& motion) {
   motion.validate();
   ConeDirections out;

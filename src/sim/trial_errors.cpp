@@ -13,11 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec2 rotate(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-}
-
 }  // namespace
 
 TrialPolicy::TrialPolicy(SplitMix64& rng, const ModelWorld& world, const Vec2& v, double theta,
@@ -140,7 +135,7 @@ Vec2 TrialNormalSensor::sense(const Vec2& a, const Vec2& b) {
       n = m.norm() > 1e-12 ? Vec2(m.normalized()) : a;
     }
   }
-  return rotate(n, rng_.symmetric(delta_, 0.3));
+  return rotated(n, rng_.symmetric(delta_, 0.3));
 }
 
 }  // namespace viscon::sim_detail

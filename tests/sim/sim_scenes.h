@@ -38,12 +38,6 @@ inline Goal goalSegments(std::vector<Segment> segments) {
   return g;
 }
 
-/// R(angle) v.
-inline Vec2 rotated(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-}
-
 /// Index of the boundary edge from a to b (exact end points), or −1.
 inline int edgeFromTo(const std::vector<BoundaryEdge>& edges, const Vec2& a, const Vec2& b) {
   for (std::size_t i = 0; i < edges.size(); ++i)

@@ -2,6 +2,8 @@
 // allocation.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -20,5 +22,11 @@ inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y(
 
 /// `v` rotated by +90 degrees (counter-clockwise).
 inline Vec2 rotateCcw90(const Vec2& v) { return Vec2(-v.y(), v.x()); }
+
+/// `v` rotated by `angle` radians (counter-clockwise for angle > 0).
+inline Vec2 rotated(const Vec2& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+}
 
 }  // namespace viscon
