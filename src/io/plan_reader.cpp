@@ -16,7 +16,8 @@ namespace {
 using nlohmann::json;
 
 constexpr PlanStatus kStatuses[] = {PlanStatus::kFound,        PlanStatus::kInfeasible,
-                                    PlanStatus::kStepLimit,    PlanStatus::kTimeout,
+                                    PlanStatus::kStepLimit,    PlanStatus::kPruned,
+                                    PlanStatus::kTimeout,
                                     PlanStatus::kInvalidStart, PlanStatus::kInvalidGoal};
 
 const char* typeName(const json& j) {
@@ -249,7 +250,7 @@ Plan parsePlanJson(std::string_view json_text, const std::string& source) {
     }
   if (!known)
     r.fail("status", "unknown status '" + status + "'",
-           "found, infeasible, step_limit, timeout, invalid_start or invalid_goal");
+           "found, infeasible, step_limit, pruned, timeout, invalid_start or invalid_goal");
   const json& sensing = r.member(j, "sensing", "");
   r.array(sensing, "sensing");
   for (std::size_t i = 0; i < sensing.size(); ++i) {

@@ -107,6 +107,7 @@ std::string_view toString(PlanStatus status) {
     case PlanStatus::kFound: return "found";
     case PlanStatus::kInfeasible: return "infeasible";
     case PlanStatus::kStepLimit: return "step_limit";
+    case PlanStatus::kPruned: return "pruned";
     case PlanStatus::kTimeout: return "timeout";
     case PlanStatus::kInvalidStart: return "invalid_start";
     case PlanStatus::kInvalidGoal: return "invalid_goal";

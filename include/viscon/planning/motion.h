@@ -48,7 +48,19 @@ enum class StopOn {
   kStick,     ///< the robot sticks (velocity zero, sensed by force)
   kCrossing,  ///< the robot meets one of the watched segments (visual constraint surfaces)
   kRegion,    ///< the robot enters the watched region (sensed position)
+  /// Contact lost: the sensed contact force drops to zero after the robot has been in
+  /// contact during this motion (it may start in contact). The robot leaves contact where
+  /// the generalized damper takes it off the C-obstacle boundary: past a convex vertex, or
+  /// where a velocity of the cone points away from the edge (lift-off).
+  kRelease,
 };
+
+/// How far a physical robot may travel between losing contact and the release predicate
+/// firing (its force filter's delay), as a fraction of the bounds' diagonal. The planner
+/// widens a release step's terminal set by this distance along the cone's directions; the
+/// physics executor's force filter must fire within it (docs/simulation.md). The model
+/// world fires at the lift-off point itself.
+inline constexpr double kReleaseTravelFraction = 0.005;
 
 /// The termination predicate. A passable curve that no predicate watches does not stop the
 /// motion. Whatever the predicate, touching the workspace bounds is a failure, and so is
@@ -72,10 +84,14 @@ struct Termination {
 
 /// The goal G: where the motion's first termination must lie.
 struct Goal {
-  /// Closed segments: on C-obstacle edges (kContact, kStick) or in free space (kCrossing).
+  /// Closed segments: on C-obstacle edges (kContact, kStick, kRelease) or in free space
+  /// (kCrossing).
   std::vector<Segment> segments;
   /// A closed region (kRegion).
   PolygonSet region;
+  /// kRelease: single boundary points (vertices) where losing contact is in G, besides the
+  /// closed boundary `segments`.
+  std::vector<Vec2> points;
 };
 
 }  // namespace viscon

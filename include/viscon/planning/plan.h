@@ -16,7 +16,8 @@ namespace viscon {
 enum class PlanStatus {
   kFound,         ///< a plan whose first preimage contains the whole start ball
   kInfeasible,    ///< proven: no plan exists within the action set (the search closed)
-  kStepLimit,     ///< none within planner.max_steps steps (or the search was pruned)
+  kStepLimit,     ///< none within planner.max_steps steps (nothing pruned below)
+  kPruned,        ///< none found, but a beam or a cap cut the search: nothing is proven
   kTimeout,       ///< the time budget ran out
   kInvalidStart,  ///< the start ball is not in free space
   kInvalidGoal,   ///< the goal is not a C-obstacle edge segment or a free region
@@ -43,6 +44,10 @@ struct PlanStep {
   PolygonSet stop_region;          ///< StopOn::kRegion: the region that is watched
   Vec2 stop_normal = Vec2::Zero();  ///< StopOn::kContact: sensed-normal condition (0: any)
   double stop_normal_cone = 0.0;    ///< its half-angle, radians
+  /// StopOn::kRelease: the most the robot may travel between losing contact and the
+  /// predicate firing (configuration-space units); `expected_region` is the lift-off set
+  /// widened by it along the cone's directions.
+  double stop_travel = 0.0;
 
   std::vector<Segment> expected_segments;  ///< the terminal set: segments ...
   PolygonSet expected_region;              ///< ... or a region
