@@ -22,6 +22,7 @@
 #include "viscon/sim/results_json.h"
 #include "viscon/viz/plan_picture.h"
 #include "viscon/viz/scene_drawing.h"
+#include "viscon/planning/vision_force_preimage.h"
 
 #ifndef VISCON_EXAMPLES_DIR
 #define VISCON_EXAMPLES_DIR "examples"

@@ -9,6 +9,7 @@
 #include "demo_extensions.h"
 #include "viscon/planning/plan.h"
 #include "viscon/planning/planner.h"
+#include "viscon/planning/vision_force_preimage.h"
 #include "viscon/sim/monte_carlo.h"
 #include "viscon/viz/canvas.h"
 #include "viscon/viz/paper_figures.h"

@@ -12,6 +12,7 @@
 #include "viscon/io/plan_json.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/planning/planner.h"
+#include "viscon/planning/vision_force_preimage.h"
 #include "viscon/viz/plan_picture.h"
 #include "viscon/viz/scene_drawing.h"
 

@@ -153,6 +153,17 @@ class Builder {
            (a.y() == b.y() && (a.y() == box.lo().y() || a.y() == box.hi().y()));
   }
   bool goalContactEdge(const Subdivision& s, std::size_t e) const;
+  // The goal lies on the C-obstacle boundary (contact, stick, release).
+  bool onBoundaryGoal() const {
+    return term_.on == StopOn::kContact || term_.on == StopOn::kStick ||
+           term_.on == StopOn::kRelease;
+  }
+  // A contact cell: a free-side edge or a vertex on a C-obstacle edge (not the bounds).
+  bool contactVertex(const Subdivision& s, std::size_t v) const;
+  bool goalPoint(const Vec2& p) const;
+  // kRelease: a motion that leaves contact ends there, so every arc from a contact cell
+  // to a cell off the boundary becomes an arc to GOOD (the cell is in G) or BAD.
+  void releaseArcs(const Subdivision& s, CellGraph& g) const;
   // Does contact with an edge of free-space tangent `t` end a kContact motion?
   enum class Fires { kNever, kMaybe, kCertain };
   Fires contactFires(const Vec2& t) const {
@@ -188,7 +199,7 @@ void Builder::validateGoal() {
     if ((s.a - s.b).norm() <= tol_)
       throw InputError("backprojection: goal segment " + std::to_string(i) +
                        " has zero length (" + format(s.a) + ")");
-    if (term_.on == StopOn::kContact || term_.on == StopOn::kStick) {
+    if (onBoundaryGoal()) {
       // It must lie on a C-obstacle edge of the free-space boundary.
       bool on = false;
       for (const BoundaryEdge& be : cspace_.boundaryEdges()) {
@@ -205,9 +216,23 @@ void Builder::validateGoal() {
                          " does not lie on one C-obstacle edge of the free-space boundary");
     }
   }
+  for (std::size_t i = 0; i < goal_.points.size(); ++i) {
+    requireFinite(goal_.points[i], "goal point");
+    if (term_.on != StopOn::kRelease)
+      throw InputError("backprojection: goal points are only meaningful for the release predicate");
+    bool on = false;
+    for (const BoundaryEdge& be : cspace_.boundaryEdges())
+      on = on || (be.kind == BoundaryEdge::kObstacle &&
+                  distanceToSegment(goal_.points[i], Segment{be.a, be.b}) <= tol_);
+    if (!on)
+      throw InputError("backprojection: goal point " + std::to_string(i) + " at " +
+                       format(goal_.points[i]) + " is not on a C-obstacle edge");
+  }
   if (term_.on == StopOn::kRegion && goal_.region.empty())
     throw InputError("backprojection: the region predicate needs a non-empty goal region");
-  if (term_.on != StopOn::kRegion && goal_.segments.empty())
+  if (term_.on == StopOn::kRelease && goal_.segments.empty() && goal_.points.empty())
+    throw InputError("backprojection: the release predicate needs goal segments or points");
+  if (term_.on != StopOn::kRegion && term_.on != StopOn::kRelease && goal_.segments.empty())
     throw InputError("backprojection: the goal has no segments");
 }
 
@@ -234,17 +259,17 @@ std::vector<LabeledSegment> Builder::baseSegments() const {
     }
     for (const Segment& s : term_.crossings)
       if ((s.a - s.b).norm() > tol_) out.push_back({s, kWatched});
-  } else if (term_.on == StopOn::kContact || term_.on == StopOn::kStick) {
+  } else if (onBoundaryGoal()) {
     // Goal end points split their contact edge: a short marker across the edge there.
     const double m = 1e-7 * scale_;
-    for (const Segment& s : goal_.segments) {
-      for (const Vec2& p : {s.a, s.b}) {
-        for (const BoundaryEdge& be : cspace_.boundaryEdges()) {
-          if (be.kind != BoundaryEdge::kObstacle) continue;
-          if (distanceToSegment(p, Segment{be.a, be.b}) > tol_) continue;
-          if ((p - be.a).norm() <= tol_ || (p - be.b).norm() <= tol_) continue;
-          out.push_back({Segment{p - m * be.normal, p + m * be.normal}, kMarker});
-        }
+    std::vector<Vec2> ends = goal_.points;
+    for (const Segment& s : goal_.segments) ends.insert(ends.end(), {s.a, s.b});
+    for (const Vec2& p : ends) {
+      for (const BoundaryEdge& be : cspace_.boundaryEdges()) {
+        if (be.kind != BoundaryEdge::kObstacle) continue;
+        if (distanceToSegment(p, Segment{be.a, be.b}) > tol_) continue;
+        if ((p - be.a).norm() <= tol_ || (p - be.b).norm() <= tol_) continue;
+        out.push_back({Segment{p - m * be.normal, p + m * be.normal}, kMarker});
       }
     }
   }
@@ -586,6 +611,38 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
   }
 }
 
+bool Builder::contactVertex(const Subdivision& s, std::size_t v) const {
+  if (onBoundsBox(s.point(v))) return false;
+  for (const std::uint32_t h : s.outgoing(v))
+    if (freeSide(s, h / 2) && !boundsEdge(s, h / 2)) return true;
+  return false;
+}
+
+bool Builder::goalPoint(const Vec2& p) const {
+  for (const Vec2& q : goal_.points)
+    if ((p - q).norm() <= tol_) return true;
+  for (const Segment& g : goal_.segments)
+    if (distanceToSegment(p, g) <= tol_) return true;
+  return false;
+}
+
+void Builder::releaseArcs(const Subdivision& s, CellGraph& g) const {
+  std::vector<char> contact(g.size(), 0), in_goal(g.size(), 0);
+  for (std::size_t e = 0; e < s.edgeCount(); ++e)
+    if (freeSide(s, e) && !boundsEdge(s, e)) {
+      contact[g.edge(e)] = 1;
+      in_goal[g.edge(e)] = goal_edge_cache_[e];
+    }
+  for (std::size_t v = 0; v < s.vertexCount(); ++v)
+    if (contactVertex(s, v)) {
+      contact[g.vertex(v)] = 1;
+      in_goal[g.vertex(v)] = goalPoint(s.point(v));
+    }
+  // Faces, passable edges and free vertices are off contact.
+  for (auto& [from, to] : g.arcs)
+    if (to < g.good() && contact[from] && !contact[to]) to = in_goal[from] ? g.good() : g.bad();
+}
+
 void Builder::classify(const Subdivision& s, CellGraph& g) const {
   g.faces = s.faceCount();
   g.edges = s.edgeCount();
@@ -625,7 +682,7 @@ Backprojection Builder::run() {
   const Subdivision full = base.withRays(ray_list);
 
   goal_edge_cache_.assign(full.edgeCount(), 0);
-  if (term_.on == StopOn::kContact || term_.on == StopOn::kStick)
+  if (onBoundaryGoal())
     for (std::size_t e = 0; e < full.edgeCount(); ++e)
       if (freeSide(full, e) && !boundsEdge(full, e)) goal_edge_cache_[e] = goalContactEdge(full, e);
   if (term_.on == StopOn::kCrossing)
@@ -635,6 +692,7 @@ Backprojection Builder::run() {
 
   CellGraph graph;
   classify(full, graph);
+  if (term_.on == StopOn::kRelease) releaseArcs(full, graph);
   const std::vector<char> to_bad = graph.reaching(graph.bad());
 
   Backprojection out;
@@ -664,6 +722,9 @@ Backprojection Builder::run() {
     piece.good = !to_bad[graph.edge(e)];
     out.boundary.push_back(piece);
   }
+  for (std::size_t v = 0; v < full.vertexCount(); ++v)
+    if (full.vertexInRegion(v, kFree) && contactVertex(full, v) && !to_bad[graph.vertex(v)])
+      out.good_vertices.push_back(full.point(v));
   out.stats.rays = ray_list.size();
   out.stats.faces = free_faces;
   out.stats.edges = full.edgeCount();

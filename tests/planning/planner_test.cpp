@@ -1,6 +1,7 @@
 // The planner on scenes that vary the hole, the camera, the uncertainty and the friction,
 // each with its expected status, with vision + force and force-only (issue: planner).
 #include "viscon/planning/planner.h"
+#include "viscon/planning/vision_force_preimage.h"
 
 #include <gtest/gtest.h>
 

@@ -8,6 +8,7 @@
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/viz/scene_drawing.h"
+#include "viscon/planning/vision_force_preimage.h"
 #include "viz/svg_probe.h"
 
 namespace viscon {

@@ -50,6 +50,9 @@ struct Backprojection {
   /// Free-space boundary pieces (edges of C-obstacles and bounds, cut at arrangement
   /// vertices) with their modes.
   std::vector<BoundaryPiece> boundary;
+  /// Vertices of the arrangement on C-obstacle edges (not the bounds) from which every
+  /// motion reaches G: where a previous step may end in contact at a single point.
+  std::vector<Vec2> good_vertices;
   BackprojectionStats stats;
 };
 

@@ -9,6 +9,7 @@
 #include "viscon/camera/camera.h"
 #include "viscon/camera/camera2d.h"
 #include "viscon/planning/planner.h"
+#include "viscon/planning/vision_force_preimage.h"
 #include "viscon/scene/scene.h"
 #include "viscon/viz/canvas.h"
 #include "viscon/viz/palette.h"

@@ -1,0 +1,138 @@
+// The scene turned into what the planner works on: C-space, start ball, goal, and the
+// C-space visual constraint surfaces with their resolution bands (DESIGN §6).
+#include "viscon/planning/planning_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "viscon/camera/camera2d.h"
+#include "viscon/common/error.h"
+#include "viscon/surfaces/point_surface2d.h"
+
+namespace viscon {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+}  // namespace
+
+PlanningProblem makeProblem(const Scene& scene) {
+  const Box bounds(Vec2(scene.bounds.xmin, scene.bounds.ymin),
+                   Vec2(scene.bounds.xmax, scene.bounds.ymax), "world.bounds");
+  std::vector<Polygon> obstacles;
+  for (const SceneObstacle& o : scene.obstacles)
+    obstacles.emplace_back(o.polygon, "obstacle " + o.name);
+  std::optional<Polygon> robot;
+  if (!scene.robot.isPoint()) robot = Polygon(scene.robot.shape, "robot.shape");
+  PlanningProblem p{CSpace(bounds, obstacles, robot)};
+  const SceneUncertainty& u = scene.uncertainty;
+  p.motion.cone_half_angle = u.control_cone_deg * kDeg;
+  p.motion.friction = u.friction;
+  p.start = u.start_center;
+  p.start_radius = u.start_radius;
+  const double diag = (bounds.hi() - bounds.lo()).norm();
+  const double r = std::max(u.start_radius, 1e-9 * diag);
+  // The circumscribing 32-gon contains the disc: requiring it inside a preimage is safe.
+  p.start_ball = PolygonSet(Polygon::regular(p.start, r / std::cos(kPi / 32), 32));
+  if (scene.goal.kind == SceneGoal::Kind::kEdge) {
+    p.goal.segments.push_back(Segment{scene.goal.from, scene.goal.to});
+  } else {
+    p.goal_is_region = true;
+    p.goal.region = PolygonSet(Polygon(scene.goal.region, "goal.region"));
+  }
+  p.position_sensing = u.position_sensing;
+  p.normal_error = u.force_normal_deg * kDeg;
+  p.sensing = scene.planner.sensing;
+  p.max_steps = scene.planner.max_steps;
+
+  p.p_hat = scene.robot.point;
+  if (scene.camera) {
+    const SceneCamera& c = *scene.camera;
+    const Camera2D camera = Camera2D::fromCentre(c.center, c.look, c.focal_length,
+                                                 LineSensor::fromSize(c.width, c.pixels));
+    p.camera = camera;
+    for (const SceneFeature& f : scene.features) {
+      CSpaceSurface s;
+      s.name = f.name;
+      const Vec2 to = f.point - camera.centre();
+      const double sa = to.norm();
+      if (sa == 0.0) throw InputError("feature " + f.name + ": at the camera centre");
+      const Vec2 dir = to / sa;
+      s.toward_camera = -dir;
+      // Visible extent of the ray c + s·dir: up to where it first enters an obstacle's
+      // interior (beyond that, P̂ would be hidden).
+      std::vector<double> hits{sa};
+      const Vec2 far = camera.centre() + dir * (2.0 * diag + sa);
+      for (const Polygon& o : obstacles)
+        for (std::size_t i = 0; i < o.size(); ++i)
+          if (auto t = rayHitsSegment(camera.centre(), dir, Segment{o.vertex(i), o.vertex(i + 1)}))
+            hits.push_back(*t);
+      hits.push_back((far - camera.centre()).norm());
+      std::sort(hits.begin(), hits.end());
+      double block = hits.back();
+      bool visible = true;
+      for (std::size_t i = 0; i + 1 < hits.size(); ++i) {
+        const double mid = 0.5 * (hits[i] + hits[i + 1]);
+        if (hits[i + 1] - hits[i] < 1e-12 * diag) continue;
+        bool inside = false;
+        for (const Polygon& o : obstacles)
+          inside = inside || o.locate(camera.centre() + dir * mid) == Containment::kInside;
+        if (inside) {
+          block = hits[i];
+          if (mid < sa) visible = false;
+          break;
+        }
+      }
+      const PointSurface2D ws(camera, f.point, SurfaceOptions{0.0, 0.5, f.name});
+      s.in_view = visible && ws.inFieldOfView();
+      // Configuration-space segment: P̂ on the ray from just in front of the camera to the
+      // block, translated by −p̂, clipped to the bounds.
+      const Vec2 off = -scene.robot.point;
+      const double near = std::max(c.focal_length * 1.001, 1e-6 * diag);
+      Vec2 a = camera.centre() + dir * near + off, b = camera.centre() + dir * block + off;
+      // Clip [a, b] to the bounds (Liang–Barsky).
+      double t0 = 0.0, t1 = 1.0;
+      const Vec2 d = b - a;
+      bool empty = false;
+      for (int k = 0; k < 2 && !empty; ++k) {
+        const double lo = bounds.lo()[k], hi = bounds.hi()[k];
+        if (d[k] == 0.0) {
+          if (a[k] < lo || a[k] > hi) empty = true;
+          continue;
+        }
+        double ta = (lo - a[k]) / d[k], tb = (hi - a[k]) / d[k];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        if (t0 >= t1) empty = true;
+      }
+      if (empty) {
+        s.in_view = false;
+        s.segment = Segment{a, b};
+      } else {
+        s.segment = Segment{a + t0 * d, a + t1 * d};
+      }
+      // Band: the wedge of image half-width visual_px pixels, over the same depths.
+      if (u.visual_px > 0.0 && s.in_view) {
+        const double sigma = ws.sigma();
+        const auto lambdaAt = [&](double dist) { return (sa - dist) / (sigma * sa); };
+        const double d0 = (s.segment.a - off - camera.centre()).norm();
+        const double d1 = (s.segment.b - off - camera.centre()).norm();
+        const double lmax = std::min(lambdaAt(d0), 0.999 / sigma);
+        const double lmin = lambdaAt(d1);
+        if (lmax > lmin) {
+          const PointSurface2D band_surface(camera, f.point, SurfaceOptions{lmin, lmax, f.name});
+          std::vector<Vec2> poly = band_surface.configurationSpace(scene.robot.point).bandPolygon(u.visual_px);
+          s.band = PolygonSet(Polygon::anyOrientation(poly, "band of " + f.name));
+          s.band_half_width =
+              u.visual_px * camera.sensor().pixel_width * (d1 + 1e-9) / c.focal_length;
+        }
+      }
+      p.surfaces.push_back(std::move(s));
+    }
+  }
+  return p;
+}
+
+}  // namespace viscon

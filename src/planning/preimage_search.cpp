@@ -1,0 +1,511 @@
+// Preimage back-chaining (LMT) with visual constraint surfaces as recognizable,
+// frictionless, passable termination sets (paper §6, DESIGN §6): the search.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "planner_internal.h"
+#include "viscon/common/check.h"
+#include "viscon/common/error.h"
+#include "viscon/geometry/segment_distance.h"
+#include "viscon/planning/backprojection.h"
+#include "viscon/planning/vision_force_preimage.h"
+
+namespace viscon::planning_detail {
+
+namespace {
+
+struct Node {
+  int parent = -1;  // the node whose preimage this step's terminal set lies in (next step)
+  int depth = 1;    // steps from here to the goal
+  PlanStep step;
+  int surface = -1;  // kAlongSurface: the surface index
+  double size = 0.0;
+  // Contact-edge pieces from which this step succeeds (the edge cells of the strong
+  // backprojection): where a previous step may end in contact.
+  std::vector<Segment> good_contacts;
+};
+
+class Search {
+ public:
+  Search(const PlanningProblem& p, const PlannerOptions& o) : p_(p), o_(o) {
+    sensing_ = o.sensing ? *o.sensing : p.sensing;
+    max_steps_ = o.max_steps ? *o.max_steps : p.max_steps;
+    const auto uses = [&](Sensing s) {
+      return std::find(sensing_.begin(), sensing_.end(), s) != sensing_.end();
+    };
+    vision_ = uses(Sensing::kVision);
+    position_ = uses(Sensing::kPosition);
+    force_ = uses(Sensing::kForce);
+    const Box& b = p.cspace.bounds();
+    scale_ = (b.hi() - b.lo()).norm();
+  }
+
+  Plan run(const std::string& name);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool timedOut() const {
+    return std::chrono::duration<double>(Clock::now() - t0_).count() > o_.timeout_s;
+  }
+  std::vector<Vec2> directions(const std::vector<Segment>& goals) const;
+  void backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
+                      const BackprojectionOptions& bo, PlanStep proto, std::vector<Node>& out);
+  void expand(int index, std::vector<Node>& out);
+  std::vector<Segment> alongSurface(std::size_t i, bool toward,
+                                   const std::vector<Segment>& contacts) const;
+  void alongSurfaceNodes(int parent, int depth, const std::vector<Segment>& contacts,
+                         std::vector<Node>& out);
+  bool containsStart(const PolygonSet& pre) const {
+    return !pre.empty() && p_.start_ball.difference(pre).empty();
+  }
+  bool fresh(const std::string& key) { return seen_.insert(key).second; }
+  bool dominated(const Node& n, const std::vector<Node>& kept) const;
+
+  const PlanningProblem& p_;
+  const PlannerOptions& o_;
+  std::vector<Sensing> sensing_;
+  int max_steps_ = 8;
+  bool vision_ = false, position_ = false, force_ = false;
+  double scale_ = 1.0;
+  Clock::time_point t0_;
+  std::vector<Node> nodes_;
+  std::set<std::string> seen_;
+  std::size_t backprojections_ = 0;
+  bool pruned_ = false;
+  bool found_ = false;  // a preimage of the level being built contains the start
+};
+
+std::string key(const char* kind, int surface, const std::vector<Segment>& segs, double area) {
+  std::ostringstream k;
+  k.precision(9);
+  k << kind << ':' << surface << ':' << area;
+  for (const Segment& s : segs) k << ';' << s.a.x() << ',' << s.a.y() << ',' << s.b.x() << ',' << s.b.y();
+  return k.str();
+}
+
+std::vector<Vec2> Search::directions(const std::vector<Segment>& goals) const {
+  return candidateDirections(p_, goals, o_.uniform_directions,
+                             static_cast<std::size_t>(std::max(0, o_.critical_directions)));
+}
+
+void Search::backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
+                            const BackprojectionOptions& bo, PlanStep proto,
+                            std::vector<Node>& out) {
+  BackprojectionOptions opts = bo;
+  opts.weak = false;
+  for (const Vec2& d : directions(goal.segments)) {
+    if (timedOut()) return;
+    MotionModel m = p_.motion;
+    m.velocity = d;
+    const Backprojection b = backproject(p_.cspace, m, term, goal, opts);
+    ++backprojections_;
+    if (b.strong.empty()) continue;
+    Node n;
+    n.parent = parent;
+    n.depth = depth;
+    n.step = proto;
+    n.step.velocity = d;
+    n.step.preimage = b.strong;
+    n.size = b.strong.area();
+    for (const BoundaryPiece& piece : b.boundary)
+      if (piece.good && (piece.segment.b - piece.segment.a).norm() > 1e-9 * scale_)
+        n.good_contacts.push_back(piece.segment);
+    if (n.size <= 1e-12 * scale_ * scale_) continue;
+    if (containsStart(n.step.preimage)) found_ = true;
+    out.push_back(std::move(n));
+  }
+}
+
+std::vector<Segment> Search::alongSurface(std::size_t i, bool toward,
+                                          const std::vector<Segment>& contacts) const {
+  const CSpaceSurface& s = p_.surfaces[i];
+  const Vec2 a = s.segment.a, d = s.segment.b - s.segment.a;
+  const double tol = 1e-12 * scale_;
+  // The servo holds P̂ within the band, so the contact point moves along the edge as P̂'s
+  // line shifts across the band; the lines checked below sample that shift, and a small
+  // margin keeps the contacts off the accepted pieces' very ends.
+  const double w = 0.25 * s.band_half_width + 1e-9 * scale_;
+  const auto accepted = [&](const Vec2& q) {
+    for (const Segment& c : contacts) {
+      const Vec2 e = c.b - c.a;
+      const double len = e.norm();
+      if (len <= 2.0 * w) continue;
+      const double t = (q - c.a).dot(e) / len;
+      const double off = std::abs(cross2(e, q - c.a)) / len;
+      if (off <= 1e-9 * scale_ && t >= w && t <= len - w) return true;
+    }
+    return false;
+  };
+  // The free runs of one line parallel to the surface (shifted by `shift`), each ended in
+  // the direction of motion by a contact that is accepted; as intervals of t along d.
+  const auto acceptedRuns = [&](const Vec2& shift) {
+    const Vec2 o = a + shift;
+    std::vector<double> ts{0.0, 1.0};
+    for (const BoundaryEdge& e : p_.cspace.boundaryEdges())
+      if (auto t = rayHitsSegment(o, d, Segment{e.a, e.b}); t && *t < 1.0) ts.push_back(*t);
+    std::sort(ts.begin(), ts.end());
+    std::vector<std::pair<double, double>> runs;
+    for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+      if ((ts[k + 1] - ts[k]) * d.norm() < tol) continue;
+      if (!p_.cspace.isFree(o + 0.5 * (ts[k] + ts[k + 1]) * d)) continue;
+      if (!runs.empty() && std::abs(runs.back().second - ts[k]) * d.norm() < tol)
+        runs.back().second = ts[k + 1];  // through a point where the line touches
+      else
+        runs.emplace_back(ts[k], ts[k + 1]);
+    }
+    std::vector<std::pair<double, double>> ok;
+    const Box& b = p_.cspace.bounds();
+    for (const auto& [t0, t1] : runs) {
+      // Moving away from the camera increases t (segment.a is the end near the camera).
+      const double end = toward ? t0 : t1;
+      const Vec2 q = o + end * d;
+      // The run must end on a C-obstacle edge, not at the bounds or the clipped end.
+      if (q.x() <= b.lo().x() || q.x() >= b.hi().x() || q.y() <= b.lo().y() || q.y() >= b.hi().y())
+        continue;
+      if ((end == 0.0 || end == 1.0) && p_.cspace.isFree(q + (toward ? -1e-9 : 1e-9) * d)) continue;
+      if (accepted(q)) ok.emplace_back(t0, t1);
+    }
+    return ok;
+  };
+  // The centre line and lines across the band (at ±1/2 and ±1 of its largest half-width,
+  // parallel): a point of the surface belongs to the preimage only if the motion along
+  // every one of them ends in an accepted contact. (Otherwise a motion that grazes a
+  // corner on the centre line, such as the feature's own vertex, may end on the face
+  // beside it.)
+  std::vector<std::pair<double, double>> keep = acceptedRuns(Vec2::Zero());
+  if (s.band_half_width > 0.0) {
+    const Vec2 n = rotateCcw90(d.normalized()) * s.band_half_width;
+    for (const Vec2& shift : {n, Vec2(-n), Vec2(0.5 * n), Vec2(-0.5 * n)}) {
+      const auto other = acceptedRuns(shift);
+      std::vector<std::pair<double, double>> both;
+      for (const auto& [a0, a1] : keep)
+        for (const auto& [b0, b1] : other) {
+          const double lo = std::max(a0, b0), hi = std::min(a1, b1);
+          if ((hi - lo) * d.norm() > tol) both.emplace_back(lo, hi);
+        }
+      keep = std::move(both);
+    }
+  }
+  std::vector<Segment> out;
+  for (const auto& [t0, t1] : keep)
+    if ((t1 - t0) * d.norm() > 1e-9 * scale_) out.push_back(Segment{a + t0 * d, a + t1 * d});
+  return out;
+}
+
+void Search::alongSurfaceNodes(int parent, int depth, const std::vector<Segment>& contacts,
+                               std::vector<Node>& out) {
+  for (std::size_t i = 0; i < p_.surfaces.size(); ++i) {
+    if (!p_.surfaces[i].in_view) continue;
+    for (const bool toward : {false, true}) {
+      std::vector<Segment> pieces = alongSurface(i, toward, contacts);
+      if (pieces.empty()) continue;
+      if (!fresh(key(toward ? "along+" : "along-", static_cast<int>(i), pieces, 0.0))) continue;
+      Node n;
+      n.parent = parent;
+      n.depth = depth;
+      n.surface = static_cast<int>(i);
+      n.step.action = PlanStep::Action::kAlongSurface;
+      n.step.surface = p_.surfaces[i].name;
+      n.step.toward_camera = toward;
+      n.step.velocity =
+          toward ? p_.surfaces[i].toward_camera : Vec2(-p_.surfaces[i].toward_camera);
+      n.step.stop = StopOn::kContact;
+      n.step.expected_segments = contacts;
+      n.step.preimage_segments = pieces;
+      n.size = totalLength(pieces);
+      out.push_back(std::move(n));
+    }
+  }
+}
+
+void Search::expand(int index, std::vector<Node>& out) {
+  const Node parent = nodes_[static_cast<std::size_t>(index)];
+  const int depth = parent.depth + 1;
+  if (parent.step.action == PlanStep::Action::kAlongSurface) {
+    // Reach the surface at its 1-D preimage: a guarded move terminated by the crossing.
+    const CSpaceSurface& s = p_.surfaces[static_cast<std::size_t>(parent.surface)];
+    if (!fresh(key("cross1d", parent.surface, parent.step.preimage_segments, 0.0))) return;
+    Termination term;
+    term.on = StopOn::kCrossing;
+    term.crossings = {s.segment};
+    Goal goal;
+    goal.segments = parent.step.preimage_segments;
+    BackprojectionOptions bo;
+    if (!s.band.empty())
+      bo.early_firing.push_back({s.band, thicken(goal.segments, 2.0 * s.band_half_width + 1e-9 * scale_)});
+    PlanStep proto;
+    proto.stop = StopOn::kCrossing;
+    proto.stop_surface = s.name;
+    proto.expected_segments = goal.segments;
+    backprojectAll(index, depth, term, goal, bo, proto, out);
+    return;
+  }
+  const PolygonSet& pre = parent.step.preimage;
+  // (a) Visual: cross a surface where its band lies in the preimage.
+  if (vision_) {
+    for (std::size_t i = 0; i < p_.surfaces.size(); ++i) {
+      const CSpaceSurface& s = p_.surfaces[i];
+      if (!s.in_view) continue;
+      const PolygonSet inner = s.band_half_width > 0.0 ? pre.eroded(2.0 * s.band_half_width) : pre;
+      std::vector<Segment> pieces;
+      for (const Segment& piece : clipSegment(s.segment, inner))
+        if ((piece.b - piece.a).norm() > 1e-9 * scale_) pieces.push_back(piece);
+      if (pieces.empty()) continue;
+      if (!fresh(key("cross", static_cast<int>(i), pieces, 0.0))) continue;
+      Termination term;
+      term.on = StopOn::kCrossing;
+      term.crossings = {s.segment};
+      Goal goal;
+      goal.segments = pieces;
+      BackprojectionOptions bo;
+      if (!s.band.empty()) bo.early_firing.push_back({s.band, pre});
+      PlanStep proto;
+      proto.stop = StopOn::kCrossing;
+      proto.stop_surface = s.name;
+      proto.expected_segments = pieces;
+      backprojectAll(index, depth, term, goal, bo, proto, out);
+    }
+    // (d) Type II along a surface into a contact this step succeeds from.
+    if (force_) alongSurfaceNodes(index, depth, parent.good_contacts, out);
+  }
+  // (b) Force: contact on the edges this step succeeds from — any first contact, and,
+  // for motions that start in contact, a contact whose sensed normal is that of the edge.
+  if (force_ && !parent.good_contacts.empty()) {
+    const std::vector<Segment>& pieces = parent.good_contacts;
+    if (fresh(key("contact", -1, pieces, 0.0))) {
+      Termination term;
+      term.on = StopOn::kContact;
+      Goal goal;
+      goal.segments = pieces;
+      PlanStep proto;
+      proto.stop = StopOn::kContact;
+      proto.expected_segments = pieces;
+      backprojectAll(index, depth, term, goal, {}, proto, out);
+    }
+    std::vector<std::pair<double, std::vector<Segment>>> groups;  // by normal angle
+    for (const Segment& piece : pieces) {
+      const Vec2 n = rotateCcw90((piece.b - piece.a).normalized());
+      const double a = std::atan2(n.y(), n.x());
+      auto it = std::find_if(groups.begin(), groups.end(),
+                             [&](const auto& g) { return std::abs(g.first - a) < 1e-6; });
+      if (it == groups.end()) groups.push_back({a, {piece}});
+      else it->second.push_back(piece);
+    }
+    for (const auto& [angle, segs] : groups) {
+      if (groups.size() < 2) break;  // the same as any contact
+      if (!fresh(key("normal", static_cast<int>(std::lround(angle * 1e6)), segs, 0.0))) continue;
+      Termination term;
+      term.on = StopOn::kContact;
+      term.normal = Vec2(std::cos(angle), std::sin(angle));
+      term.normal_error = p_.normal_error;
+      term.normal_cone = p_.normal_error + 1e-6;
+      Goal goal;
+      goal.segments = segs;
+      PlanStep proto;
+      proto.stop = StopOn::kContact;
+      proto.stop_normal = term.normal;
+      proto.stop_normal_cone = term.normal_cone;
+      proto.expected_segments = segs;
+      backprojectAll(index, depth, term, goal, {}, proto, out);
+    }
+  }
+  // (c) Position: the preimage eroded by 2ε, where the predicate is certain to fire.
+  if (position_) {
+    const PolygonSet region = p_.position_sensing > 0.0 ? pre.eroded(2.0 * p_.position_sensing) : pre;
+    if (!region.empty() && fresh(key("region", -1, {}, region.area()))) {
+      Termination term;
+      term.on = StopOn::kRegion;
+      Goal goal;
+      goal.region = region;
+      PlanStep proto;
+      proto.stop = StopOn::kRegion;
+      proto.stop_region = p_.position_sensing > 0.0 ? pre.eroded(p_.position_sensing) : pre;
+      proto.expected_region = region;
+      backprojectAll(index, depth, term, goal, {}, proto, out);
+    }
+  }
+}
+
+namespace {
+
+bool segmentCovered(const Segment& s, const std::vector<Segment>& by, double tol) {
+  for (const Segment& c : by)
+    if (distanceToSegment(s.a, c) <= tol && distanceToSegment(s.b, c) <= tol) return true;
+  return false;
+}
+
+bool boxInside(const Box& a, const Box& b, double tol) {
+  return a.lo().x() >= b.lo().x() - tol && a.lo().y() >= b.lo().y() - tol &&
+         a.hi().x() <= b.hi().x() + tol && a.hi().y() <= b.hi().y() + tol;
+}
+
+}  // namespace
+
+bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
+  if (n.step.action != PlanStep::Action::kMove) return false;  // 1-D nodes: by key only
+  const double tol = 1e-9 * scale_;
+  const Box box = n.step.preimage.boundingBox();
+  const auto covers = [&](const Node& o) {
+    if (o.step.action != PlanStep::Action::kMove || o.size < n.size) return false;
+    if (!boxInside(box, o.step.preimage.boundingBox(), tol)) return false;
+    for (const Segment& c : n.good_contacts)
+      if (!segmentCovered(c, o.good_contacts, tol)) return false;
+    return n.step.preimage.difference(o.step.preimage).empty();
+  };
+  for (const Node& o : nodes_)
+    if (covers(o)) return true;
+  for (const Node& o : kept)
+    if (covers(o)) return true;
+  return false;
+}
+
+Plan Search::run(const std::string& name) {
+  t0_ = Clock::now();
+  Plan plan;
+  plan.scene = name;
+  plan.sensing = sensing_;
+  const auto finish = [&](PlanStatus st, std::string msg) {
+    plan.status = st;
+    plan.message = std::move(msg);
+    plan.backprojections = backprojections_;
+    plan.planning_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0_).count();
+    return plan;
+  };
+  if (p_.start_ball.difference(p_.cspace.free()).area() > 0.0)
+    return finish(PlanStatus::kInvalidStart,
+                  "the start ball (centre " + format(p_.start) + ", radius " +
+                      format(p_.start_radius) + ") is not wholly in free space");
+  if (p_.goal_is_region && p_.goal.region.difference(p_.cspace.free()).area() > 0.0)
+    return finish(PlanStatus::kInvalidGoal, "the goal region is not wholly in free space");
+  if (p_.goal_is_region && !position_)
+    return finish(PlanStatus::kInvalidGoal,
+                  "a goal region can only be recognized with position sensing");
+
+  // Level 1: the final step into the goal.
+  std::vector<Node> level;
+  try {
+    if (p_.goal_is_region) {
+      const PolygonSet region =
+          p_.position_sensing > 0.0 ? p_.goal.region.eroded(2.0 * p_.position_sensing) : p_.goal.region;
+      if (region.empty())
+        return finish(PlanStatus::kInvalidGoal, "the goal region is narrower than 4ε");
+      Termination term;
+      term.on = StopOn::kRegion;
+      Goal goal;
+      goal.region = region;
+      PlanStep proto;
+      proto.stop = StopOn::kRegion;
+      proto.stop_region = p_.position_sensing > 0.0 ? p_.goal.region.eroded(p_.position_sensing) : p_.goal.region;
+      proto.expected_region = region;
+      backprojectAll(-1, 1, term, goal, {}, proto, level);
+    } else {
+      if (!force_)
+        return finish(PlanStatus::kInvalidGoal, "a goal edge can only be recognized with force sensing");
+      for (const StopOn on : {StopOn::kStick, StopOn::kContact}) {
+        Termination term;
+        term.on = on;
+        PlanStep proto;
+        proto.stop = on;
+        proto.expected_segments = p_.goal.segments;
+        backprojectAll(-1, 1, term, p_.goal, {}, proto, level);
+      }
+      // Type II straight into the goal.
+      if (vision_) alongSurfaceNodes(-1, 1, p_.goal.segments, level);
+      // Goal-driven vision + force (paper §5): from contact on a surface the camera sees,
+      // converge on the goal.
+      if (vision_ && p_.camera) {
+        std::vector<Segment> pieces;
+        try {
+          pieces = visionForceConvergence(p_);
+        } catch (const InputError&) {
+          pieces.clear();  // the goal is not in view: no such action
+        }
+        if (totalLength(pieces) > totalLength(p_.goal.segments) + 1e-9 * scale_) {
+          Node n;
+          n.step.action = PlanStep::Action::kVisualCompliant;
+          n.step.stop = StopOn::kStick;
+          n.step.expected_segments = p_.goal.segments;
+          n.step.preimage_segments = pieces;
+          n.step.velocity = Vec2::Zero();
+          n.good_contacts = pieces;
+          n.size = totalLength(pieces);
+          level.push_back(std::move(n));
+        }
+      }
+    }
+  } catch (const InputError& e) {
+    return finish(PlanStatus::kInvalidGoal, e.what());
+  }
+
+  for (int depth = 1;; ++depth) {
+    plan.levels = depth;
+    if (o_.progress) o_.progress(depth, level.size(), backprojections_);
+    // A level cut short by the time budget proves nothing.
+    const bool cut_short = timedOut();
+    // Found? The largest preimage at this depth that contains the start ball.
+    const Node* best = nullptr;
+    for (const Node& n : level)
+      if (n.step.action == PlanStep::Action::kMove && containsStart(n.step.preimage) &&
+          (!best || n.size > best->size))
+        best = &n;
+    if (best) {
+      plan.steps.push_back(best->step);
+      for (int k = best->parent; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent)
+        plan.steps.push_back(nodes_[static_cast<std::size_t>(k)].step);
+      return finish(PlanStatus::kFound, "");
+    }
+    if (cut_short) return finish(PlanStatus::kTimeout, "the planning time budget ran out");
+    if (level.empty())
+      return finish(pruned_ ? PlanStatus::kStepLimit : PlanStatus::kInfeasible,
+                    pruned_ ? "no plan found; the search was pruned (beam " +
+                                  std::to_string(o_.beam) + ")"
+                            : "no recognizable subgoal is left: no plan exists within the action set");
+    if (depth >= max_steps_)
+      return finish(PlanStatus::kStepLimit,
+                    "no plan within " + std::to_string(max_steps_) + " steps");
+    if (timedOut()) return finish(PlanStatus::kTimeout, "the planning time budget ran out");
+    // Keep the largest preimages that no explored one dominates (a beam). A node is
+    // dominated when an explored step's preimage contains its preimage and its contact
+    // cells: whatever a previous step could achieve with it, it achieves with the other.
+    std::stable_sort(level.begin(), level.end(),
+                     [](const Node& a, const Node& b) { return a.size > b.size; });
+    std::vector<Node> kept;
+    for (Node& n : level) {
+      if (dominated(n, kept)) continue;
+      if (kept.size() >= static_cast<std::size_t>(o_.beam)) {
+        pruned_ = true;
+        break;
+      }
+      kept.push_back(std::move(n));
+    }
+    level = std::move(kept);
+    if (level.empty())
+      return finish(pruned_ ? PlanStatus::kStepLimit : PlanStatus::kInfeasible,
+                    pruned_ ? "no plan found; the search was pruned (beam " +
+                                  std::to_string(o_.beam) + ")"
+                            : "every new preimage is contained in one already explored: no "
+                              "plan exists within the action set");
+    const std::size_t first = nodes_.size();
+    for (Node& n : level) nodes_.push_back(std::move(n));
+    level.clear();
+    found_ = false;
+    for (std::size_t i = first; i < nodes_.size() && !found_; ++i) {
+      expand(static_cast<int>(i), level);
+      if (timedOut()) return finish(PlanStatus::kTimeout, "the planning time budget ran out");
+    }
+  }
+}
+
+}  // namespace
+
+Plan searchPlan(const PlanningProblem& problem, const std::string& scene_name,
+                const PlannerOptions& options) {
+  return Search(problem, options).run(scene_name);
+}
+
+}  // namespace viscon::planning_detail
