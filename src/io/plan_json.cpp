@@ -48,6 +48,7 @@ ordered_json terminate(const PlanStep& s) {
     case StopOn::kStick: return {{"on", "stick"}};
     case StopOn::kCrossing: return {{"on", "visual"}, {"surface", s.stop_surface}};
     case StopOn::kRegion: return {{"on", "position"}, {"region", region(s.stop_region)}};
+    case StopOn::kRelease: return {{"on", "release"}, {"travel", s.stop_travel}};
   }
   return {};
 }

@@ -20,6 +20,8 @@ constexpr PlanStatus kStatuses[] = {PlanStatus::kFound,        PlanStatus::kInfe
                                     PlanStatus::kTimeout,
                                     PlanStatus::kInvalidStart, PlanStatus::kInvalidGoal};
 
+constexpr const char* kPredicates = "contact, contact_normal, stick, release, visual or position";
+
 const char* typeName(const json& j) {
   return j.type_name();
 }
@@ -156,12 +158,16 @@ void Reader::terminate(const json& j, const std::string& key, PlanStep& s) const
     s.stop = StopOn::kRegion;
     s.stop_region = region(member(j, "region", key), join(key, "region"));
     if (s.stop_region.empty()) fail(join(key, "region"), "empty", "a non-empty region");
+  } else if (on == "release") {
+    // Contact lost; `travel` bounds the distance between losing contact and the firing.
+    s.stop = StopOn::kRelease;
+    s.stop_travel = number(member(j, "travel", key), join(key, "travel"));
+    if (!(s.stop_travel >= 0.0))
+      fail(join(key, "travel"), "got " + format(s.stop_travel), "a distance >= 0");
   } else if (on == "time") {
-    fail(join(key, "on"), "'time' is not supported by this version of viscon",
-         "contact, contact_normal, stick, visual or position");
+    fail(join(key, "on"), "'time' is not supported by this version of viscon", kPredicates);
   } else {
-    fail(join(key, "on"), "unknown predicate '" + on + "'",
-         "contact, contact_normal, stick, visual or position");
+    fail(join(key, "on"), "unknown predicate '" + on + "'", kPredicates);
   }
 }
 
@@ -232,6 +238,11 @@ Plan parsePlanJson(std::string_view json_text, const std::string& source) {
     // nlohmann's message starts "[json.exception.parse_error.101] parse error at line …: ".
     if (const auto at = what.find(": "); at != std::string::npos) what = what.substr(at + 2);
     throw InputError(position(json_text, e.byte, source) + ": malformed JSON: " + what);
+  } catch (const json::out_of_range& e) {
+    // A number beyond the double range ("1e999"): nlohmann reports no position for it.
+    std::string what = e.what();
+    if (const auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
+    throw InputError(source + ": malformed JSON: " + what);
   }
   const Reader r(source);
   if (!j.is_object()) r.fail("(top level)", std::string("got ") + typeName(j), "a JSON object");

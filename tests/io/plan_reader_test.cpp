@@ -78,7 +78,15 @@ Plan everyKind() {
   converge.expected_segments = {{{0.4, 0}, {0.6, 0}}};
   converge.preimage_segments = {{{0, 0}, {1, 0}}, {{1, 0}, {1, 1}}};
 
-  p.steps = {visual, along, normal, region, stick, converge};
+  // Slide along an edge until the contact is lost; the lift-off set widened by the travel.
+  PlanStep release;
+  release.velocity = Vec2(0.8, -0.6);
+  release.stop = StopOn::kRelease;
+  release.stop_travel = 0.0125;
+  release.expected_region = rectangle(1.0, 0.9875, 1.0125, 1.0);
+  release.preimage = rectangle(0, 1, 1, 2);
+
+  p.steps = {visual, along, normal, region, stick, converge, release};
   return p;
 }
 
@@ -127,6 +135,7 @@ TEST(PlanReader, RoundTripsEveryField) {
     EXPECT_EQ(a.stop_surface, b.stop_surface);
     EXPECT_TRUE(a.stop_normal.isApprox(b.stop_normal, 1e-15) || a.stop_normal == b.stop_normal);
     EXPECT_NEAR(a.stop_normal_cone, b.stop_normal_cone, 1e-15);
+    EXPECT_EQ(a.stop_travel, b.stop_travel);
     ASSERT_EQ(a.expected_segments.size(), b.expected_segments.size());
     for (std::size_t k = 0; k < a.expected_segments.size(); ++k) {
       EXPECT_EQ(a.expected_segments[k].a, b.expected_segments[k].a);
@@ -140,6 +149,41 @@ TEST(PlanReader, RoundTripsEveryField) {
   }
   // Writing what was read gives the same text.
   EXPECT_EQ(planToJson(read), text);
+}
+
+TEST(PlanReader, ReleaseStepsCarryTheirTravelAndARegion) {
+  const json j = base();
+  const json& step = j["steps"][6];
+  EXPECT_EQ(step["terminate"]["on"], "release");
+  EXPECT_EQ(step["terminate"]["travel"].get<double>(), 0.0125);
+  ASSERT_TRUE(step["expected"].contains("region"));
+  EXPECT_FALSE(step["expected"].contains("segments"));
+  // The written region is the step's: the 0.0125 × 0.0125 square at the corner (1, 1).
+  const Plan read = parsePlanJson(j.dump(), "plan.json");
+  EXPECT_NEAR(read.steps[6].expected_region.area(), 0.0125 * 0.0125, 1e-15);
+  EXPECT_EQ(read.steps[6].stop, StopOn::kRelease);
+  // Travel 0 (the executors then use kReleaseTravelFraction of the bounds' diagonal).
+  json zero = base();
+  zero["steps"][6]["terminate"]["travel"] = 0;
+  EXPECT_EQ(parsePlanJson(zero.dump(), "plan.json").steps[6].stop_travel, 0.0);
+}
+
+TEST(PlanReader, RejectsBadReleaseTravel) {
+  json j = base();
+  j["steps"][6]["terminate"]["travel"] = -0.5;
+  EXPECT_THAT(errorOfJson(j), HasSubstr("plan.json: steps[6].terminate.travel: got -0.5; "
+                                        "expected a distance >= 0"));
+  j["steps"][6]["terminate"]["travel"] = "far";
+  EXPECT_THAT(errorOfJson(j),
+              HasSubstr("steps[6].terminate.travel: got string; expected a number"));
+  j["steps"][6]["terminate"].erase("travel");
+  EXPECT_THAT(errorOfJson(j), HasSubstr("plan.json: steps[6].terminate.travel: missing"));
+  // JSON has no infinity; a number past the double range is malformed, an InputError too.
+  const std::string huge = R"({"format": "viscon-plan/1", "scene": "s", "status": "found",
+      "sensing": ["force"], "steps": [{"action": "move", "velocity": [1, 0],
+      "terminate": {"on": "release", "travel": 1e999}, "expected": null}]})";
+  EXPECT_THAT(errorOf(huge),
+              HasSubstr("plan.json: malformed JSON: number overflow parsing '1e999'"));
 }
 
 TEST(PlanReader, ReadsAPlannerFile) {
@@ -178,7 +222,8 @@ TEST(PlanReader, RejectsUnknownNames) {
   j = base();
   j["steps"][4]["terminate"]["on"] = "wobble";
   EXPECT_THAT(errorOfJson(j),
-              HasSubstr("plan.json: steps[4].terminate.on: unknown predicate 'wobble'; expected"));
+              HasSubstr("plan.json: steps[4].terminate.on: unknown predicate 'wobble'; expected "
+                        "contact, contact_normal, stick, release, visual or position"));
   j = base();
   j["steps"][1]["direction"] = "sideways";
   EXPECT_THAT(errorOfJson(j), HasSubstr("steps[1].direction: unknown direction 'sideways'"));
