@@ -64,6 +64,9 @@ std::string stepName(const PlanStep& s, int k) {
     case StopOn::kRegion:
       what += " until sensed position in a region";
       break;
+    case StopOn::kRelease:
+      what += " until contact is lost";
+      break;
   }
   return what + ")";
 }
@@ -103,12 +106,12 @@ bool ExecutorOptions::isValid(std::string* why) const {
 namespace {
 
 struct PreparedStep {
-  enum Kind { kContact, kStick, kCrossing, kRegion, kAlong, kVisionForce };
+  enum Kind { kContact, kStick, kCrossing, kRegion, kRelease, kAlong, kVisionForce };
   Kind kind = kContact;
   int number = 1;  // 1-based
   std::string name;
   MotionModel motion;              // the inflated cone
-  std::optional<MotionTask> task;  // kContact, kStick; kRegion: shifted per trial
+  std::optional<MotionTask> task;  // kContact, kStick, kRelease; kRegion: shifted per trial
   int feature = -1;                // kCrossing, kAlong
   bool toward_camera = false;      // kAlong
   Vec2 target = Vec2::Zero();      // kVisionForce: the goal's centre
@@ -277,6 +280,15 @@ Executor::Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& 
         term.region = s.stop_region;
         p.task.emplace(m.world, p.motion, term, Goal{});
         break;
+      case StopOn::kRelease:
+        require(Sensing::kForce, where);
+        if (s.expected_region.empty())
+          throw InputError(where +
+                           ": a release step ends in a region (expected.region: the lift-off "
+                           "set widened by the travel)");
+        p.kind = PreparedStep::kRelease;
+        p.task.emplace(m.world, p.motion, term, Goal{});
+        break;
     }
     m.steps.push_back(std::move(p));
   }
@@ -387,6 +399,7 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
       case PreparedStep::kContact:
       case PreparedStep::kStick:
       case PreparedStep::kRegion:
+      case PreparedStep::kRelease:
         policy.emplace(rng, world, p.motion.unitVelocity(), p.motion.cone_half_angle, diagonal);
         sensor.emplace(rng.next(), normal);
         context.normal_sensor = &*sensor;

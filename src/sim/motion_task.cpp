@@ -20,6 +20,7 @@ struct MotionTask::Data {
   double theta = 0.0;
   double tolerance = 0.0;
   std::vector<Segment> goal_segments;
+  std::vector<Vec2> goal_points;  // kRelease: single boundary points (vertices)
   RingSet goal_region;
   // The watched set: segments (kCrossing) or the boundary of the watched region (kRegion).
   bool watching = false;
@@ -100,6 +101,7 @@ class Runner {
         along_ = std::clamp((start - edge(contact_.edge).a).dot(edge(contact_.edge).tangent), 0.0,
                             world_.edgeLength(contact_.edge));
     }
+    touched_ = world_.touchesObstacle(contact_);  // a release motion may start in contact
     if (startTerminates()) return;
     decide(PolicyEvent::kStart);
     while (!done_) step();
@@ -165,6 +167,7 @@ class Runner {
 
   // After arriving at a new boundary contact (by flight or at a corner).
   bool arrivalTerminates() {
+    touched_ = touched_ || world_.touchesObstacle(contact_);
     if (contactFires() || (data_.watching && nearWatchedHere())) {
       terminate();
       return true;
@@ -231,10 +234,26 @@ class Runner {
       case ContactResponse::kStick:
         return stick();
       case ContactResponse::kFree:
+        if (releaseFires()) return release();
         return fly();
       case ContactResponse::kSlide:
         return slide(r);
     }
+  }
+
+  // The release predicate fires where the damper takes the point off the C-obstacle boundary
+  // (the response at its contact is free: past a convex vertex, out of a concave one, or a
+  // direction that points away from the edge), once it has touched an obstacle in this
+  // motion. The contact force is then zero.
+  bool releaseFires() const {
+    return task_.stopOn() == StopOn::kRelease && touched_ && world_.touchesObstacle(contact_);
+  }
+
+  // Terminates at the lift-off point itself, which is on the boundary (contact_ is kept for
+  // the next motion's start).
+  void release() {
+    ++out_.events;
+    terminate();
   }
 
   void stick() {
@@ -377,6 +396,7 @@ class Runner {
   double along_ = 0.0;  // arc length on contact_.edge when on its interior
   double time_ = 0.0;
   double switch_ = kInf;
+  bool touched_ = false;  // an obstacle was touched during this motion (kRelease)
   bool done_ = false;
 };
 
@@ -393,6 +413,9 @@ MotionTask::MotionTask(const ModelWorld& world, const MotionModel& motion,
   data->theta = motion_.cone_half_angle;
   data->tolerance = world.tolerance();
   data->goal_segments = goal.segments;
+  for (std::size_t i = 0; i < goal.points.size(); ++i)
+    requireFinite(goal.points[i], "goal point " + std::to_string(i));
+  data->goal_points = goal.points;
   std::vector<Segment> watched;
   if (on_ == StopOn::kCrossing) {
     data->watched_segments = termination.crossings;
@@ -450,6 +473,8 @@ bool MotionTask::inGoal(const Vec2& p) const {
   if (on_ == StopOn::kRegion) return data_->goal_region.containsWithin(p, data_->tolerance);
   for (const Segment& s : data_->goal_segments)
     if (distanceToSegment(p, s) <= data_->tolerance) return true;
+  for (const Vec2& q : data_->goal_points)
+    if ((p - q).norm() <= data_->tolerance) return true;
   return false;
 }
 

@@ -329,6 +329,99 @@ TEST(Executor, VisionForceConvergesOnTheGoalsImage) {
   }
 }
 
+// The release predicate (tests/sim/data/ledge_release.json): every direction of the cone
+// lands on the ledge's top, slides to its convex corner (0.2, 0.6) and loses the contact
+// exactly there; the drops that follow (to a sensed height, then to the floor) start from
+// that contact and land on the floor below the corner.
+TEST(Executor, ReleaseEndsAtTheLedgesCorner) {
+  const Scene scene = simScene("ledge");
+  const Executor e(scene, simPlan("ledge_release"));
+  const double theta = scene.uncertainty.control_cone_deg * kDeg;
+  int down_the_side = 0, away_from_it = 0;
+  for (std::uint64_t i = 0; i < 2000; ++i) {
+    const TrialResult t = e.runTrial(21, i, true);
+    ASSERT_TRUE(t.success) << t.detail;
+    ASSERT_EQ(t.step_ends.size(), 3u);
+    EXPECT_EQ(t.step_ends[0], Vec2(0.2, 0.6));
+    EXPECT_NEAR(t.step_ends[1].y(), 0.3, 1e-12);
+    // Leaning left it slides down the ledge's side and falls 0.4 from (0.2, 0.4); leaning
+    // right it falls 0.6 from the corner.
+    EXPECT_NEAR(t.point.y(), 0.0, 1e-12);
+    EXPECT_GE(t.point.x(), 0.2 - 0.4 * std::tan(theta) - 1e-12);
+    EXPECT_LE(t.point.x(), 0.2 + 0.6 * std::tan(theta) + 1e-12);
+    const bool side = std::find(t.path.begin(), t.path.end(), Vec2(0.2, 0.4)) != t.path.end();
+    down_the_side += side;
+    away_from_it += !side && t.point.x() > 0.2;
+  }
+  EXPECT_GT(down_the_side, 100);
+  EXPECT_GT(away_from_it, 100);
+}
+
+TEST(Executor, ReleaseFailuresAreReported) {
+  const Scene scene = simScene("ledge");
+  // K = 3: a start ball of radius 0.15 and a cone of 15° miss the ledge from some starts;
+  // those fly into the bounds, or land on the floor, lose no contact and slide into the
+  // bounds at (1, 0). The drops from the corner land in x ∈ [0.2 − 0.4 tan 15°, 0.2 + 0.6
+  // tan 15°], partly outside the last step's expected [0.1, 0.3].
+  ExecutorOptions o;
+  o.inflate = 3.0;
+  const Executor stressed(scene, simPlan("ledge_release"), o);
+  int slid_into_bounds = 0, bounds = 0, missed = 0;
+  for (std::uint64_t i = 0; i < 2000; ++i) {
+    const TrialResult t = stressed.runTrial(22, i);
+    if (t.success) continue;
+    if (t.step == 1) {
+      EXPECT_EQ(t.reason, FailureReason::kBounds) << t.detail;
+      EXPECT_THAT(t.detail, HasSubstr("step 1 (move (0.7071067812, -0.7071067812) until contact "
+                                      "is lost) touched the workspace bounds"));
+      slid_into_bounds += t.point == Vec2(1.0, 0.0);
+      ++bounds;
+    } else {
+      EXPECT_EQ(t.step, 3);
+      EXPECT_EQ(t.reason, FailureReason::kOutsideExpected) << t.detail;
+      EXPECT_NEAR(t.point.y(), 0.0, 1e-12);
+      EXPECT_TRUE(t.point.x() < 0.1 || t.point.x() > 0.3) << t.detail;
+      ++missed;
+    }
+  }
+  EXPECT_GT(bounds, 0);
+  EXPECT_GT(slid_into_bounds, 0);
+  EXPECT_GT(missed, 0);
+  // An expected region that misses the corner: every trial ends outside it, 0.01 away.
+  Plan shifted = simPlan("ledge_release");
+  shifted.steps[0].expected_region = PolygonSet(Polygon::rectangle(Box({0.21, 0.58}, {0.22, 0.6})));
+  const Executor elsewhere(scene, shifted);
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const TrialResult t = elsewhere.runTrial(23, i);
+    ASSERT_FALSE(t.success);
+    EXPECT_EQ(t.reason, FailureReason::kOutsideExpected);
+    EXPECT_EQ(t.point, Vec2(0.2, 0.6));
+    EXPECT_THAT(t.detail, HasSubstr("ended at (0.2, 0.6), 0.01 from its expected set"));
+  }
+  // Friction μ = 1.5 holds the robot wherever it lands on the ledge (45° ± 5° off the
+  // normal, inside the 56° friction cone): the motion never loses the contact, a failure.
+  Scene sticky = scene;
+  sticky.uncertainty.friction = 1.5;
+  const Executor stuck(sticky, simPlan("ledge_release"));
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const TrialResult t = stuck.runTrial(24, i);
+    ASSERT_FALSE(t.success);
+    EXPECT_EQ(t.reason, FailureReason::kStuck) << t.detail;
+    EXPECT_NEAR(t.point.y(), 0.6, 1e-12);
+  }
+}
+
+TEST(Executor, RejectsReleaseStepsItCannotCheckOrSense) {
+  const Scene scene = simScene("ledge");
+  Plan p = simPlan("ledge_release");
+  p.steps[0].expected_region = PolygonSet();
+  p.steps[0].expected_segments = {{{0.1, 0.6}, {0.2, 0.6}}};
+  EXPECT_THAT(errorOf(scene, p), HasSubstr("plan step 1: a release step ends in a region"));
+  p = simPlan("ledge_release");
+  p.sensing = {Sensing::kPosition};
+  EXPECT_THAT(errorOf(scene, p), HasSubstr("plan step 1: uses force sensing"));
+}
+
 TEST(Executor, FailureReasonsHaveStableCodes) {
   EXPECT_EQ(toString(FailureReason::kStartNotFree), "start_not_free");
   EXPECT_EQ(toString(FailureReason::kOutsideExpected), "outside_expected");

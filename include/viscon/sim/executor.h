@@ -108,7 +108,11 @@ struct TrialResult {
 ///   commands the edge's tangent tilted into the edge by up to Kθ; with friction it sticks at
 ///   once if that tilt reaches 90° − atan μ. A convex corner (contact lost) or P̂ leaving the
 ///   field of view is a failure.
-/// Sticking and contact are sensed exactly (the force sensor sees them).
+/// - release (StopOn::kRelease): the step ends at the lift-off point itself, where the
+///   damper leaves the C-obstacle boundary after a contact in this step (MotionTask); the
+///   cone's policies apply as for any move, and a reactive one that pushes into every
+///   contact makes it stick wherever sticking is possible (a failure: the step never ends).
+/// Sticking, contact and its loss are sensed exactly (the force sensor sees them).
 ///
 /// The check after each step is the simulator's ground truth (the true configuration),
 /// against the terminal set the planner proved: within 1e-7 × the bounds' diagonal of the
@@ -116,15 +120,16 @@ struct TrialResult {
 /// force included); for visual steps within 2 w
 /// (w: the surface's band half-width at K = 1) of the expected segments along and across
 /// them, or in the next step's preimage; for position steps in the expected region or
-/// within ε of the sensed region Q. The last step must also end in the scene goal.
+/// within ε of the sensed region Q; for release steps in the expected region (within
+/// 1e-7 × the diagonal). The last step must also end in the scene goal.
 class Executor {
  public:
   /// Throws InputError when the plan cannot run against this scene: a plan for another
   /// scene (names differ), a plan whose status is not "found" or that has no steps, a step
   /// naming a surface the scene lacks (or one out of the camera's view, or a scene without a
-  /// camera), a step with no expected set, a step using vision or position sensing that the
-  /// plan's sensing does not list, a visual_compliant step whose goal is out of view, or
-  /// invalid options. Building costs one makeProblem(scene) (the C-space) and a few exact
+  /// camera), a step with no expected set (for a release step: no expected region), a step
+  /// using force, vision or position sensing that the plan's sensing does not list, a
+  /// visual_compliant step whose goal is out of view, or invalid options. Building costs one makeProblem(scene) (the C-space) and a few exact
   /// set operations per step.
   Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& options = {});
   ~Executor();

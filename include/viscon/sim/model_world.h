@@ -153,7 +153,7 @@ struct Outcome {
   RunStatus status = RunStatus::kInvalidStart;
   Vec2 point = Vec2::Zero();  ///< where it stopped (termination point, or where it failed)
   double time = 0.0;          ///< when it stopped
-  std::size_t events = 0;     ///< contact events: boundary hits, corners, the watched set
+  std::size_t events = 0;     ///< contact events: boundary hits, corners, watched set, lift-off
   std::size_t switches = 0;   ///< policy switches processed (kSwitch decisions)
   int decisions = 0;          ///< policy decisions (choose() calls)
   Contact contact;            ///< boundary contact at `point`
@@ -206,20 +206,29 @@ struct RunContext {
 ///   watched segment (termination.crossings and goal.segments; touching counts); kRegion at
 ///   the first point in termination.region ∪ goal.region (closed, within tolerance). A start
 ///   already on the watched set (or, for kContact, on an obstacle edge) terminates at t = 0.
+///   kRelease at the first instant the damper's response at an obstacle contact is free
+///   (ModelWorld::respond gives kFree: past a convex vertex, out of a concave one, or where
+///   the direction stops pushing into the edge), once the point has touched an obstacle in
+///   this motion (a start on an obstacle edge counts, so such a start whose first direction
+///   points away terminates at t = 0); it terminates at that lift-off point, on the boundary,
+///   with Outcome::contact the contact it leaves. A motion that never touches an obstacle
+///   does not release.
 /// - success iff the termination point is within tolerance of a goal segment (kContact,
-///   kStick, kCrossing) or in the closed goal.region (kRegion, within tolerance).
+///   kStick, kCrossing, kRelease), of a goal point (kRelease), or in the closed goal.region
+///   (kRegion, within tolerance).
 /// - failure: kBounds when the point touches a kBounds edge; kStuck when it sticks under
 ///   another predicate and the policy schedules no further switch, or no direction in the
 ///   cone can move it from where it is; kBudget; kInvalidStart.
 /// - several events at one instant are taken in this order: the predicate (contact,
-///   crossing, region), then the bounds, then sticking.
+///   crossing, region, release), then the bounds, then sticking.
 /// The world must outlive the task. Thread-safe: runs may proceed in parallel, each with
 /// its own policy. A run that records no path allocates nothing itself; only the exact
 /// (rational) fall-back of the geometry predicates may, on degenerate input such as a ray
 /// leaving exactly from a vertex. Cost: a few microseconds per run on scenes of ~50 edges.
 class MotionTask {
  public:
-  /// Throws InputError on an invalid motion or a goal or watched segment of zero length.
+  /// Throws InputError on an invalid motion, a goal or watched segment of zero length, or a
+  /// goal point that is not finite.
   /// Cost: for kRegion one union of the two regions (exact); otherwise O(edges × segments).
   MotionTask(const ModelWorld& world, const MotionModel& motion, const Termination& termination,
              const Goal& goal);
