@@ -19,6 +19,7 @@
 #include "viscon/common/random.h"
 #include "viscon/geometry/segment_distance.h"
 #include "viscon/physics/offscreen_renderer.h"
+#include "viscon/physics/release_detector.h"
 
 namespace viscon::physics {
 
@@ -100,7 +101,32 @@ struct PhysicsExecutor::Impl {
   PlanarWorldOptions world;        // with the derived values
   double diagonal = 1.0;
   double slack = 0.0;
+  int filter_window = 20;  // the force and speed filters' samples: 10 ms
+  std::vector<int> release_window;  // per step: the release predicate's filter (samples)
 };
+
+namespace {
+
+// The release predicate's filter window of every step: its delay keeps the travel between
+// losing contact and the firing within the step's stop_travel (docs/simulation.md).
+std::vector<int> releaseWindows(const Plan& plan, const PlanarWorldOptions& world,
+                                double diagonal, int max_window) {
+  std::vector<int> out(plan.steps.size(), 0);
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& s = plan.steps[k];
+    if (s.stop != StopOn::kRelease) continue;
+    const double travel = s.stop_travel > 0 ? s.stop_travel : kReleaseTravelFraction * diagonal;
+    out[k] = ReleaseDetector::windowFor(travel, world.speed, world.timestep, max_window);
+    if (out[k] < ReleaseDetector::kMinWindow)
+      throw InputError("plan step " + std::to_string(k + 1) + ": the release travel " +
+                       format(travel) + " is shorter than the physics world can sense (" +
+                       format(2.0 * ReleaseDetector::kMinWindow * world.speed * world.timestep) +
+                       ": twice the travel during the force filter's shortest window)");
+  }
+  return out;
+}
+
+}  // namespace
 
 PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const PhysicsOptions& options) {
   std::string why;
@@ -113,6 +139,9 @@ PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const Phy
   if (m.world.robot_radius == 0) m.world.robot_radius = defaultRobotRadius(scene);
   m.slack = (scene.robot.isPoint() ? m.world.robot_radius : 0.0) + 5e-4 * m.diagonal;
   if (!scene.obstacles.empty()) m.obstacles = RayShooter(obstacleEdges(scene));
+  m.filter_window = std::max(4, static_cast<int>(std::lround(0.01 / m.world.timestep)));
+  // The planner's default travel is a fraction of the configuration space's diagonal.
+  m.release_window = releaseWindows(plan, m.world, m.model.world().diagonal(), m.filter_window);
   if (scene.camera) {
     m.camera.emplace(sceneCamera(scene));
     for (const SceneFeature& f : scene.features)
@@ -159,7 +188,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
   const double max_time = m.options.max_time * m.diagonal / speed;
   const double f_contact = 0.02 * w.gain() * speed;  // 2 % of a head-on push
   const double v_stuck = 0.004 * speed;  // below sin(0.5°): the planner's robust margin
-  const int window = std::max(4, static_cast<int>(std::lround(0.01 / h)));  // 10 ms
+  const int window = m.filter_window;  // 10 ms
   SplitMix64 rng(Executor::trialSeed(seed, trial));  // the model world's generator
   TrialResult r;
   const Vec2 start = m.model.startCentre() + rng.inDisc(m.model.startRadius(), 0.2);
@@ -273,6 +302,8 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         if (!rendered) eta = rng.symmetric(visual_px, 0.3);
       }
       const Vec2 v0 = s.velocity.normalized();
+      std::optional<ReleaseDetector> release;  // starts with the force sensed so far
+      if (s.stop == StopOn::kRelease) release.emplace(f_contact, m.release_window[k], forces);
       // The witness of a visual crossing: P̂'s image offset from the feature's, pixels; or
       // P̂ vanishing right next to the feature's image (it passed behind the occluding
       // feature: the crossing of the feature's own ray).
@@ -340,6 +371,9 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
             break;
           case StopOn::kRegion:
             if (ticks % 4 == 0 && s.stop_region.contains(w.position() + e)) done = true;
+            break;
+          case StopOn::kRelease:
+            if (release->update(forces.back())) done = true;
             break;
           case StopOn::kCrossing: {
             if (rendered && ticks % frame_steps != 0) break;

@@ -8,3 +8,6 @@ target_compile_definitions(physics_planar_world_test PRIVATE ${physics_test_path
 viscon_add_test(physics_executor_test SOURCES physics_executor_test.cpp
                 LIBS viscon::physics viscon::io)
 target_compile_definitions(physics_executor_test PRIVATE ${physics_test_paths})
+viscon_add_test(physics_release_detector_test SOURCES release_detector_test.cpp
+                LIBS viscon::physics viscon::io)
+target_compile_definitions(physics_release_detector_test PRIVATE ${physics_test_paths})

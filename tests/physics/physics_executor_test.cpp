@@ -58,7 +58,9 @@ const Case kPlans[] = {{"fig3.yaml", "fig3_vision.json"},
                        // holds the image on the clear side of the band, so it succeeds.
                        {"wide_hole.yaml", "wide_hole_vision.json"},
                        {"start_above_hole.yaml", "start_above_hole_force.json"},
-                       {"friction.yaml", "friction_vision.json"}};
+                       {"friction.yaml", "friction_vision.json"},
+                       // Contact lost at a corner (no vision: rendering changes nothing).
+                       {"ledge.yaml", "ledge_release.json"}};
 
 // One test per plan, so that ctest runs plans side by side (a process renders one frame at
 // a time: MuJoCo's renderer is used under one lock).
@@ -98,6 +100,39 @@ TEST(PhysicsExecutor, SameSeedSameResults) {
   for (std::size_t i = 0; i < a.failures.size(); ++i) {
     EXPECT_EQ(a.failures[i].trial, b.failures[i].trial);
     EXPECT_EQ(a.failures[i].point, b.failures[i].point);
+  }
+}
+
+// The release predicate (tests/sim/data/ledge_release.json): the robot slides along the
+// ledge's top, loses the contact past its corner (0.2, 0.6) and the filtered force fires
+// within D / 2 of the sphere's lift-off, which is within its radius r of the corner; the
+// drops to a sensed height and to the floor follow.
+TEST(PhysicsExecutor, ReleaseFiresJustPastTheLedgesCorner) {
+  const Scene scene = readSceneFile(data("ledge.yaml")).scene;
+  const Plan plan = readPlanFile(data("ledge_release.json"));
+  const double travel = plan.steps[0].stop_travel;
+  const PhysicsExecutor ex(scene, plan);
+  PlanarWorld w = ex.makeWorld();
+  const double r = w.options().robot_radius;
+  const Vec2 corner(0.2, 0.6);
+  for (std::uint64_t i = 0; i < 40; ++i) {
+    const TrialResult t = ex.runTrial(w, 3, i, true);
+    ASSERT_TRUE(t.success) << t.detail;
+    ASSERT_EQ(t.step_ends.size(), 3u);
+    const Vec2 fired = t.step_ends[0];
+    EXPECT_GE(fired.x(), corner.x());
+    EXPECT_LE((fired - corner).norm(), r * 1.02 + travel / 2) << "trial " << i;
+  }
+  // A travel bound shorter than two physics steps' travel cannot be sensed.
+  Plan tight = plan;
+  tight.steps[0].stop_travel = 1e-5;
+  try {
+    PhysicsExecutor rejected(scene, tight);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plan step 1: the release travel 1e-05 is shorter"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,10 +1,11 @@
 // Plans executed in the physics world (DESIGN §7): every trial runs the plan step by step in
-// MuJoCo, ends each step only on sensed quantities — the filtered contact force, the sensed
-// position (true + error ≤ Kε), and the camera's rendered 1-D image read by the vision
-// pipeline (viscon/sim/line_image.h) — and checks after each step, on the simulator's ground
-// truth, that it ended in the terminal set the planner proved (Executor's checks, widened by
-// the physics tolerance). An independent check that plans do not depend on the planner's
-// own model of motion.
+// MuJoCo, ends each step only on sensed quantities — the filtered contact force (contact, its
+// normal, sticking, and its loss: physics/release_detector.h), the sensed position (true +
+// error ≤ Kε), and the camera's rendered 1-D image read by the vision pipeline
+// (viscon/sim/line_image.h) — and checks after each step, on the simulator's ground truth,
+// that it ended in the terminal set the planner proved (Executor's checks, widened by the
+// physics tolerance). An independent check that plans do not depend on the planner's own
+// model of motion.
 #pragma once
 
 #include <cstdint>
@@ -34,8 +35,12 @@ struct PhysicsOptions {
 };
 
 /// A Plan prepared for trials in the physics world of its Scene. Validates the plan against
-/// the scene exactly as Executor does (same InputError messages). Trials may run in
-/// parallel: each thread builds its own MuJoCo world.
+/// the scene exactly as Executor does (same InputError messages), and rejects a release step
+/// whose travel bound (PlanStep::stop_travel, or kReleaseTravelFraction × the bounds'
+/// diagonal when 0) is shorter than twice the robot's travel during the force filter's
+/// shortest window (ReleaseDetector::kMinWindow physics steps): it could not fire within it
+/// (docs/simulation.md). Trials may run in parallel: each
+/// thread builds its own MuJoCo world.
 class PhysicsExecutor {
  public:
   PhysicsExecutor(const Scene& scene, const Plan& plan, const PhysicsOptions& options = {});
