@@ -39,8 +39,7 @@ struct PhysicsOptions {
 /// whose travel bound (PlanStep::stop_travel, or kReleaseTravelFraction × the bounds'
 /// diagonal when 0) is shorter than twice the robot's travel during the force filter's
 /// shortest window (ReleaseDetector::kMinWindow physics steps): it could not fire within it
-/// (docs/simulation.md). Trials may run in parallel: each
-/// thread builds its own MuJoCo world.
+/// (docs/simulation.md). Trials may run in parallel: each thread builds its own MuJoCo world.
 class PhysicsExecutor {
  public:
   PhysicsExecutor(const Scene& scene, const Plan& plan, const PhysicsOptions& options = {});
