@@ -30,6 +30,8 @@ std::string describeTermination(const PlanStep& s) {
       return "crossing visual surface " + s.stop_surface;
     case StopOn::kRegion:
       return "sensed position in a region";
+    case StopOn::kRelease:
+      return "contact is lost";
   }
   return "?";
 }
