@@ -101,7 +101,7 @@ struct PhysicsExecutor::Impl {
   PlanarWorldOptions world;        // with the derived values
   double diagonal = 1.0;
   double slack = 0.0;
-  int filter_window = 20;  // the force and speed filters' samples: 10 ms
+  int filter_window = 20;           // the force and speed filters' samples: 10 ms
   std::vector<int> release_window;  // per step: the release predicate's filter (samples)
 };
 
@@ -109,8 +109,8 @@ namespace {
 
 // The release predicate's filter window of every step: its delay keeps the travel between
 // losing contact and the firing within the step's stop_travel (docs/simulation.md).
-std::vector<int> releaseWindows(const Plan& plan, const PlanarWorldOptions& world,
-                                double diagonal, int max_window) {
+std::vector<int> releaseWindows(const Plan& plan, const PlanarWorldOptions& world, double diagonal,
+                                int max_window) {
   std::vector<int> out(plan.steps.size(), 0);
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanStep& s = plan.steps[k];
