@@ -123,7 +123,20 @@ TEST(PhysicsExecutor, ReleaseFiresJustPastTheLedgesCorner) {
     EXPECT_GE(fired.x(), corner.x());
     EXPECT_LE((fired - corner).norm(), r * 1.02 + travel / 2) << "trial " << i;
   }
-  // A travel bound shorter than two physics steps' travel cannot be sensed.
+  // With μ = 1.5 the robot sticks where it lands on the ledge (45° ± 5° off the normal,
+  // inside the 56° friction cone): the contact is never lost, a failure.
+  Scene sticky = scene;
+  sticky.uncertainty.friction = 1.5;
+  const PhysicsExecutor held(sticky, plan);
+  PlanarWorld hw = held.makeWorld();
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    const TrialResult t = held.runTrial(hw, 3, i);
+    ASSERT_FALSE(t.success);
+    EXPECT_EQ(t.step, 1);
+    EXPECT_EQ(t.reason, FailureReason::kStuck) << t.detail;
+    EXPECT_NEAR(t.point.y(), 0.6 + r, 1e-3 * r);
+  }
+  // A travel bound shorter than the force filter's shortest window cannot be sensed.
   Plan tight = plan;
   tight.steps[0].stop_travel = 1e-5;
   try {
