@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "viscon/planning/backprojection.h"
 #include "viscon/planning/critical_directions.h"
@@ -31,7 +32,9 @@ const RandomScene& sceneWith(std::int64_t edges) {
   return *slot;
 }
 
-void BM_StrongBackprojection(benchmark::State& state) {
+// reference: the plain exact sweep (BackprojectionOptions::reference_arrangement), the
+// baseline of the filtered arrangement in the same run.
+void strongBackprojection(benchmark::State& state, bool reference) {
   const RandomScene& scene = sceneWith(state.range(0));
   viscon::MotionModel motion;
   motion.velocity = viscon::RandomSceneOptions{}.velocity;  // the goal faces it
@@ -41,6 +44,7 @@ void BM_StrongBackprojection(benchmark::State& state) {
   termination.on = viscon::StopOn::kContact;
   viscon::BackprojectionOptions options;
   options.weak = false;
+  options.reference_arrangement = reference;
   viscon::BackprojectionStats stats;
   for (auto _ : state) {
     const viscon::Backprojection b =
@@ -53,14 +57,62 @@ void BM_StrongBackprojection(benchmark::State& state) {
   state.counters["rays"] = static_cast<double>(stats.rays);
   state.SetComplexityN(state.range(0));
 }
+void BM_StrongBackprojection(benchmark::State& state) { strongBackprojection(state, false); }
+void BM_StrongBackprojectionReference(benchmark::State& state) {
+  strongBackprojection(state, true);
+}
 BENCHMARK(BM_StrongBackprojection)
     ->Arg(100)
     ->Arg(1000)
     ->Arg(4000)
+    ->Arg(10000)
     ->Arg(16000)
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_StrongBackprojectionReference)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+
+// The planner's typical call: fig3's C-space (examples/fig3.yaml: a table and a block with a
+// hole, point robot, 12 free-space boundary edges), the hole's floor as the goal, θ = 10°,
+// frictionless, v* straight down; range(0): 0 first contact, 1 sticking. The planner makes
+// about 2,000 such calls for fig3, so their constant dominates its planning time.
+void backprojectionSmall(benchmark::State& state, bool reference) {
+  static const viscon::CSpace cspace(
+      viscon::Box(viscon::Vec2(-1.0, -0.2), viscon::Vec2(1.0, 1.5)),
+      {viscon::Polygon({{-1.0, -0.2}, {1.0, -0.2}, {1.0, 0.0}, {-1.0, 0.0}}),
+       viscon::Polygon({{-0.5, 0.0}, {0.35, 0.0}, {0.35, 0.4}, {0.05, 0.4}, {0.05, 0.2},
+                        {-0.05, 0.2}, {-0.05, 0.4}, {-0.5, 0.4}})},
+      std::nullopt);
+  viscon::MotionModel motion;
+  motion.velocity = viscon::Vec2(0.0, -1.0);
+  motion.cone_half_angle = kTheta;
+  viscon::Termination termination;
+  termination.on = state.range(0) == 0 ? viscon::StopOn::kContact : viscon::StopOn::kStick;
+  viscon::Goal goal;
+  goal.segments.push_back({viscon::Vec2(-0.05, 0.2), viscon::Vec2(0.05, 0.2)});
+  viscon::BackprojectionOptions options;
+  options.weak = false;
+  options.reference_arrangement = reference;
+  viscon::BackprojectionStats stats;
+  for (auto _ : state) {
+    const viscon::Backprojection b =
+        viscon::backproject(cspace, motion, termination, goal, options);
+    benchmark::DoNotOptimize(b.strong.empty());
+    stats = b.stats;
+  }
+  state.counters["faces"] = static_cast<double>(stats.faces);
+  state.counters["rays"] = static_cast<double>(stats.rays);
+}
+void BM_BackprojectionSmall(benchmark::State& state) { backprojectionSmall(state, false); }
+void BM_BackprojectionSmallReference(benchmark::State& state) {
+  backprojectionSmall(state, true);
+}
+BENCHMARK(BM_BackprojectionSmall)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BackprojectionSmallReference)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_GenerateScene(benchmark::State& state) {
   std::uint64_t seed = kSeed;

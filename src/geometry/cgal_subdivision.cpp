@@ -1,18 +1,19 @@
 // Subdivision: an exact arrangement of region boundaries, labelled segments and rays
 // (CGAL Arrangement_2 over Epeck with consolidated curve data), flattened into index
 // arrays. The third CGAL translation unit of the module.
-#include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
-#include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <string>
 #include <unordered_map>
 
 #include "cgal_bridge.h"
+#include "cgal_sweep_traits.h"
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/geometry/subdivision.h"
@@ -21,11 +22,13 @@ namespace viscon {
 
 namespace {
 
-using SegmentTraits = CGAL::Arr_segment_traits_2<cg::Kernel>;
-using Traits = CGAL::Arr_consolidated_curve_data_traits_2<SegmentTraits, int>;
-using Dcel = CGAL::Arr_extended_dcel<Traits, int, int, int>;
-using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
+using Traits = cg::CurveTraits;
+// The reference sweep (plain exact kernel) and the filtered one (cgal_sweep_traits.h).
+using Arrangement = CGAL::Arrangement_2<Traits, CGAL::Arr_extended_dcel<Traits, int, int, int>>;
+using FilteredArrangement =
+    CGAL::Arrangement_2<cg::SweepTraits, CGAL::Arr_extended_dcel<cg::SweepTraits, int, int, int>>;
 using Vector = cg::Kernel::Vector_2;
+constexpr double kUnit = 1.1102230246251565e-16;  // 2^-53
 
 // One input curve: a region boundary piece (region on the left of a → b) or a labelled
 // segment. Curves are identified in the arrangement by their index here.
@@ -40,6 +43,7 @@ struct CurveInfo {
 struct Subdivision::Impl {
   std::vector<CurveInfo> curves;
   std::size_t regions = 0;
+  SubdivisionMode mode = SubdivisionMode::kFiltered;
 
   std::vector<cg::Point> points;                 // per vertex
   std::vector<Vec2> rounded;                     // per vertex, nearest doubles
@@ -57,6 +61,11 @@ struct Subdivision::Impl {
   std::vector<std::uint32_t> face_start, face_he;  // CSR
 
   void build();
+  template <class Arr>
+  void flatten(Arr& arr);
+  template <class Vertex>
+  Vec2 filteredDoubles(const Vertex& v, const std::vector<double>& vertical_x,
+                       const std::vector<double>& horizontal_y) const;
 };
 
 namespace {
@@ -78,13 +87,71 @@ void addRegion(Subdivision::Impl& impl, const PolygonSet& region, int r) {
 }  // namespace
 
 void Subdivision::Impl::build() {
-  Arrangement arr;
-  {
-    std::vector<Traits::Curve_2> input;
-    input.reserve(curves.size());
-    for (std::size_t i = 0; i < curves.size(); ++i)
-      input.emplace_back(SegmentTraits::Curve_2(curves[i].a, curves[i].b), static_cast<int>(i));
+  std::vector<Traits::Curve_2> input;
+  input.reserve(curves.size());
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    input.emplace_back(cg::SegmentTraits::Curve_2(curves[i].a, curves[i].b), static_cast<int>(i));
+  if (mode == SubdivisionMode::kReference) {
+    Arrangement arr;
     CGAL::insert(arr, input.begin(), input.end());
+    flatten(arr);
+  } else {
+    const cg::SweepTraits traits;
+    FilteredArrangement arr(&traits);
+    CGAL::insert(arr, input.begin(), input.end());
+    flatten(arr);
+  }
+}
+
+// A vertex's coordinates as doubles without its exact value where that is certain: a
+// coordinate whose interval approximation is a single value is exact; so is x on a
+// vertical input curve whose end points have one double x (y likewise on horizontal
+// ones: the bounds' sides, so that "on the bounds" stays an exact comparison); otherwise
+// an interval at most 64u |x| wide gives its midpoint, within 33u |x| of the exact value
+// (an intersection's interval is typically a few dozen u wide).
+// Only when neither holds is the exact value evaluated and rounded to nearest.
+template <class Vertex>
+Vec2 Subdivision::Impl::filteredDoubles(const Vertex& v, const std::vector<double>& vertical_x,
+                                        const std::vector<double>& horizontal_y) const {
+  const auto& a = CGAL::approx(v->point());
+  bool x_known = a.x().is_point(), y_known = a.y().is_point();
+  double x = a.x().inf(), y = a.y().inf();
+  if ((!x_known || !y_known) && !v->is_isolated()) {
+    auto c = v->incident_halfedges();
+    const auto end = c;
+    do {
+      for (auto d = c->curve().data().begin(); d != c->curve().data().end(); ++d) {
+        const auto i = static_cast<std::size_t>(*d);
+        if (!x_known && !std::isnan(vertical_x[i])) x = vertical_x[i], x_known = true;
+        if (!y_known && !std::isnan(horizontal_y[i])) y = horizontal_y[i], y_known = true;
+      }
+    } while (++c != end && !(x_known && y_known));
+  }
+  const auto midpoint = [](const CGAL::Interval_nt<false>& i, double& out) {
+    const double m = std::max(std::abs(i.inf()), std::abs(i.sup()));
+    if (!(i.sup() - i.inf() <= 64.0 * kUnit * m)) return false;
+    out = 0.5 * (i.inf() + i.sup());
+    return true;
+  };
+  if (!x_known) x_known = midpoint(a.x(), x);
+  if (!y_known) y_known = midpoint(a.y(), y);
+  if (x_known && y_known) return Vec2(x, y);
+  return cg::toVec(v->point());
+}
+
+template <class Arr>
+void Subdivision::Impl::flatten(Arr& arr) {
+  // Vertical and horizontal input curves with double coordinates (NaN: not such a curve).
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> vertical_x(curves.size(), nan), horizontal_y(curves.size(), nan);
+  if (mode == SubdivisionMode::kFiltered) {
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      const auto &a = CGAL::approx(curves[i].a), &b = CGAL::approx(curves[i].b);
+      if (a.x().is_point() && b.x().is_point() && a.x().inf() == b.x().inf())
+        vertical_x[i] = a.x().inf();
+      if (a.y().is_point() && b.y().is_point() && a.y().inf() == b.y().inf())
+        horizontal_y[i] = a.y().inf();
+    }
   }
 
   // Number the cells.
@@ -96,7 +163,9 @@ void Subdivision::Impl::build() {
   for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
     v->set_data(index++);
     points.push_back(v->point());
-    rounded.push_back(cg::toVec(v->point()));
+    rounded.push_back(mode == SubdivisionMode::kReference
+                          ? cg::toVec(v->point())
+                          : filteredDoubles(v, vertical_x, horizontal_y));
   }
   index = 0;
   const std::size_t edges = arr.number_of_edges();
@@ -147,16 +216,23 @@ void Subdivision::Impl::build() {
   edge_label_start.assign(edges + 1, 0);
   edge_labels.clear();
   region_side.assign(edges * regions, 0);
+  // An edge runs along each of its curves, forwards or backwards: the two agree exactly
+  // when both go from the lexicographically smaller end point to the larger (no exact
+  // vector is constructed).
+  std::vector<char> curve_rightward(curves.size());
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    curve_rightward[i] = CGAL::compare_xy(curves[i].a, curves[i].b) == CGAL::SMALLER;
+  std::vector<int> labels;
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
     const auto ei = static_cast<std::size_t>(e->data()) / 2;
-    const Vector dir = e->target()->point() - e->source()->point();
-    std::vector<int> labels;
+    const bool rightward = e->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+    labels.clear();
     for (auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) {
-      const CurveInfo& c = curves[static_cast<std::size_t>(*d)];
+      const auto ci = static_cast<std::size_t>(*d);
+      const CurveInfo& c = curves[ci];
       if (c.region) {
-        const auto s = CGAL::sign((c.b - c.a) * dir);
         region_side[ei * regions + static_cast<std::size_t>(c.id)] =
-            static_cast<std::int8_t>(s == CGAL::POSITIVE ? 1 : -1);
+            static_cast<std::int8_t>((curve_rightward[ci] != 0) == rightward ? 1 : -1);
       } else {
         labels.push_back(c.id);
       }
@@ -234,10 +310,11 @@ void Subdivision::Impl::build() {
 }
 
 Subdivision::Subdivision(std::span<const PolygonSet> regions,
-                         std::span<const LabeledSegment> segments) {
+                         std::span<const LabeledSegment> segments, SubdivisionMode mode) {
   if (regions.size() > 32) throw InputError("subdivision: at most 32 regions");
   auto impl = std::make_shared<Impl>();
   impl->regions = regions.size();
+  impl->mode = mode;
   for (std::size_t r = 0; r < regions.size(); ++r) addRegion(*impl, regions[r], static_cast<int>(r));
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const Segment& s = segments[i].segment;
@@ -256,6 +333,7 @@ Subdivision::Subdivision(std::span<const PolygonSet> regions,
 Subdivision Subdivision::withRays(std::span<const VertexRay> rays) const {
   auto impl = std::make_shared<Impl>();
   impl->regions = impl_->regions;
+  impl->mode = impl_->mode;
   impl->curves = impl_->curves;
   impl->curves.reserve(impl->curves.size() + rays.size());
   for (const VertexRay& ray : rays) {
@@ -293,19 +371,39 @@ std::size_t Subdivision::next(std::size_t h) const { return impl_->he_next[h]; }
 namespace {
 
 // A floating-point filter for the sign of a 2x2 determinant or dot product of (b − a) and
-// d, with a and b the doubles nearest to exact points: each coordinate of b − a is off by
-// at most 2 ulp of max(|a|, |b|) (rounding of a and b) plus 1 ulp (the subtraction), and
-// the products and the sum add a few ulp of the result's magnitude. The bound below is
-// several times that; when the value is within it, the exact kernel decides.
-constexpr double kUnit = 1.1102230246251565e-16;  // 2^-53
+// d, with a and b within 33u of exact points per coordinate (u = 2^-53; see
+// filteredDoubles): each coordinate of b − a is off by at most 66u max(|a|, |b|) plus
+// u |b − a| (the subtraction), and the products and the sum add a few u of the result's
+// magnitude.
+// The bound below is larger than that; when the value is within it, the exact kernel decides.
 
 std::optional<int> filteredSign(const Vec2& a, const Vec2& b, const Vec2& d, bool det) {
   const Vec2 e = b - a;
   const double v = det ? e.x() * d.y() - e.y() * d.x() : e.x() * d.x() + e.y() * d.y();
   const double m = std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())});
-  const double bound = 16.0 * kUnit * (m * (std::abs(d.x()) + std::abs(d.y())) +
+  const double bound = 128.0 * kUnit * (m * (std::abs(d.x()) + std::abs(d.y())) +
                                        std::abs(e.x() * d.y()) + std::abs(e.y() * d.x()) +
                                        std::abs(e.x() * d.x()) + std::abs(e.y() * d.y()));
+  if (v > bound) return 1;
+  if (v < -bound) return -1;
+  return std::nullopt;
+}
+
+// The same filter for cross(b1 − a1, b2 − a2) with all four points rounded: each computed
+// difference e is off from the exact one by at most u·|e| + 66u·m (m: the larger end-point
+// coordinate), and the bound covers the first-order terms of both factors, their product
+// and the rounding of the determinant, with a factor of 4 to spare.
+std::optional<int> filteredTurn(const Vec2& a1, const Vec2& b1, const Vec2& a2, const Vec2& b2) {
+  const Vec2 e1 = b1 - a1, e2 = b2 - a2;
+  const double v = e1.x() * e2.y() - e1.y() * e2.x();
+  const double m1 = std::max({std::abs(a1.x()), std::abs(a1.y()), std::abs(b1.x()), std::abs(b1.y())});
+  const double m2 = std::max({std::abs(a2.x()), std::abs(a2.y()), std::abs(b2.x()), std::abs(b2.y())});
+  const double d1x = kUnit * (std::abs(e1.x()) + 66.0 * m1), d1y = kUnit * (std::abs(e1.y()) + 66.0 * m1);
+  const double d2x = kUnit * (std::abs(e2.x()) + 66.0 * m2), d2y = kUnit * (std::abs(e2.y()) + 66.0 * m2);
+  const double bound =
+      4.0 * (d1x * std::abs(e2.y()) + d1y * std::abs(e2.x()) + d2y * std::abs(e1.x()) +
+             d2x * std::abs(e1.y()) + d1x * d2y + d1y * d2x +
+             3.0 * kUnit * (std::abs(e1.x() * e2.y()) + std::abs(e1.y() * e2.x())));
   if (v > bound) return 1;
   if (v < -bound) return -1;
   return std::nullopt;
@@ -328,6 +426,10 @@ int Subdivision::along(std::size_t h, const Vec2& d) const {
   return static_cast<int>(CGAL::sign((b - a) * Vector(d.x(), d.y())));
 }
 int Subdivision::turn(std::size_t h1, std::size_t h2) const {
+  const auto& R = impl_->rounded;
+  if (auto f = filteredTurn(R[impl_->he_source[h1]], R[impl_->he_target[h1]],
+                            R[impl_->he_source[h2]], R[impl_->he_target[h2]]))
+    return *f;
   const auto& P = impl_->points;
   const Vector d1 = P[impl_->he_target[h1]] - P[impl_->he_source[h1]];
   const Vector d2 = P[impl_->he_target[h2]] - P[impl_->he_source[h2]];

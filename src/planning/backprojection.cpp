@@ -677,7 +677,9 @@ Backprojection Builder::run() {
   if (regions.size() > 32) throw InputError("backprojection: at most 15 early-firing zones");
 
   const std::vector<LabeledSegment> segments = baseSegments();
-  const Subdivision base(regions, segments);
+  const Subdivision base(regions, segments,
+                         options_.reference_arrangement ? SubdivisionMode::kReference
+                                                        : SubdivisionMode::kFiltered);
   const std::vector<VertexRay> ray_list = rays(base);
   const Subdivision full = base.withRays(ray_list);
 

@@ -10,3 +10,5 @@ target_compile_definitions(planning_planner_test PRIVATE
   VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 viscon_add_test(planning_backprojection_oracle_test SOURCES backprojection_oracle_test.cpp
                 LIBS viscon::planning viscon::sim)
+viscon_add_test(planning_backprojection_filtered_test SOURCES backprojection_filtered_test.cpp
+                LIBS viscon::planning)

@@ -29,6 +29,13 @@ struct VertexRay {
   int label = 0;
 };
 
+/// How a Subdivision computes its arrangement; both give the same exact arrangement.
+/// kFiltered (the default) settles the sweep's exact identities (a point shared by two
+/// curves, a point constructed on a curve) combinatorially and rounds vertices from their
+/// interval approximations where that is certain; kReference is the plain exact sweep with
+/// every vertex rounded from its exact value (the baseline of tests and benchmarks).
+enum class SubdivisionMode { kFiltered, kReference };
+
 /// The arrangement of the boundaries of a few closed regions (region r = index in the
 /// input) and of labelled segments, in exact rational arithmetic (CGAL Epeck); every
 /// intersection is a vertex, overlapping pieces share one edge that carries all their
@@ -41,8 +48,10 @@ struct VertexRay {
 class Subdivision {
  public:
   /// At most 32 regions. Segments must have distinct end points (InputError).
-  Subdivision(std::span<const PolygonSet> regions, std::span<const LabeledSegment> segments);
-  /// The same input plus rays from this subdivision's vertices (a new arrangement).
+  Subdivision(std::span<const PolygonSet> regions, std::span<const LabeledSegment> segments,
+              SubdivisionMode mode = SubdivisionMode::kFiltered);
+  /// The same input plus rays from this subdivision's vertices (a new arrangement, in the
+  /// same mode).
   Subdivision withRays(std::span<const VertexRay> rays) const;
 
   std::size_t vertexCount() const;
@@ -50,7 +59,10 @@ class Subdivision {
   std::size_t faceCount() const;
   std::size_t regionCount() const;
 
-  /// Vertex v's exact point rounded to double.
+  /// Vertex v's exact point as doubles. kReference: rounded to nearest. kFiltered: within
+  /// 33u |x| of each exact coordinate x (u = 2^-53), and exact whenever the exact coordinate
+  /// is a double taken from the input (an input vertex, or a point on a vertical or
+  /// horizontal input curve with double coordinates, such as the bounds' sides).
   Vec2 point(std::size_t v) const;
   /// Outgoing half-edges of vertex v in counter-clockwise order.
   std::span<const std::uint32_t> outgoing(std::size_t v) const;

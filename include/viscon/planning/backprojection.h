@@ -23,6 +23,9 @@ struct BackprojectionOptions {
   bool weak = true;
   /// Zones where the predicate may fire before it is certain to (see EarlyFiringZone).
   std::vector<EarlyFiringZone> early_firing;
+  /// Build the arrangement with the plain exact sweep (SubdivisionMode::kReference)
+  /// instead of the filtered one: the same result, slower; for cross-checks and benchmarks.
+  bool reference_arrangement = false;
 };
 
 /// A piece of the free-space boundary with its contact modes, for pictures and tests.
