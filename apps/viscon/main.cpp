@@ -86,7 +86,12 @@ int main(int argc, char** argv) {
   plan->add_option("--png", plan_args.png, "Write a picture of the plan as PNG");
   plan->add_option("--timeout", plan_args.timeout_s, "Planning time budget, seconds")
       ->capture_default_str();
-  plan->add_option("--beam", plan_args.beam, "Preimages kept per back-chaining level")
+  plan->add_option("--beam", plan_args.beam,
+                   "Preimages kept per back-chaining level, largest first (a beam search; the "
+                   "status is then 'pruned' when it cut anything); 0: exhaustive")
+      ->capture_default_str();
+  plan->add_option("--max-level-nodes", plan_args.max_level_nodes,
+                   "Work cap: preimages kept per level at most (exhaustive search)")
       ->capture_default_str();
   plan->add_option("--directions", plan_args.directions,
                    "Uniformly spaced commanded directions tried per subgoal (critical "

@@ -43,15 +43,22 @@ int runPlan(const PlanArgs& args) {
   const Scene& scene = read.scene;
   PlannerOptions options;
   if (!args.sensing.empty()) options.sensing = parseSensingList(args.sensing);
-  if (!(args.timeout_s > 0.0)) throw InputError("--timeout: expected a positive number of seconds");
   options.timeout_s = args.timeout_s;
-  if (args.beam < 1) throw InputError("--beam: expected a positive number of preimages per level");
-  if (args.directions < 4) throw InputError("--directions: expected at least 4 directions");
   options.beam = args.beam;
+  options.max_level_nodes = args.max_level_nodes;
   options.uniform_directions = args.directions;
-  if (!(std::isfinite(args.margin_deg) && args.margin_deg >= 0.0 && args.margin_deg < 45.0))
-    throw InputError("--margin: expected an angle in [0, 45) degrees");
   options.robust_margin_deg = args.margin_deg;
+  if (const std::string why = options.invalidReason(); !why.empty()) {
+    // Name the command-line option, not the library's.
+    static const std::pair<const char*, const char*> kNames[] = {
+        {"uniform_directions", "--directions"}, {"beam", "--beam"},
+        {"max_level_nodes", "--max-level-nodes"}, {"timeout_s", "--timeout"},
+        {"robust_margin_deg", "--margin"}, {"sensing", "--sensing"}};
+    std::string text = why;
+    for (const auto& [lib, cli] : kNames)
+      if (text.rfind(lib, 0) == 0) text = cli + text.substr(std::string(lib).size());
+    throw InputError(text);
+  }
   if (!args.quiet)
     options.progress = [](int level, std::size_t nodes, std::size_t bps) {
       std::fprintf(stderr, "  level %d: %zu preimage(s), %zu backprojection(s) so far\n", level,

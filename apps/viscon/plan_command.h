@@ -12,8 +12,9 @@ struct PlanArgs {
   std::string svg;      ///< picture outputs; empty: none
   std::string png;
   double timeout_s = 60.0;
-  int beam = 24;
+  int beam = 0;          ///< 0: exhaustive (PlannerOptions::beam)
   int directions = 32;
+  int max_level_nodes = 2000;
   double margin_deg = 0.5;  ///< PlannerOptions::robust_margin_deg
   bool quiet = false;
   bool vision_force = false;  ///< also report the Fig. 4 one-step preimage comparison

@@ -161,6 +161,8 @@ class Builder {
   // A contact cell: a free-side edge or a vertex on a C-obstacle edge (not the bounds).
   bool contactVertex(const Subdivision& s, std::size_t v) const;
   bool goalPoint(const Vec2& p) const;
+  // A contact vertex in G (see Goal::closed).
+  bool vertexInGoal(const Subdivision& s, std::size_t v) const;
   // kRelease: a motion that leaves contact ends there, so every arc from a contact cell
   // to a cell off the boundary becomes an arc to GOOD (the cell is in G) or BAD.
   void releaseArcs(const Subdivision& s, CellGraph& g) const;
@@ -218,8 +220,9 @@ void Builder::validateGoal() {
   }
   for (std::size_t i = 0; i < goal_.points.size(); ++i) {
     requireFinite(goal_.points[i], "goal point");
-    if (term_.on != StopOn::kRelease)
-      throw InputError("backprojection: goal points are only meaningful for the release predicate");
+    if (!onBoundaryGoal())
+      throw InputError("backprojection: goal points are only meaningful for contact, stick and "
+                       "release goals");
     bool on = false;
     for (const BoundaryEdge& be : cspace_.boundaryEdges())
       on = on || (be.kind == BoundaryEdge::kObstacle &&
@@ -230,9 +233,9 @@ void Builder::validateGoal() {
   }
   if (term_.on == StopOn::kRegion && goal_.region.empty())
     throw InputError("backprojection: the region predicate needs a non-empty goal region");
-  if (term_.on == StopOn::kRelease && goal_.segments.empty() && goal_.points.empty())
-    throw InputError("backprojection: the release predicate needs goal segments or points");
-  if (term_.on != StopOn::kRegion && term_.on != StopOn::kRelease && goal_.segments.empty())
+  if (onBoundaryGoal() && goal_.segments.empty() && goal_.points.empty())
+    throw InputError("backprojection: the goal has no segments or points");
+  if (term_.on == StopOn::kCrossing && goal_.segments.empty())
     throw InputError("backprojection: the goal has no segments");
 }
 
@@ -484,6 +487,7 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
   const auto out = s.outgoing(v);
   bool on_watched = false, on_goal = false, on_contact = false;
   bool fires_all = true, fires_any = false;  // kContact: over the incident contact edges
+  std::size_t contact_edges = 0, goal_edges = 0;
   for (const std::uint32_t h : out) {
     const std::size_t e = h / 2;
     if (term_.on == StopOn::kCrossing) {
@@ -492,7 +496,8 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
     }
     if (const auto hf = freeSide(s, e); hf && !boundsEdge(s, e)) {
       on_contact = true;
-      on_goal = on_goal || (term_.on != StopOn::kCrossing && goal_edge_cache_[e] != 0);
+      ++contact_edges;
+      if (term_.on != StopOn::kCrossing && goal_edge_cache_[e] != 0) ++goal_edges;
       if (term_.on == StopOn::kContact) {
         const Fires f = contactFires(s.point(s.target(*hf)) - s.point(s.source(*hf)));
         fires_all = fires_all && f == Fires::kCertain;
@@ -500,6 +505,10 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
       }
     }
   }
+  // On the boundary: in G when it is a goal point, between two goal edges, or (closed goal
+  // segments) at the end of one.
+  if (term_.on != StopOn::kCrossing && on_contact)
+    on_goal = goalPoint(p) || (goal_.closed ? goal_edges > 0 : goal_edges >= 2 && goal_edges == contact_edges);
   if (term_.on == StopOn::kCrossing && on_watched) {
     g.arc(node, on_goal ? g.good() : g.bad());
     return;
@@ -562,7 +571,9 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
   for (const Wedge& w : wedges) {
     const Vec2 tA = -dir[w.from], tB = dir[w.to];
     const Vec2 nA = rotateCcw90(tA), nB = rotateCcw90(tB);
-    for (const Vec2& x : {tA, tB, nA, nB, Vec2(tB + mu * nB), Vec2(-tA + mu * nA)}) {
+    // ... and where the two slides are equally fast (the damper's choice changes there).
+    const Vec2 tie = tA + tB + mu * (nB - nA);
+    for (const Vec2& x : {tA, tB, nA, nB, Vec2(tB + mu * nB), Vec2(-tA + mu * nA), tie}) {
       addDir(rotateCcw90(x));
       addDir(-rotateCcw90(x));
     }
@@ -597,9 +608,14 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
       const Vec2 nA = rotateCcw90(tA), nB = rotateCcw90(tB);
       const double dnA = d.dot(nA), dtA = d.dot(tA), dnB = d.dot(nB), dtB = d.dot(tB);
       const double e = 1e-9;
-      // Sliding away from v along B (+tB) or back along A (−tA).
-      if (dnB <= e && dtB > mu * std::max(0.0, -dnB) - e) g.arc(node, g.edge(out[w.to] / 2));
-      if (dnA <= e && -dtA > mu * std::max(0.0, -dnA) - e) g.arc(node, g.edge(out[w.from] / 2));
+      // Sliding away from v along B (+tB) or back along A (−tA). When both are feasible the
+      // generalized damper takes the faster one (the smaller velocity correction), as the
+      // model world does; both count within the slack of a tie.
+      const bool okB = dnB <= e && dtB > mu * std::max(0.0, -dnB) - e;
+      const bool okA = dnA <= e && -dtA > mu * std::max(0.0, -dnA) - e;
+      const double speedB = dtB - mu * std::max(0.0, -dnB), speedA = -dtA - mu * std::max(0.0, -dnA);
+      if (okB && (!okA || speedB >= speedA - e)) g.arc(node, g.edge(out[w.to] / 2));
+      if (okA && (!okB || speedA >= speedB - e)) g.arc(node, g.edge(out[w.from] / 2));
       const bool slides_strictly = (dnB <= 0.0 && dtB > mu * (-dnB) + e) ||
                                    (dnA <= 0.0 && -dtA > mu * (-dnA) + e) || strictly_free;
       // At a convex corner the robot leaves or slides past it (the generalized damper's
@@ -621,9 +637,19 @@ bool Builder::contactVertex(const Subdivision& s, std::size_t v) const {
 bool Builder::goalPoint(const Vec2& p) const {
   for (const Vec2& q : goal_.points)
     if ((p - q).norm() <= tol_) return true;
-  for (const Segment& g : goal_.segments)
-    if (distanceToSegment(p, g) <= tol_) return true;
   return false;
+}
+
+bool Builder::vertexInGoal(const Subdivision& s, std::size_t v) const {
+  const Vec2 p = s.point(v);
+  if (goalPoint(p)) return true;
+  std::size_t contact_edges = 0, goal_edges = 0;
+  for (const std::uint32_t h : s.outgoing(v))
+    if (freeSide(s, h / 2) && !boundsEdge(s, h / 2)) {
+      ++contact_edges;
+      goal_edges += goal_edge_cache_[h / 2] != 0;
+    }
+  return goal_.closed ? goal_edges > 0 : goal_edges >= 2 && goal_edges == contact_edges;
 }
 
 void Builder::releaseArcs(const Subdivision& s, CellGraph& g) const {
@@ -636,7 +662,7 @@ void Builder::releaseArcs(const Subdivision& s, CellGraph& g) const {
   for (std::size_t v = 0; v < s.vertexCount(); ++v)
     if (contactVertex(s, v)) {
       contact[g.vertex(v)] = 1;
-      in_goal[g.vertex(v)] = goalPoint(s.point(v));
+      in_goal[g.vertex(v)] = vertexInGoal(s, v);
     }
   // Faces, passable edges and free vertices are off contact.
   for (auto& [from, to] : g.arcs)

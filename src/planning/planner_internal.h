@@ -16,6 +16,23 @@ double totalLength(const std::vector<Segment>& segments);
 /// A thin closed rectangle around each segment, united.
 PolygonSet thicken(const std::vector<Segment>& segments, double half_width);
 
+/// A position-region subgoal of a preimage (or goal region) P with sensing error ε: the
+/// predicate watches Q = P ⊖ ε' (ε' = ε / cos(π/32), the polygonal dilation's excess), is
+/// certain to fire once the true position is in `goal` = Q ⊖ ε, and fires only where the
+/// sensed position is in Q, so the true position at firing lies in `terminal` = Q ⊕ ε ⊂ P.
+/// ε = 0: all three are P.
+struct PositionSubgoal {
+  PolygonSet watched, goal, terminal;
+};
+PositionSubgoal positionSubgoal(const PolygonSet& region, double epsilon);
+
+/// The set a physical robot may reach from lift-off points `pts` (one point or a segment's
+/// two ends) within `travel`, moving in the cone of half-angle θ about the unit direction
+/// `d`: the convex hull of the points and their offsets by (travel / cos θ) along the cone's
+/// two boundary directions (it contains every such sector). A thin polygon around a point
+/// when travel is 0.
+Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double theta, double travel);
+
 /// The commanded directions tried for a goal: `uniform` evenly spaced ones, plus at most
 /// `critical_cap` (an even subsample) of the scene's edge-critical directions, each taken
 /// 1e-4 rad to both sides.

@@ -89,8 +89,14 @@ PlanningProblem makeProblem(const Scene& scene) {
       // Configuration-space segment: P̂ on the ray from just in front of the camera to the
       // block, translated by −p̂, clipped to the bounds.
       const Vec2 off = -scene.robot.point;
-      const double near = std::max(c.focal_length * 1.001, 1e-6 * diag);
-      Vec2 a = camera.centre() + dir * near + off, b = camera.centre() + dir * block + off;
+      // The surface starts in front of the image plane: at depth (distance along the
+      // optical axis) 1.001 d_f, i.e. 1.001 d_f / cos α along a ray α off the axis.
+      const double cos_alpha = dir.dot(c.look.normalized());
+      if (!(cos_alpha > 0.0)) s.in_view = false;
+      const double near = std::max(c.focal_length * 1.001 / std::max(cos_alpha, 1e-6), 1e-6 * diag);
+      if (near >= block) s.in_view = false;  // nothing of the ray is in front of the image plane
+      Vec2 a = camera.centre() + dir * near + off,
+           b = camera.centre() + dir * std::max(block, near * (1 + 1e-9)) + off;
       // Clip [a, b] to the bounds (Liang–Barsky).
       double t0 = 0.0, t1 = 1.0;
       const Vec2 d = b - a;

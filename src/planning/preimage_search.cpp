@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -28,6 +30,8 @@ struct Node {
   // Contact-edge pieces from which this step succeeds (the edge cells of the strong
   // backprojection): where a previous step may end in contact.
   std::vector<Segment> good_contacts;
+  // Contact vertices from which this step succeeds (a release may end at a single point).
+  std::vector<Vec2> good_vertices;
 };
 
 class Search {
@@ -55,7 +59,12 @@ class Search {
   std::vector<Vec2> directions(const std::vector<Segment>& goals) const;
   void backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
                       const BackprojectionOptions& bo, PlanStep proto, std::vector<Node>& out);
+  void backprojectOne(int parent, int depth, const Termination& term, const Goal& goal,
+                      const BackprojectionOptions& bo, const PlanStep& proto, const Vec2& d,
+                      std::vector<Node>& out);
   void expand(int index, std::vector<Node>& out);
+  void releaseNodes(int index, std::vector<Node>& out);
+  void forceNodes(int index, std::vector<Node>& out);
   std::vector<Segment> alongSurface(std::size_t i, bool toward,
                                    const std::vector<Segment>& contacts) const;
   void alongSurfaceNodes(int parent, int depth, const std::vector<Segment>& contacts,
@@ -64,7 +73,21 @@ class Search {
     return !pre.empty() && p_.start_ball.difference(pre).empty();
   }
   bool fresh(const std::string& key) { return seen_.insert(key).second; }
+  // Boundary subgoals already backprojected, per kind: a new goal that one of them contains
+  // gives backprojections contained in theirs (the strong set and its good cells are
+  // monotone in G), found at the same or a smaller depth, so it is skipped (sound).
+  struct BoundaryGoal {
+    std::vector<Segment> runs;  // maximal collinear runs of the goal's segments
+    std::vector<Vec2> points;
+  };
+  bool subsumed(const std::string& kind, const Goal& goal);
+  std::map<std::string, std::vector<BoundaryGoal>> boundary_goals_;
   bool dominated(const Node& n, const std::vector<Node>& kept) const;
+  std::optional<std::pair<PlanStatus, std::string>> invalidStartOrGoal() const;
+  void firstLevel(std::vector<Node>& level);
+  const Node* best(const std::vector<Node>& level) const;
+  std::vector<Node> keep(std::vector<Node> level);
+  std::string prunedMessage() const;
 
   const PlanningProblem& p_;
   const PlannerOptions& o_;
@@ -96,29 +119,53 @@ std::vector<Vec2> Search::directions(const std::vector<Segment>& goals) const {
 void Search::backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
                             const BackprojectionOptions& bo, PlanStep proto,
                             std::vector<Node>& out) {
-  BackprojectionOptions opts = bo;
-  opts.weak = false;
   for (const Vec2& d : directions(goal.segments)) {
     if (timedOut()) return;
-    MotionModel m = p_.motion;
-    m.velocity = d;
-    const Backprojection b = backproject(p_.cspace, m, term, goal, opts);
-    ++backprojections_;
-    if (b.strong.empty()) continue;
-    Node n;
-    n.parent = parent;
-    n.depth = depth;
-    n.step = proto;
-    n.step.velocity = d;
-    n.step.preimage = b.strong;
-    n.size = b.strong.area();
-    for (const BoundaryPiece& piece : b.boundary)
-      if (piece.good && (piece.segment.b - piece.segment.a).norm() > 1e-9 * scale_)
-        n.good_contacts.push_back(piece.segment);
-    if (n.size <= 1e-12 * scale_ * scale_) continue;
-    if (containsStart(n.step.preimage)) found_ = true;
-    out.push_back(std::move(n));
+    backprojectOne(parent, depth, term, goal, bo, proto, d, out);
   }
+}
+
+void Search::backprojectOne(int parent, int depth, const Termination& term, const Goal& goal,
+                            const BackprojectionOptions& bo, const PlanStep& proto,
+                            const Vec2& d, std::vector<Node>& out) {
+  BackprojectionOptions opts = bo;
+  opts.weak = false;
+  MotionModel m = p_.motion;
+  m.velocity = d;
+  const Backprojection b = backproject(p_.cspace, m, term, goal, opts);
+  ++backprojections_;
+  if (b.strong.empty()) return;
+  Node n;
+  n.parent = parent;
+  n.depth = depth;
+  n.step = proto;
+  n.step.velocity = d;
+  n.step.preimage = b.strong;
+  // A crossing step cannot start inside the resolution band: with the image error placing
+  // the firing line behind the robot, it would never see the crossing.
+  if (proto.stop == StopOn::kCrossing)
+    for (const EarlyFiringZone& z : bo.early_firing) n.step.preimage = n.step.preimage.difference(z.zone);
+  const auto outsideBands = [&](const Segment& piece) {
+    if (proto.stop != StopOn::kCrossing) return true;
+    for (const EarlyFiringZone& z : bo.early_firing)
+      if (z.zone.classifySegment(piece.a, piece.b) != SegmentPlacement::kOutside) return false;
+    return true;
+  };
+  n.size = n.step.preimage.area();
+  for (const BoundaryPiece& piece : b.boundary)
+    if (piece.good && (piece.segment.b - piece.segment.a).norm() > 1e-9 * scale_ &&
+        outsideBands(piece.segment))
+      n.good_contacts.push_back(piece.segment);
+  for (const Vec2& v : b.good_vertices) {
+    bool outside = true;
+    if (proto.stop == StopOn::kCrossing)
+      for (const EarlyFiringZone& z : bo.early_firing)
+        outside = outside && z.zone.locate(v) == Containment::kOutside;
+    if (outside) n.good_vertices.push_back(v);
+  }
+  if (n.size <= 1e-12 * scale_ * scale_) return;
+  if (containsStart(n.step.preimage)) found_ = true;
+  out.push_back(std::move(n));
 }
 
 std::vector<Segment> Search::alongSurface(std::size_t i, bool toward,
@@ -273,17 +320,43 @@ void Search::expand(int index, std::vector<Node>& out) {
     // (d) Type II along a surface into a contact this step succeeds from.
     if (force_) alongSurfaceNodes(index, depth, parent.good_contacts, out);
   }
+  if (force_) forceNodes(index, out);
+  if (force_) releaseNodes(index, out);
+  // (c) Position: Q = P ⊖ ε is watched; the predicate is certain to fire in Q ⊖ ε.
+  if (position_) {
+    const PositionSubgoal q = positionSubgoal(pre, p_.position_sensing);
+    if (!q.goal.empty() && fresh(key("region", -1, {}, q.goal.area()))) {
+      Termination term;
+      term.on = StopOn::kRegion;
+      Goal goal;
+      goal.region = q.goal;
+      PlanStep proto;
+      proto.stop = StopOn::kRegion;
+      proto.stop_region = q.watched;
+      proto.expected_region = q.terminal;
+      backprojectAll(index, depth, term, goal, {}, proto, out);
+    }
+  }
+}
+
   // (b) Force: contact on the edges this step succeeds from — any first contact, and,
   // for motions that start in contact, a contact whose sensed normal is that of the edge.
-  if (force_ && !parent.good_contacts.empty()) {
+void Search::forceNodes(int index, std::vector<Node>& out) {
+  const Node& parent = nodes_[static_cast<std::size_t>(index)];
+  const int depth = parent.depth + 1;
+  if (!parent.good_contacts.empty()) {
     const std::vector<Segment>& pieces = parent.good_contacts;
-    if (fresh(key("contact", -1, pieces, 0.0))) {
+    // Any first contact, and sticking (a compliant move that slides until it sticks there).
+    for (const StopOn on : {StopOn::kContact, StopOn::kStick}) {
       Termination term;
-      term.on = StopOn::kContact;
+      term.on = on;
       Goal goal;
       goal.segments = pieces;
+      goal.closed = false;  // a piece's end vertex is in G only when it succeeds itself
+      goal.points = parent.good_vertices;
+      if (subsumed(on == StopOn::kStick ? "stick" : "contact", goal)) continue;
       PlanStep proto;
-      proto.stop = StopOn::kContact;
+      proto.stop = on;
       proto.expected_segments = pieces;
       backprojectAll(index, depth, term, goal, {}, proto, out);
     }
@@ -298,7 +371,6 @@ void Search::expand(int index, std::vector<Node>& out) {
     }
     for (const auto& [angle, segs] : groups) {
       if (groups.size() < 2) break;  // the same as any contact
-      if (!fresh(key("normal", static_cast<int>(std::lround(angle * 1e6)), segs, 0.0))) continue;
       Termination term;
       term.on = StopOn::kContact;
       term.normal = Vec2(std::cos(angle), std::sin(angle));
@@ -306,6 +378,8 @@ void Search::expand(int index, std::vector<Node>& out) {
       term.normal_cone = p_.normal_error + 1e-6;
       Goal goal;
       goal.segments = segs;
+      goal.closed = false;
+      if (subsumed("normal " + std::to_string(std::lround(angle * 1e6)), goal)) continue;
       PlanStep proto;
       proto.stop = StopOn::kContact;
       proto.stop_normal = term.normal;
@@ -314,21 +388,108 @@ void Search::expand(int index, std::vector<Node>& out) {
       backprojectAll(index, depth, term, goal, {}, proto, out);
     }
   }
-  // (c) Position: the preimage eroded by 2ε, where the predicate is certain to fire.
-  if (position_) {
-    const PolygonSet region = p_.position_sensing > 0.0 ? pre.eroded(2.0 * p_.position_sensing) : pre;
-    if (!region.empty() && fresh(key("region", -1, {}, region.area()))) {
-      Termination term;
-      term.on = StopOn::kRegion;
-      Goal goal;
-      goal.region = region;
-      PlanStep proto;
-      proto.stop = StopOn::kRegion;
-      proto.stop_region = p_.position_sensing > 0.0 ? pre.eroded(p_.position_sensing) : pre;
-      proto.expected_region = region;
-      backprojectAll(index, depth, term, goal, {}, proto, out);
+}
+
+// (e) Release: contact lost where this step succeeds from. The goal is the good contact
+// pieces and vertices of P whose lift-off set, widened by the physical robot's travel
+// during its force filter's delay (the cone's directions, up to kReleaseTravelFraction of
+// the diagonal), lies in P and in the closure of free space.
+void Search::releaseNodes(int index, std::vector<Node>& out) {
+  const Node& parent = nodes_[static_cast<std::size_t>(index)];
+  if (parent.step.action != PlanStep::Action::kMove) return;
+  if (parent.good_contacts.empty() && parent.good_vertices.empty()) return;
+  std::vector<Segment> id = parent.good_contacts;
+  for (const Vec2& v : parent.good_vertices) id.push_back(Segment{v, v});
+  if (!fresh(key("release", -1, id, 0.0))) return;
+  const PolygonSet& pre = parent.step.preimage;
+  const double travel = kReleaseTravelFraction * scale_;
+  const double tol = 1e-9 * scale_;
+  Termination term;
+  term.on = StopOn::kRelease;
+  for (const Vec2& d : directions(parent.good_contacts)) {
+    if (timedOut()) return;
+    // The lift-off pieces whose widened set lies in P and in free space.
+    Goal goal;
+    goal.closed = false;
+    std::vector<Polygon> widened;
+    const auto keep = [&](std::vector<Vec2> pts) {
+      Polygon w = releaseWidening(pts, d, p_.motion.cone_half_angle, travel);
+      const PolygonSet ws(w);
+      if (!ws.difference(pre).empty() || !ws.difference(p_.cspace.free()).empty()) return false;
+      widened.push_back(std::move(w));
+      return true;
+    };
+    for (const Segment& c : parent.good_contacts)
+      if (keep({c.a, c.b})) goal.segments.push_back(c);
+    for (const Vec2& v : parent.good_vertices) {
+      bool covered = false;
+      for (const Segment& c : goal.segments) covered = covered || distanceToSegment(v, c) <= tol;
+      if (!covered && keep({v})) goal.points.push_back(v);
     }
+    if (goal.segments.empty() && goal.points.empty()) continue;
+    if (subsumed("release " + format(d), goal)) continue;
+    PlanStep proto;
+    proto.stop = StopOn::kRelease;
+    proto.stop_travel = travel;
+    proto.expected_region = PolygonSet::unionOf(widened);
+    backprojectOne(index, parent.depth + 1, term, goal, {}, proto, d, out);
   }
+}
+
+namespace {
+
+// Maximal collinear runs: pieces that share an end point and a direction, chained.
+std::vector<Segment> collinearRuns(std::vector<Segment> segs, double tol) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < segs.size() && !merged; ++i)
+      for (std::size_t j = i + 1; j < segs.size() && !merged; ++j) {
+        const Segment a = segs[i], b = segs[j];
+        const Vec2 da = a.b - a.a, db = b.b - b.a;
+        if (std::abs(cross2(da.normalized(), db.normalized())) > 1e-12) continue;
+        std::optional<Segment> m;
+        if ((a.b - b.a).norm() <= tol) m = Segment{a.a, b.b};
+        else if ((b.b - a.a).norm() <= tol) m = Segment{b.a, a.b};
+        else if ((a.b - b.b).norm() <= tol) m = Segment{a.a, b.a};
+        else if ((a.a - b.a).norm() <= tol) m = Segment{b.b, a.b};
+        if (!m) continue;
+        segs[i] = *m;
+        segs.erase(segs.begin() + static_cast<std::ptrdiff_t>(j));
+        merged = true;
+      }
+  }
+  return segs;
+}
+
+}  // namespace
+
+bool Search::subsumed(const std::string& kind, const Goal& goal) {
+  const double tol = 1e-9 * scale_;
+  const auto inside = [&](const Vec2& q, const Segment& r) {  // relative interior
+    return distanceToSegment(q, r) <= tol && (q - r.a).norm() > tol && (q - r.b).norm() > tol;
+  };
+  const auto covers = [&](const BoundaryGoal& r) {
+    for (const Segment& g : goal.segments) {
+      bool in = false;
+      for (const Segment& run : r.runs) {
+        in = distanceToSegment(g.a, run) <= tol && distanceToSegment(g.b, run) <= tol;
+        if (in) break;
+      }
+      if (!in) return false;
+    }
+    for (const Vec2& q : goal.points) {
+      bool in = std::any_of(r.points.begin(), r.points.end(), [&](const Vec2& p) { return (p - q).norm() <= tol; });
+      for (const Segment& run : r.runs) in = in || inside(q, run);
+      if (!in) return false;
+    }
+    return true;
+  };
+  if (goal.closed) return false;  // only open goals (the planner's subgoals) are compared
+  std::vector<BoundaryGoal>& done = boundary_goals_[kind];
+  for (const BoundaryGoal& r : done)
+    if (covers(r)) return true;
+  done.push_back({collinearRuns(goal.segments, tol), goal.points});
+  return false;
 }
 
 namespace {
@@ -355,6 +516,10 @@ bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
     if (!boxInside(box, o.step.preimage.boundingBox(), tol)) return false;
     for (const Segment& c : n.good_contacts)
       if (!segmentCovered(c, o.good_contacts, tol)) return false;
+    for (const Vec2& v : n.good_vertices)
+      if (std::none_of(o.good_vertices.begin(), o.good_vertices.end(),
+                       [&](const Vec2& w) { return (v - w).norm() <= tol; }))
+        return false;
     return n.step.preimage.difference(o.step.preimage).empty();
   };
   for (const Node& o : nodes_)
@@ -362,6 +527,106 @@ bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
   for (const Node& o : kept)
     if (covers(o)) return true;
   return false;
+}
+
+std::optional<std::pair<PlanStatus, std::string>> Search::invalidStartOrGoal() const {
+  using R = std::pair<PlanStatus, std::string>;
+  if (p_.start_ball.difference(p_.cspace.free()).area() > 0.0)
+    return R{PlanStatus::kInvalidStart, "the start ball (centre " + format(p_.start) + ", radius " +
+                                            format(p_.start_radius) + ") is not wholly in free space"};
+  if (p_.goal_is_region && p_.goal.region.difference(p_.cspace.free()).area() > 0.0)
+    return R{PlanStatus::kInvalidGoal, "the goal region is not wholly in free space"};
+  if (p_.goal_is_region && !position_)
+    return R{PlanStatus::kInvalidGoal, "a goal region can only be recognized with position sensing"};
+  if (!p_.goal_is_region && !force_)
+    return R{PlanStatus::kInvalidGoal, "a goal edge can only be recognized with force sensing"};
+  if (p_.goal_is_region && positionSubgoal(p_.goal.region, p_.position_sensing).goal.empty())
+    return R{PlanStatus::kInvalidGoal, "the goal region is narrower than 4ε"};
+  return std::nullopt;
+}
+
+// Level 1: the final step into the goal.
+void Search::firstLevel(std::vector<Node>& level) {
+  if (p_.goal_is_region) {
+    const PositionSubgoal q = positionSubgoal(p_.goal.region, p_.position_sensing);
+    Termination term;
+    term.on = StopOn::kRegion;
+    Goal goal;
+    goal.region = q.goal;
+    PlanStep proto;
+    proto.stop = StopOn::kRegion;
+    proto.stop_region = q.watched;
+    proto.expected_region = q.terminal;
+    backprojectAll(-1, 1, term, goal, {}, proto, level);
+    return;
+  }
+  for (const StopOn on : {StopOn::kStick, StopOn::kContact}) {
+    Termination term;
+    term.on = on;
+    PlanStep proto;
+    proto.stop = on;
+    proto.expected_segments = p_.goal.segments;
+    backprojectAll(-1, 1, term, p_.goal, {}, proto, level);
+  }
+  if (!vision_) return;
+  alongSurfaceNodes(-1, 1, p_.goal.segments, level);  // Type II straight into the goal
+  if (!p_.camera) return;
+  // Goal-driven vision + force (paper §5): from contact on a surface the camera sees,
+  // converge on the goal.
+  std::vector<Segment> pieces;
+  try {
+    pieces = visionForceConvergence(p_);
+  } catch (const InputError&) {
+    return;  // the goal is not in view: no such action
+  }
+  if (totalLength(pieces) <= totalLength(p_.goal.segments) + 1e-9 * scale_) return;
+  Node n;
+  n.step.action = PlanStep::Action::kVisualCompliant;
+  n.step.stop = StopOn::kStick;
+  n.step.expected_segments = p_.goal.segments;
+  n.step.preimage_segments = pieces;
+  n.step.velocity = Vec2::Zero();
+  n.good_contacts = pieces;
+  n.size = totalLength(pieces);
+  level.push_back(std::move(n));
+}
+
+// The largest preimage of the level that contains the start ball.
+const Node* Search::best(const std::vector<Node>& level) const {
+  const Node* best = nullptr;
+  for (const Node& n : level)
+    if (n.step.action == PlanStep::Action::kMove && containsStart(n.step.preimage) &&
+        (!best || n.size > best->size))
+      best = &n;
+  return best;
+}
+
+// Keep the largest preimages that no explored one dominates, up to the beam (if any) and
+// the per-level cap. A node is dominated when an explored step's preimage contains its
+// preimage and its contact cells: whatever a previous step could achieve with it, it
+// achieves with the other, at the same or a smaller depth (sound, not a pruning).
+std::vector<Node> Search::keep(std::vector<Node> level) {
+  std::stable_sort(level.begin(), level.end(),
+                   [](const Node& a, const Node& b) { return a.size > b.size; });
+  const std::size_t cap = static_cast<std::size_t>(
+      o_.beam > 0 ? std::min(o_.beam, o_.max_level_nodes) : o_.max_level_nodes);
+  std::vector<Node> kept;
+  for (Node& n : level) {
+    if (timedOut()) break;
+    if (dominated(n, kept)) continue;
+    if (kept.size() >= cap) {
+      pruned_ = true;
+      break;
+    }
+    kept.push_back(std::move(n));
+  }
+  return kept;
+}
+
+std::string Search::prunedMessage() const {
+  return o_.beam > 0 ? "the beam (" + std::to_string(o_.beam) + " preimages per level) cut the search"
+                     : "the cap of " + std::to_string(o_.max_level_nodes) +
+                           " preimages per level cut the search";
 }
 
 Plan Search::run(const std::string& name) {
@@ -376,127 +641,45 @@ Plan Search::run(const std::string& name) {
     plan.planning_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0_).count();
     return plan;
   };
-  if (p_.start_ball.difference(p_.cspace.free()).area() > 0.0)
-    return finish(PlanStatus::kInvalidStart,
-                  "the start ball (centre " + format(p_.start) + ", radius " +
-                      format(p_.start_radius) + ") is not wholly in free space");
-  if (p_.goal_is_region && p_.goal.region.difference(p_.cspace.free()).area() > 0.0)
-    return finish(PlanStatus::kInvalidGoal, "the goal region is not wholly in free space");
-  if (p_.goal_is_region && !position_)
-    return finish(PlanStatus::kInvalidGoal,
-                  "a goal region can only be recognized with position sensing");
-
-  // Level 1: the final step into the goal.
+  if (const auto bad = invalidStartOrGoal()) return finish(bad->first, bad->second);
+  const auto timeout = [&] { return finish(PlanStatus::kTimeout, "the planning time budget ran out"); };
   std::vector<Node> level;
   try {
-    if (p_.goal_is_region) {
-      const PolygonSet region =
-          p_.position_sensing > 0.0 ? p_.goal.region.eroded(2.0 * p_.position_sensing) : p_.goal.region;
-      if (region.empty())
-        return finish(PlanStatus::kInvalidGoal, "the goal region is narrower than 4ε");
-      Termination term;
-      term.on = StopOn::kRegion;
-      Goal goal;
-      goal.region = region;
-      PlanStep proto;
-      proto.stop = StopOn::kRegion;
-      proto.stop_region = p_.position_sensing > 0.0 ? p_.goal.region.eroded(p_.position_sensing) : p_.goal.region;
-      proto.expected_region = region;
-      backprojectAll(-1, 1, term, goal, {}, proto, level);
-    } else {
-      if (!force_)
-        return finish(PlanStatus::kInvalidGoal, "a goal edge can only be recognized with force sensing");
-      for (const StopOn on : {StopOn::kStick, StopOn::kContact}) {
-        Termination term;
-        term.on = on;
-        PlanStep proto;
-        proto.stop = on;
-        proto.expected_segments = p_.goal.segments;
-        backprojectAll(-1, 1, term, p_.goal, {}, proto, level);
-      }
-      // Type II straight into the goal.
-      if (vision_) alongSurfaceNodes(-1, 1, p_.goal.segments, level);
-      // Goal-driven vision + force (paper §5): from contact on a surface the camera sees,
-      // converge on the goal.
-      if (vision_ && p_.camera) {
-        std::vector<Segment> pieces;
-        try {
-          pieces = visionForceConvergence(p_);
-        } catch (const InputError&) {
-          pieces.clear();  // the goal is not in view: no such action
-        }
-        if (totalLength(pieces) > totalLength(p_.goal.segments) + 1e-9 * scale_) {
-          Node n;
-          n.step.action = PlanStep::Action::kVisualCompliant;
-          n.step.stop = StopOn::kStick;
-          n.step.expected_segments = p_.goal.segments;
-          n.step.preimage_segments = pieces;
-          n.step.velocity = Vec2::Zero();
-          n.good_contacts = pieces;
-          n.size = totalLength(pieces);
-          level.push_back(std::move(n));
-        }
-      }
-    }
+    firstLevel(level);
   } catch (const InputError& e) {
     return finish(PlanStatus::kInvalidGoal, e.what());
   }
-
   for (int depth = 1;; ++depth) {
     plan.levels = depth;
     if (o_.progress) o_.progress(depth, level.size(), backprojections_);
-    // A level cut short by the time budget proves nothing.
-    const bool cut_short = timedOut();
-    // Found? The largest preimage at this depth that contains the start ball.
-    const Node* best = nullptr;
-    for (const Node& n : level)
-      if (n.step.action == PlanStep::Action::kMove && containsStart(n.step.preimage) &&
-          (!best || n.size > best->size))
-        best = &n;
-    if (best) {
-      plan.steps.push_back(best->step);
-      for (int k = best->parent; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent)
+    const bool cut_short = timedOut();  // a level cut short by the time budget proves nothing
+    if (const Node* b = best(level)) {
+      plan.steps.push_back(b->step);
+      for (int k = b->parent; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent)
         plan.steps.push_back(nodes_[static_cast<std::size_t>(k)].step);
       return finish(PlanStatus::kFound, "");
     }
-    if (cut_short) return finish(PlanStatus::kTimeout, "the planning time budget ran out");
-    if (level.empty())
-      return finish(pruned_ ? PlanStatus::kStepLimit : PlanStatus::kInfeasible,
-                    pruned_ ? "no plan found; the search was pruned (beam " +
-                                  std::to_string(o_.beam) + ")"
-                            : "no recognizable subgoal is left: no plan exists within the action set");
-    if (depth >= max_steps_)
-      return finish(PlanStatus::kStepLimit,
-                    "no plan within " + std::to_string(max_steps_) + " steps");
-    if (timedOut()) return finish(PlanStatus::kTimeout, "the planning time budget ran out");
-    // Keep the largest preimages that no explored one dominates (a beam). A node is
-    // dominated when an explored step's preimage contains its preimage and its contact
-    // cells: whatever a previous step could achieve with it, it achieves with the other.
-    std::stable_sort(level.begin(), level.end(),
-                     [](const Node& a, const Node& b) { return a.size > b.size; });
-    std::vector<Node> kept;
-    for (Node& n : level) {
-      if (dominated(n, kept)) continue;
-      if (kept.size() >= static_cast<std::size_t>(o_.beam)) {
-        pruned_ = true;
-        break;
-      }
-      kept.push_back(std::move(n));
+    if (cut_short) return timeout();
+    if (depth < max_steps_) level = keep(std::move(level));
+    if (timedOut()) return timeout();
+    if (level.empty() || depth >= max_steps_) {
+      if (pruned_) return finish(PlanStatus::kPruned, "no plan found, and nothing is proven: " + prunedMessage());
+      if (level.empty())
+        return finish(PlanStatus::kInfeasible,
+                      "every new preimage is contained in one already explored: no plan exists "
+                      "within the action set and candidate directions up to " +
+                          std::to_string(depth) + " step(s)");
+      return finish(PlanStatus::kStepLimit, "no plan within " + std::to_string(max_steps_) +
+                                                " steps (proven for the action set and candidate "
+                                                "directions)");
     }
-    level = std::move(kept);
-    if (level.empty())
-      return finish(pruned_ ? PlanStatus::kStepLimit : PlanStatus::kInfeasible,
-                    pruned_ ? "no plan found; the search was pruned (beam " +
-                                  std::to_string(o_.beam) + ")"
-                            : "every new preimage is contained in one already explored: no "
-                              "plan exists within the action set");
     const std::size_t first = nodes_.size();
     for (Node& n : level) nodes_.push_back(std::move(n));
     level.clear();
     found_ = false;
     for (std::size_t i = first; i < nodes_.size() && !found_; ++i) {
       expand(static_cast<int>(i), level);
-      if (timedOut()) return finish(PlanStatus::kTimeout, "the planning time budget ran out");
+      if (timedOut()) return timeout();
     }
   }
 }

@@ -1,6 +1,7 @@
 // Pieces of segments: clipping to a region, total length, thin rectangles (planner helpers).
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "planner_internal.h"
@@ -80,6 +81,42 @@ PolygonSet thicken(const std::vector<Segment>& segments, double half_width) {
     rects.push_back(Polygon({a - n, b - n, b + n, a + n}, "surface piece"));
   }
   return PolygonSet::unionOf(rects);
+}
+
+PositionSubgoal positionSubgoal(const PolygonSet& region, double epsilon) {
+  if (epsilon <= 0.0) return {region, region, region};
+  PositionSubgoal q;
+  q.watched = region.eroded(epsilon / std::cos(std::numbers::pi / 32));
+  if (q.watched.empty()) return q;
+  q.goal = q.watched.eroded(epsilon);
+  q.terminal = q.watched.dilated(epsilon);
+  return q;
+}
+
+Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double theta,
+                         double travel) {
+  const Vec2 u = d.normalized();
+  const double len = std::max(travel, 1e-12) / std::cos(theta);
+  const Vec2 left = rotated(u, theta) * len, right = rotated(u, -theta) * len;
+  std::vector<Vec2> cloud;
+  for (const Vec2& p : pts) cloud.insert(cloud.end(), {p, Vec2(p + left), Vec2(p + right)});
+  // Andrew's monotone chain: the hull counter-clockwise, collinear points dropped.
+  std::sort(cloud.begin(), cloud.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::vector<Vec2> hull(2 * cloud.size());
+  std::size_t k = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t floor = k;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const Vec2& q = pass == 0 ? cloud[i] : cloud[cloud.size() - 1 - i];
+      while (k >= floor + 2 && cross2(hull[k - 1] - hull[k - 2], q - hull[k - 2]) <= 0.0) --k;
+      hull[k++] = q;
+    }
+    --k;  // the last point starts the other chain
+  }
+  hull.resize(k);
+  return Polygon(hull, "release widening");
 }
 
 }  // namespace viscon::planning_detail

@@ -162,5 +162,83 @@ TEST(Backprojection, RejectsBadInput) {
   EXPECT_THROW(backproject(cs, bad, term, goal), InputError);
 }
 
+// Release (contact lost) on a unit box [0,1]², frictionless, command at 100° ± 5°: from the
+// right of the box every trajectory meets the side x = 1 between its corners, slides up and
+// loses contact at the convex corner (1, 1). From (1 + a, y) it meets the side at
+// y + a·r with r = dy/|dx| anywhere in [cot 15°, cot 5°], so the strong set is the triangle
+// a >= 0, y + a·cot 5° <= 1, y + a·cot 15° >= 0: base 1 on the side, apex at
+// a* = 1 / (cot 5° − cot 15°).
+TEST(Backprojection, ReleaseAtConvexCornerGivesTriangle) {
+  const CSpace cs(Box(Vec2(-3, -3), Vec2(3, 3)), {Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}})},
+                  std::nullopt);
+  MotionModel m;
+  m.velocity = Vec2(std::cos(100 * kDeg), std::sin(100 * kDeg));
+  m.cone_half_angle = 5 * kDeg;
+  Termination term;
+  term.on = StopOn::kRelease;
+  Goal goal;
+  goal.points = {Vec2(1, 1)};
+  const Backprojection b = backproject(cs, m, term, goal);
+  const double cot5 = 1 / std::tan(5 * kDeg), cot15 = 1 / std::tan(15 * kDeg);
+  const double apex = 1 / (cot5 - cot15);
+  EXPECT_NEAR(b.strong.area(), 0.5 * apex, 1e-9);
+  EXPECT_TRUE(b.strong.contains(Vec2(1.05, 0.3)));
+  EXPECT_FALSE(b.strong.contains(Vec2(1.05, 1 - 0.05 * cot5 + 0.01)));
+  EXPECT_FALSE(b.strong.contains(Vec2(1.05, -0.05 * cot15 - 0.01)));
+  // The side is good (it slides up to the corner), the top is not (the cone leaves it at
+  // once, away from G), and so is the corner itself. So is the lower corner: a slide along
+  // the bottom is feasible there too, but the damper takes the faster slide, up the side
+  // (speed sin φ ≥ 0.96 against |cos φ| ≤ 0.26).
+  bool side_good = false, top_good = false;
+  for (const BoundaryPiece& p : b.boundary) {
+    const Vec2 mid = 0.5 * (p.segment.a + p.segment.b);
+    if (std::abs(mid.x() - 1) < 1e-9 && mid.y() > 0 && mid.y() < 1) side_good = side_good || p.good;
+    if (std::abs(mid.y() - 1) < 1e-9 && mid.x() > 0 && mid.x() < 1) top_good = top_good || p.good;
+  }
+  EXPECT_TRUE(side_good);
+  EXPECT_FALSE(top_good);
+  const auto has = [&](const Vec2& q) {
+    for (const Vec2& v : b.good_vertices)
+      if ((v - q).norm() < 1e-9) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(Vec2(1, 1)));
+  EXPECT_TRUE(has(Vec2(1, 0)));
+  // With the release required at (0, 0) instead: from below the box every trajectory meets
+  // the bottom, slides left and leaves at (0, 0); from the right of the box none succeeds.
+  goal.points = {Vec2(0, 0)};
+  const Backprojection other = backproject(cs, m, term, goal);
+  EXPECT_TRUE(other.strong.contains(Vec2(0.5, -0.5)));
+  EXPECT_FALSE(other.strong.contains(Vec2(1.05, 0.3)));
+  EXPECT_FALSE(other.strong.contains(Vec2(0.5, 1.5)));
+}
+
+// Release with lift-off on an edge: command straight up ± 5° on the side x = 1 of the box.
+// Some velocities leave the side at once, so from the side the release ends on it (goal:
+// the whole side, closed); from free space some trajectories never touch it (they go up to
+// the bounds), so no face succeeds.
+TEST(Backprojection, ReleaseLiftOffOnEdge) {
+  const CSpace cs(Box(Vec2(-3, -3), Vec2(3, 3)), {Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}})},
+                  std::nullopt);
+  MotionModel m;
+  m.velocity = Vec2(0, 1);
+  m.cone_half_angle = 5 * kDeg;
+  Termination term;
+  term.on = StopOn::kRelease;
+  Goal goal;
+  goal.segments = {Segment{Vec2(1, 0), Vec2(1, 1)}};
+  const Backprojection b = backproject(cs, m, term, goal);
+  EXPECT_EQ(b.strong.area(), 0.0);
+  bool side_good = false;
+  for (const BoundaryPiece& p : b.boundary)
+    if (std::abs(p.segment.a.x() - 1) < 1e-9 && std::abs(p.segment.b.x() - 1) < 1e-9)
+      side_good = side_good || p.good;
+  EXPECT_TRUE(side_good);
+  // A goal point mid-edge that is not on an edge is rejected.
+  Goal off;
+  off.points = {Vec2(2, 2)};
+  EXPECT_THROW(backproject(cs, m, term, off), InputError);
+}
+
 }  // namespace
 }  // namespace viscon

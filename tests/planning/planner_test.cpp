@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <numbers>
+
 #include <string>
 
+#include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/planning/backprojection.h"
@@ -170,11 +174,25 @@ TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
   EXPECT_EQ(vision.steps.back().stop, StopOn::kStick);
   PlannerOptions force;
   force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
-  force.beam = 8;  // enough to show it; `viscon plan --sensing force,position --beam 32` searches all 8 levels
   force.timeout_s = 3600.0;
   const Plan f = plan(scene, force);
-  if (f.status == PlanStatus::kFound) EXPECT_GE(f.steps.size(), 5u);
-  else EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
+  ASSERT_EQ(f.status, PlanStatus::kFound) << f.message;
+  checkChain(scene, f);
+  EXPECT_GE(f.steps.size(), vision.steps.size());
+  for (const PlanStep& s : f.steps) {
+    std::string what = s.stop == StopOn::kRelease ? "release" : s.stop == StopOn::kStick ? "stick"
+                       : s.stop == StopOn::kContact ? "contact" : s.stop == StopOn::kRegion ? "region" : "?";
+    std::printf("force-only step: v = (%.4f, %.4f), until %s, preimage area %.4f\n", s.velocity.x(),
+                s.velocity.y(), what.c_str(), s.preimage.area());
+  }
+  std::printf("force-only: %zu steps, %zu backprojections, %.0f ms; vision: %zu steps, %zu, %.0f ms\n",
+              f.steps.size(), f.backprojections, f.planning_ms, vision.steps.size(),
+              vision.backprojections, vision.planning_ms);
+  // Its third step from the end slides up the block's side until contact is lost at the
+  // block's convex corner.
+  bool releases = false;
+  for (const PlanStep& s : f.steps) releases = releases || s.stop == StopOn::kRelease;
+  EXPECT_TRUE(releases);
 }
 
 // Fig. 4: the one-step preimage grows with goal-driven vision + force, and the planner uses
@@ -207,6 +225,46 @@ TEST(Planner, TimeoutIsReported) {
   o.timeout_s = 1e-3;
   const Plan p = plan(scene, o);
   EXPECT_EQ(p.status, PlanStatus::kTimeout);
+}
+
+}  // namespace
+}  // namespace viscon
+
+namespace viscon {
+namespace {
+
+// Fig. 3's force-only chain by hand (the paper's strategy, frictionless): stick on the hole's
+// bottom coming down-left across the block's top; before it, slide up the block's right side
+// and lose contact at its convex corner (0.35, 0.4); before that, stick in the concave corner
+// (0.35, 0) of the side and the table. Each step's backprojection must contain what the
+// previous one ends in.
+TEST(Planner, Fig3ForceOnlyChainByHand) {
+  const Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene;
+  const PlanningProblem p = makeProblem(scene);
+  MotionModel m = p.motion;
+  m.cone_half_angle += 0.5 * std::numbers::pi / 180;
+  const auto dir = [](double deg) {
+    return Vec2(std::cos(deg * std::numbers::pi / 180), std::sin(deg * std::numbers::pi / 180));
+  };
+  Termination stick;
+  stick.on = StopOn::kStick;
+  m.velocity = dir(-151.875);
+  const Backprojection last = backproject(p.cspace, m, stick, p.goal);
+  std::printf("last: area %.4f, %zu good vertices\n", last.strong.area(), last.good_vertices.size());
+  for (const Vec2& v : last.good_vertices) std::printf("  good vertex %s\n", format(v).c_str());
+  for (const BoundaryPiece& b : last.boundary)
+    if (b.good) std::printf("  good piece %s %s\n", format(b.segment.a).c_str(), format(b.segment.b).c_str());
+  EXPECT_TRUE(last.strong.contains(Vec2(0.3, 0.45)));
+  Termination release;
+  release.on = StopOn::kRelease;
+  Goal corner;
+  corner.points = {Vec2(0.35, 0.4)};
+  m.velocity = dir(106.875);
+  const Backprojection up = backproject(p.cspace, m, release, corner);
+  std::printf("up: area %.4f\n", up.strong.area());
+  for (const BoundaryPiece& b : up.boundary)
+    if (b.good) std::printf("  good piece %s %s\n", format(b.segment.a).c_str(), format(b.segment.b).c_str());
+  for (const Vec2& v : up.good_vertices) std::printf("  good vertex %s\n", format(v).c_str());
 }
 
 }  // namespace

@@ -89,9 +89,14 @@ struct Goal {
   std::vector<Segment> segments;
   /// A closed region (kRegion).
   PolygonSet region;
-  /// kRelease: single boundary points (vertices) where losing contact is in G, besides the
-  /// closed boundary `segments`.
+  /// Single boundary points (vertices) in G, besides the `segments` (contact, stick,
+  /// release goals).
   std::vector<Vec2> points;
+  /// Boundary goals: whether the segments' end points belong to G. false: only their
+  /// relative interiors (and the `points`) do — the planner's subgoals, whose pieces come
+  /// from a backprojection whose end vertices may fail (a convex corner where the damper
+  /// slides off); it lists the vertices that succeed in `points`.
+  bool closed = true;
 };
 
 }  // namespace viscon
