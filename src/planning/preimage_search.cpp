@@ -8,6 +8,7 @@
 #include <optional>
 #include <map>
 #include <set>
+#include <unordered_map>
 #include <sstream>
 
 #include "planner_internal.h"
@@ -32,7 +33,37 @@ struct Node {
   std::vector<Segment> good_contacts;
   // Contact vertices from which this step succeeds (a release may end at a single point).
   std::vector<Vec2> good_vertices;
+  std::optional<Box> box;  // of the 2-D preimage (kMove)
 };
+
+// Does the closed convex polygon w lie in the closed region? Its edges lie in the region
+// (exact) and no ring of the region's boundary reaches into its interior.
+// `firsts`: one vertex of every ring of the region's boundary; `box`: its bounding box.
+struct RegionProbe {
+  // The box is grown a little: the set's rounded box may lie inside its exact one.
+  explicit RegionProbe(const PolygonSet& r)
+      : region(r), box(r.boundingBox().expanded(1e-9 * (1.0 + r.boundingBox().hi().norm() +
+                                                          r.boundingBox().lo().norm()))) {
+    for (const PolygonWithHoles& p : r.polygons()) {
+      firsts.push_back(p.outer().vertex(0));
+      for (const Polygon& h : p.holes()) firsts.push_back(h.vertex(0));
+    }
+  }
+  const PolygonSet& region;
+  Box box;
+  std::vector<Vec2> firsts;
+};
+
+bool convexInside(const Polygon& w, const RegionProbe& r) {
+  for (const Vec2& v : w.vertices())
+    if (r.box.locate(v) == Containment::kOutside) return false;
+  for (std::size_t i = 0; i < w.size(); ++i)
+    if (r.region.classifySegment(w.vertex(i), w.vertex(i + 1)) != SegmentPlacement::kInside)
+      return false;
+  for (const Vec2& q : r.firsts)
+    if (w.locate(q) == Containment::kInside) return false;
+  return true;
+}
 
 class Search {
  public:
@@ -82,6 +113,9 @@ class Search {
   };
   bool subsumed(const std::string& kind, const Goal& goal);
   std::map<std::string, std::vector<BoundaryGoal>> boundary_goals_;
+  // Release widenings: whether a lift-off set's widening along a direction is free.
+  std::optional<RegionProbe> free_probe_;
+  std::unordered_map<std::string, bool> free_widening_;
   bool dominated(const Node& n, const std::vector<Node>& kept) const;
   std::optional<std::pair<PlanStatus, std::string>> invalidStartOrGoal() const;
   void firstLevel(std::vector<Node>& level);
@@ -151,7 +185,9 @@ void Search::backprojectOne(int parent, int depth, const Termination& term, cons
       if (z.zone.classifySegment(piece.a, piece.b) != SegmentPlacement::kOutside) return false;
     return true;
   };
+  if (n.step.preimage.empty()) return;
   n.size = n.step.preimage.area();
+  n.box = n.step.preimage.boundingBox();
   for (const BoundaryPiece& piece : b.boundary)
     if (piece.good && (piece.segment.b - piece.segment.a).norm() > 1e-9 * scale_ &&
         outsideBands(piece.segment))
@@ -402,6 +438,8 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
   for (const Vec2& v : parent.good_vertices) id.push_back(Segment{v, v});
   if (!fresh(key("release", -1, id, 0.0))) return;
   const PolygonSet& pre = parent.step.preimage;
+  const RegionProbe pre_probe(pre);
+  if (!free_probe_) free_probe_.emplace(p_.cspace.free());
   const double travel = kReleaseTravelFraction * scale_;
   const double tol = 1e-9 * scale_;
   Termination term;
@@ -414,8 +452,15 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
     std::vector<Polygon> widened;
     const auto keep = [&](std::vector<Vec2> pts) {
       Polygon w = releaseWidening(pts, d, p_.motion.cone_half_angle, travel);
-      const PolygonSet ws(w);
-      if (!ws.difference(pre).empty() || !ws.difference(p_.cspace.free()).empty()) return false;
+      if (!convexInside(w, pre_probe)) return false;
+      // In free space: the same lift-off set and direction recur across nodes.
+      std::ostringstream k;
+      k.precision(17);
+      for (const Vec2& q : pts) k << q.x() << ',' << q.y() << ';';
+      k << d.x() << ',' << d.y();
+      const auto [it, inserted] = free_widening_.try_emplace(k.str(), false);
+      if (inserted) it->second = convexInside(w, *free_probe_);
+      if (!it->second) return false;
       widened.push_back(std::move(w));
       return true;
     };
@@ -510,10 +555,9 @@ bool boxInside(const Box& a, const Box& b, double tol) {
 bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
   if (n.step.action != PlanStep::Action::kMove) return false;  // 1-D nodes: by key only
   const double tol = 1e-9 * scale_;
-  const Box box = n.step.preimage.boundingBox();
   const auto covers = [&](const Node& o) {
     if (o.step.action != PlanStep::Action::kMove || o.size < n.size) return false;
-    if (!boxInside(box, o.step.preimage.boundingBox(), tol)) return false;
+    if (!n.box || !o.box || !boxInside(*n.box, *o.box, tol)) return false;
     for (const Segment& c : n.good_contacts)
       if (!segmentCovered(c, o.good_contacts, tol)) return false;
     for (const Vec2& v : n.good_vertices)
