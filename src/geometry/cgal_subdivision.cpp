@@ -5,6 +5,7 @@
 #include <CGAL/Arrangement_2.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -36,7 +37,109 @@ struct CurveInfo {
   bool region = false;
   int id = 0;  // region index or label
   cg::Point a, b;
+  // The supporting line in doubles, when it has such a description: through the double
+  // points from and to (kSegment), or through from along the double direction to (kRay,
+  // exact: a ray's end is from + length · to). For the intersections' intervals.
+  enum Line : char { kNone, kSegment, kRay } line = kNone;
+  Vec2 from = Vec2::Zero(), to = Vec2::Zero();
 };
+
+bool isDoublePoint(const cg::Point& p) { return cg::SweepTraits::isDoublePoint(p); }
+Vec2 doublesOf(const cg::Point& p) {
+  const auto& a = CGAL::approx(p);
+  return Vec2(a.x().inf(), a.y().inf());
+}
+CurveInfo segmentCurve(bool region, int id, const cg::Point& a, const cg::Point& b) {
+  CurveInfo c{region, id, a, b};
+  if (isDoublePoint(a) && isDoublePoint(b)) {
+    c.line = CurveInfo::kSegment;
+    c.from = doublesOf(a);
+    c.to = doublesOf(b);
+  }
+  return c;
+}
+
+// Enclosures in extended precision (x87 long double, 64-bit significand) with outward
+// rounding: every operation runs with the FPU rounding upward, lower bounds through
+// negation (−((−a) · b) rounds a · b down).
+struct Wide {
+  long double lo, hi;
+};
+// Hides a value from the optimiser: it assumes rounding to nearest, where −((−a) · b) is
+// a · b, and would fold the negations away.
+long double opaque(long double v) {
+  asm volatile("" : "+m"(v));
+  return v;
+}
+Wide wide(double x) { return {x, x}; }
+Wide operator+(const Wide& a, const Wide& b) { return {-(opaque(-a.lo) - b.lo), a.hi + b.hi}; }
+Wide operator-(const Wide& a, const Wide& b) { return {-(opaque(-a.lo) + b.hi), a.hi - b.lo}; }
+Wide operator*(const Wide& a, const Wide& b) {
+  const long double p[4][2] = {{a.lo, b.lo}, {a.lo, b.hi}, {a.hi, b.lo}, {a.hi, b.hi}};
+  Wide r{std::numeric_limits<long double>::infinity(), -std::numeric_limits<long double>::infinity()};
+  for (const auto& f : p) {
+    r.lo = std::min(r.lo, -(opaque(-f[0]) * f[1]));
+    r.hi = std::max(r.hi, f[0] * f[1]);
+  }
+  return r;
+}
+// Precondition: b does not contain 0.
+Wide operator/(const Wide& a, const Wide& b) {
+  return a * Wide{-(opaque(-1.0L) / b.hi), 1.0L / b.lo};
+}
+
+// The intersection of the supporting lines of two curves with double descriptions, p1 + s d1
+// with s = cross(p2 − p1, d2) / cross(d1, d2), enclosed in extended precision; false when the
+// lines may be parallel. Must run with the FPU rounding upward (see roundedMeet); kept out of
+// line so that no floating-point operation moves across the rounding-mode changes.
+[[gnu::noinline]] bool meetUpward(const CurveInfo& c1, const CurveInfo& c2, Wide& x, Wide& y) {
+  const auto direction = [](const CurveInfo& c, Wide& dx, Wide& dy) {
+    if (c.line == CurveInfo::kRay) {
+      dx = wide(c.to.x()), dy = wide(c.to.y());
+    } else {
+      dx = wide(c.to.x()) - wide(c.from.x()), dy = wide(c.to.y()) - wide(c.from.y());
+    }
+  };
+  Wide d1x, d1y, d2x, d2y;
+  direction(c1, d1x, d1y);
+  direction(c2, d2x, d2y);
+  const Wide den = d1x * d2y - d1y * d2x;
+  if (!(den.lo > 0.0L || den.hi < 0.0L)) return false;
+  const Wide px = wide(c1.from.x()), py = wide(c1.from.y());
+  const Wide wx = wide(c2.from.x()) - px, wy = wide(c2.from.y()) - py;
+  const Wide t = (wx * d2y - wy * d2x) / den;
+  x = px + t * d1x;
+  y = py + t * d1y;
+  return true;
+}
+
+// v rounded toward zero to a double: the exact kernel's conversion of a rational
+// (mpq_get_d), which the reference mode uses.
+double towardZero(long double v) {
+  double d = static_cast<double>(v);
+  if (std::fabs(static_cast<long double>(d)) > std::fabs(v)) d = std::nextafter(d, 0.0);
+  return d + 0.0;  // no −0
+}
+
+// The exact intersection of two curves' supporting lines rounded toward zero, when the
+// extended-precision enclosure decides it: the rounding is monotone, so if both ends of an
+// enclosure round to the same double, so does the exact value. False when the lines may be
+// parallel or a coordinate lies too close to a double.
+bool roundedMeet(const CurveInfo& c1, const CurveInfo& c2, Vec2& out) {
+  if (c1.line == CurveInfo::kNone || c2.line == CurveInfo::kNone) return false;
+  Wide x, y;
+  const int mode = std::fegetround();
+  std::fesetround(FE_UPWARD);
+  const bool ok = meetUpward(c1, c2, x, y);
+  std::fesetround(mode);
+  asm volatile("" ::: "memory");  // the roundings below happen after the mode is restored
+  if (!ok) return false;
+  const double x0 = towardZero(x.lo), x1 = towardZero(x.hi);
+  const double y0 = towardZero(y.lo), y1 = towardZero(y.hi);
+  if (x0 != x1 || y0 != y1) return false;
+  out = Vec2(x0, y0);
+  return true;
+}
 
 }  // namespace
 
@@ -76,7 +179,7 @@ void addRegion(Subdivision::Impl& impl, const PolygonSet& region, int r) {
   const auto ring = [&](const cg::Polygon& poly) {
     // Outer boundaries are CCW and holes CW in CGAL: either way the region is on the left.
     for (auto e = poly.edges_begin(); e != poly.edges_end(); ++e)
-      impl.curves.push_back(CurveInfo{true, r, e->source(), e->target()});
+      impl.curves.push_back(segmentCurve(true, r, e->source(), e->target()));
   };
   for (const cg::PolygonWithHoles& p : pieces) {
     ring(p.outer_boundary());
@@ -103,38 +206,43 @@ void Subdivision::Impl::build() {
   }
 }
 
-// A vertex's coordinates as doubles without its exact value where that is certain: a
-// coordinate whose interval approximation is a single value is exact; so is x on a
-// vertical input curve whose end points have one double x (y likewise on horizontal
-// ones: the bounds' sides, so that "on the bounds" stays an exact comparison); otherwise
-// an interval at most 64u |x| wide gives its midpoint, within 33u |x| of the exact value
-// (an intersection's interval is typically a few dozen u wide).
-// Only when neither holds is the exact value evaluated and rounded to nearest.
+// A vertex's exact coordinates rounded to doubles as the exact kernel rounds them (toward
+// zero), found without exact numbers where that is certain: a coordinate whose
+// interval approximation is a single value is exact; so is x on a vertical input curve
+// whose end points have one double x (y likewise on horizontal ones, such as the bounds'
+// sides); and a vertex on two input curves with double descriptions (input segments with
+// double end points, rays from double points) is their lines' intersection, rounded from
+// an extended-precision enclosure (roundedMeet). Only otherwise is the exact value
+// evaluated and rounded.
 template <class Vertex>
 Vec2 Subdivision::Impl::filteredDoubles(const Vertex& v, const std::vector<double>& vertical_x,
                                         const std::vector<double>& horizontal_y) const {
   const auto& a = CGAL::approx(v->point());
   bool x_known = a.x().is_point(), y_known = a.y().is_point();
   double x = a.x().inf(), y = a.y().inf();
-  if ((!x_known || !y_known) && !v->is_isolated()) {
-    auto c = v->incident_halfedges();
-    const auto end = c;
-    do {
-      for (auto d = c->curve().data().begin(); d != c->curve().data().end(); ++d) {
-        const auto i = static_cast<std::size_t>(*d);
-        if (!x_known && !std::isnan(vertical_x[i])) x = vertical_x[i], x_known = true;
-        if (!y_known && !std::isnan(horizontal_y[i])) y = horizontal_y[i], y_known = true;
-      }
-    } while (++c != end && !(x_known && y_known));
+  if ((x_known && y_known) || v->is_isolated()) return x_known && y_known ? Vec2(x, y) : cg::toVec(v->point());
+  std::size_t ids[4];
+  std::size_t n = 0;
+  auto c = v->incident_halfedges();
+  const auto end = c;
+  do {
+    for (auto d = c->curve().data().begin(); d != c->curve().data().end(); ++d) {
+      const auto i = static_cast<std::size_t>(*d);
+      if (!x_known && !std::isnan(vertical_x[i])) x = vertical_x[i], x_known = true;
+      if (!y_known && !std::isnan(horizontal_y[i])) y = horizontal_y[i], y_known = true;
+    }
+    const auto first = static_cast<std::size_t>(*c->curve().data().begin());
+    if (n < 4 && curves[first].line != CurveInfo::kNone) ids[n++] = first;
+  } while (++c != end);
+  for (std::size_t k = 0; k < n && !(x_known && y_known); ++k) {
+    for (std::size_t l = k + 1; l < n; ++l) {
+      Vec2 meet;
+      if (ids[k] == ids[l] || !roundedMeet(curves[ids[k]], curves[ids[l]], meet)) continue;
+      if (!x_known) x = meet.x(), x_known = true;
+      if (!y_known) y = meet.y(), y_known = true;
+      break;
+    }
   }
-  const auto midpoint = [](const CGAL::Interval_nt<false>& i, double& out) {
-    const double m = std::max(std::abs(i.inf()), std::abs(i.sup()));
-    if (!(i.sup() - i.inf() <= 64.0 * kUnit * m)) return false;
-    out = 0.5 * (i.inf() + i.sup());
-    return true;
-  };
-  if (!x_known) x_known = midpoint(a.x(), x);
-  if (!y_known) y_known = midpoint(a.y(), y);
   if (x_known && y_known) return Vec2(x, y);
   return cg::toVec(v->point());
 }
@@ -324,7 +432,7 @@ Subdivision::Subdivision(std::span<const PolygonSet> regions,
       throw InputError("subdivision: segment " + std::to_string(i) + " has equal end points " +
                        format(s.a));
     if (segments[i].label < 0) throw InputError("subdivision: segment labels must be >= 0");
-    impl->curves.push_back(CurveInfo{false, segments[i].label, cg::toCgal(s.a), cg::toCgal(s.b)});
+    impl->curves.push_back(segmentCurve(false, segments[i].label, cg::toCgal(s.a), cg::toCgal(s.b)));
   }
   impl->build();
   impl_ = std::move(impl);
@@ -344,7 +452,13 @@ Subdivision Subdivision::withRays(std::span<const VertexRay> rays) const {
     if (ray.label < 0) throw InputError("subdivision: ray labels must be >= 0");
     const cg::Point& p = impl_->points[ray.vertex];
     const Vector d(ray.direction.x(), ray.direction.y());
-    impl->curves.push_back(CurveInfo{false, ray.label, p, p + d * cg::Kernel::FT(ray.length)});
+    CurveInfo c{false, ray.label, p, p + d * cg::Kernel::FT(ray.length)};
+    if (isDoublePoint(p)) {
+      c.line = CurveInfo::kRay;
+      c.from = doublesOf(p);
+      c.to = ray.direction;
+    }
+    impl->curves.push_back(std::move(c));
   }
   impl->build();
   return Subdivision(std::shared_ptr<const Impl>(std::move(impl)));
@@ -371,17 +485,16 @@ std::size_t Subdivision::next(std::size_t h) const { return impl_->he_next[h]; }
 namespace {
 
 // A floating-point filter for the sign of a 2x2 determinant or dot product of (b − a) and
-// d, with a and b within 33u of exact points per coordinate (u = 2^-53; see
-// filteredDoubles): each coordinate of b − a is off by at most 66u max(|a|, |b|) plus
-// u |b − a| (the subtraction), and the products and the sum add a few u of the result's
-// magnitude.
-// The bound below is larger than that; when the value is within it, the exact kernel decides.
+// d, with a and b exact points rounded to doubles (error < 1 ulp): each coordinate of b − a is off by
+// at most 2 ulp of max(|a|, |b|) (rounding of a and b) plus 1 ulp (the subtraction), and
+// the products and the sum add a few ulp of the result's magnitude. The bound below is
+// several times that; when the value is within it, the exact kernel decides.
 
 std::optional<int> filteredSign(const Vec2& a, const Vec2& b, const Vec2& d, bool det) {
   const Vec2 e = b - a;
   const double v = det ? e.x() * d.y() - e.y() * d.x() : e.x() * d.x() + e.y() * d.y();
   const double m = std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())});
-  const double bound = 128.0 * kUnit * (m * (std::abs(d.x()) + std::abs(d.y())) +
+  const double bound = 16.0 * kUnit * (m * (std::abs(d.x()) + std::abs(d.y())) +
                                        std::abs(e.x() * d.y()) + std::abs(e.y() * d.x()) +
                                        std::abs(e.x() * d.x()) + std::abs(e.y() * d.y()));
   if (v > bound) return 1;
@@ -390,7 +503,7 @@ std::optional<int> filteredSign(const Vec2& a, const Vec2& b, const Vec2& d, boo
 }
 
 // The same filter for cross(b1 − a1, b2 − a2) with all four points rounded: each computed
-// difference e is off from the exact one by at most u·|e| + 66u·m (m: the larger end-point
+// difference e is off from the exact one by at most u·|e| + 4u·m (m: the larger end-point
 // coordinate), and the bound covers the first-order terms of both factors, their product
 // and the rounding of the determinant, with a factor of 4 to spare.
 std::optional<int> filteredTurn(const Vec2& a1, const Vec2& b1, const Vec2& a2, const Vec2& b2) {
@@ -398,8 +511,8 @@ std::optional<int> filteredTurn(const Vec2& a1, const Vec2& b1, const Vec2& a2, 
   const double v = e1.x() * e2.y() - e1.y() * e2.x();
   const double m1 = std::max({std::abs(a1.x()), std::abs(a1.y()), std::abs(b1.x()), std::abs(b1.y())});
   const double m2 = std::max({std::abs(a2.x()), std::abs(a2.y()), std::abs(b2.x()), std::abs(b2.y())});
-  const double d1x = kUnit * (std::abs(e1.x()) + 66.0 * m1), d1y = kUnit * (std::abs(e1.y()) + 66.0 * m1);
-  const double d2x = kUnit * (std::abs(e2.x()) + 66.0 * m2), d2y = kUnit * (std::abs(e2.y()) + 66.0 * m2);
+  const double d1x = kUnit * (std::abs(e1.x()) + 4.0 * m1), d1y = kUnit * (std::abs(e1.y()) + 4.0 * m1);
+  const double d2x = kUnit * (std::abs(e2.x()) + 4.0 * m2), d2y = kUnit * (std::abs(e2.y()) + 4.0 * m2);
   const double bound =
       4.0 * (d1x * std::abs(e2.y()) + d1y * std::abs(e2.x()) + d2y * std::abs(e1.x()) +
              d2x * std::abs(e1.y()) + d1x * d2y + d1y * d2x +

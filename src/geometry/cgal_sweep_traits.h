@@ -118,23 +118,23 @@ class SweepTraits : public CurveTraits {
     template <typename OutputIterator>
     OutputIterator operator()(const X_monotone_curve_2& c1, const X_monotone_curve_2& c2,
                               OutputIterator oi) const {
-      using Point = std::pair<Point_2, Multiplicity>;
-      using Result = boost::variant<Point, X_monotone_curve_2>;
+      using Hit = std::pair<Point_2, Multiplicity>;
+      using Result = boost::variant<Hit, X_monotone_curve_2>;
       if (const Point_2* common = t_.commonEnd(c1, c2)) {
-        *oi++ = Result(Point(*common, 1));
+        *oi++ = Result(Hit(*common, 1));
         return oi;
       }
       const std::uint64_t key = lineKey(c1, c2);
       if (const auto it = t_.meet_.find(key); it != t_.meet_.end()) {
         // The supporting lines meet only there: the pieces meet there or nowhere.
         if (t_.inRange(c1, it->second) && t_.inRange(c2, it->second))
-          *oi++ = Result(Point(it->second, 1));
+          *oi++ = Result(Hit(it->second, 1));
         return oi;
       }
       std::vector<Result> found;
       t_.Base::intersect_2_object()(c1, c2, std::back_inserter(found));
       if (found.size() == 1) {
-        if (const Point* p = boost::get<Point>(&found.front())) {
+        if (const Hit* p = boost::get<Hit>(&found.front())) {
           t_.meet_.emplace(key, p->first);
           t_.origin_.emplace(p->first.id(), key);
         }

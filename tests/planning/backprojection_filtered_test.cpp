@@ -1,9 +1,10 @@
 // The filtered arrangement (SubdivisionMode::kFiltered, the default) against the plain
 // exact sweep (BackprojectionOptions::reference_arrangement) on random scenes: the same
 // arrangement (cell counts), the same strong and weak sets (exact symmetric difference of
-// zero area) and the same boundary classification. Scenes cover double input (point robot),
-// rational input (a triangle robot's Minkowski sums, overlapping C-obstacles, regions cut
-// by rotated polygons) and every termination predicate the planner uses.
+// zero area), the same boundary pieces (the same doubles) and classification. Scenes cover
+// double input (point robot), rational input (a triangle robot's Minkowski sums,
+// overlapping C-obstacles, regions cut by rotated polygons) and the contact, stick,
+// crossing and region predicates with early-firing zones.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,9 +52,10 @@ void expectSame(const Case& c) {
     good_slow += slow.boundary[i].good;
     goal_fast += fast.boundary[i].goal;
     goal_slow += slow.boundary[i].goal;
-    // Vertices of the filtered arrangement are within a few dozen ulps of the exact ones.
-    EXPECT_LE((fast.boundary[i].segment.a - slow.boundary[i].segment.a).norm(), 1e-12);
-    EXPECT_LE((fast.boundary[i].segment.b - slow.boundary[i].segment.b).norm(), 1e-12);
+    // Both round the exact vertices to the same doubles.
+    EXPECT_EQ(fast.boundary[i].segment.a, slow.boundary[i].segment.a);
+    EXPECT_EQ(fast.boundary[i].segment.b, slow.boundary[i].segment.b);
+    EXPECT_EQ(fast.boundary[i].good, slow.boundary[i].good);
   }
   EXPECT_EQ(good_fast, good_slow);
   EXPECT_EQ(goal_fast, goal_slow);

@@ -31,9 +31,10 @@ struct VertexRay {
 
 /// How a Subdivision computes its arrangement; both give the same exact arrangement.
 /// kFiltered (the default) settles the sweep's exact identities (a point shared by two
-/// curves, a point constructed on a curve) combinatorially and rounds vertices from their
-/// interval approximations where that is certain; kReference is the plain exact sweep with
-/// every vertex rounded from its exact value (the baseline of tests and benchmarks).
+/// curves, a point constructed on a curve) combinatorially and rounds vertices to doubles
+/// from extended-precision enclosures where those decide the rounding; kReference is the
+/// plain exact sweep with every vertex rounded from its exact value (the baseline of tests
+/// and benchmarks).
 enum class SubdivisionMode { kFiltered, kReference };
 
 /// The arrangement of the boundaries of a few closed regions (region r = index in the
@@ -59,10 +60,8 @@ class Subdivision {
   std::size_t faceCount() const;
   std::size_t regionCount() const;
 
-  /// Vertex v's exact point as doubles. kReference: rounded to nearest. kFiltered: within
-  /// 33u |x| of each exact coordinate x (u = 2^-53), and exact whenever the exact coordinate
-  /// is a double taken from the input (an input vertex, or a point on a vertical or
-  /// horizontal input curve with double coordinates, such as the bounds' sides).
+  /// Vertex v's exact point rounded to doubles (toward zero, as the exact kernel converts;
+  /// the same doubles in either mode).
   Vec2 point(std::size_t v) const;
   /// Outgoing half-edges of vertex v in counter-clockwise order.
   std::span<const std::uint32_t> outgoing(std::size_t v) const;
