@@ -59,8 +59,10 @@ const Case kPlans[] = {{"fig3.yaml", "fig3_vision.json"},
                        {"wide_hole.yaml", "wide_hole_vision.json"},
                        {"start_above_hole.yaml", "start_above_hole_force.json"},
                        {"friction.yaml", "friction_vision.json"},
-                       // Contact lost at a corner (no vision: rendering changes nothing).
-                       {"ledge.yaml", "ledge_release.json"}};
+                       // Contact lost at a corner (no vision: rendering changes nothing),
+                       // by hand and by the planner.
+                       {"ledge.yaml", "ledge_release.json"},
+                       {"ledge_friction.yaml", "ledge_friction_release.json"}};
 
 // One test per plan, so that ctest runs plans side by side (a process renders one frame at
 // a time: MuJoCo's renderer is used under one lock).

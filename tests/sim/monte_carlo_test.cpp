@@ -69,6 +69,9 @@ TEST(MonteCarlo, ForceOnlyPlansSucceedInEveryTrial) {
   expectAllSucceed(monteCarlo(simScene("wide_hole"), simPlan("wide_hole_force"), 10000));
   expectAllSucceed(
       monteCarlo(simScene("start_above_hole"), simPlan("start_above_hole_force"), 10000));
+  // Contact lost at a corner, then a contact and a stick (the planner's release plan).
+  expectAllSucceed(
+      monteCarlo(simScene("ledge_friction"), simPlan("ledge_friction_release"), 10000));
 }
 
 // The planner as it is now: its plans for the example fig3, vision + force and (when it
