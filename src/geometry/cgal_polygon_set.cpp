@@ -176,18 +176,26 @@ Containment PolygonSet::locate(const Vec2& p) const {
   }
 }
 
-SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const {
+namespace {
+
+// Where the segment [a, b] lies with respect to the closed set whose pieces are given.
+SegmentPlacement placeSegment(const cg::Set& set, const std::vector<cg::PolygonWithHoles>& pcs,
+                              const Vec2& a, const Vec2& b) {
   requireFinite(a, "segment start");
   requireFinite(b, "segment end");
   const cg::Point pa = cg::toCgal(a), pb = cg::toCgal(b);
-  if (a == b) return contains(a) ? SegmentPlacement::kInside : SegmentPlacement::kOutside;
+  if (a == b)
+    return set.oriented_side(pa) == CGAL::ON_NEGATIVE_SIDE ? SegmentPlacement::kOutside
+                                                           : SegmentPlacement::kInside;
   // Break the segment at every exact intersection with the boundary; each open piece in
   // between is then wholly inside or wholly outside, and its midpoint says which.
   const cg::Kernel::Segment_2 seg(pa, pb);
+  const CGAL::Bbox_2 box = seg.bbox();
   std::vector<cg::Point> cuts{pa, pb};
   const auto addRing = [&](const cg::Polygon& ring) {
+    if (!CGAL::do_overlap(box, ring.bbox())) return;
     for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) {
-      if (!CGAL::do_intersect(seg, *e)) continue;
+      if (!CGAL::do_overlap(box, e->bbox()) || !CGAL::do_intersect(seg, *e)) continue;
       const auto r = CGAL::intersection(seg, *e);
       if (!r) continue;
       if (const cg::Point* p = boost::get<cg::Point>(&*r)) {
@@ -199,7 +207,7 @@ SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const
       }
     }
   };
-  for (const cg::PolygonWithHoles& p : pieces(impl_->set)) {
+  for (const cg::PolygonWithHoles& p : pcs) {
     addRing(p.outer_boundary());
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) addRing(*h);
   }
@@ -209,7 +217,7 @@ SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   bool anyIn = false, anyOut = false;
   const auto note = [&](const cg::Point& p) {
-    (impl_->set.oriented_side(p) == CGAL::ON_NEGATIVE_SIDE ? anyOut : anyIn) = true;
+    (set.oriented_side(p) == CGAL::ON_NEGATIVE_SIDE ? anyOut : anyIn) = true;
   };
   note(pa);
   note(pb);
@@ -217,6 +225,26 @@ SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) note(CGAL::midpoint(cuts[i], cuts[i + 1]));
   if (anyIn && anyOut) return SegmentPlacement::kCrosses;
   return anyIn ? SegmentPlacement::kInside : SegmentPlacement::kOutside;
+}
+
+}  // namespace
+
+SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const {
+  if (a == b) {
+    requireFinite(a, "segment start");
+    return contains(a) ? SegmentPlacement::kInside : SegmentPlacement::kOutside;
+  }
+  return placeSegment(impl_->set, pieces(impl_->set), a, b);
+}
+
+std::vector<SegmentPlacement> PolygonSet::classifySegments(
+    std::span<const std::pair<Vec2, Vec2>> segments) const {
+  std::vector<SegmentPlacement> out;
+  out.reserve(segments.size());
+  if (segments.empty()) return out;
+  const std::vector<cg::PolygonWithHoles> pcs = pieces(impl_->set);
+  for (const auto& [a, b] : segments) out.push_back(placeSegment(impl_->set, pcs, a, b));
+  return out;
 }
 
 bool PolygonSet::overlaps(const PolygonSet& other) const {

@@ -54,15 +54,31 @@ struct RegionProbe {
   std::vector<Vec2> firsts;
 };
 
-bool convexInside(const Polygon& w, const RegionProbe& r) {
-  for (const Vec2& v : w.vertices())
-    if (r.box.locate(v) == Containment::kOutside) return false;
-  for (std::size_t i = 0; i < w.size(); ++i)
-    if (r.region.classifySegment(w.vertex(i), w.vertex(i + 1)) != SegmentPlacement::kInside)
-      return false;
-  for (const Vec2& q : r.firsts)
-    if (w.locate(q) == Containment::kInside) return false;
-  return true;
+// For each closed convex polygon: does it lie in the closed region? Its edges lie in the
+// region (exact, one walk of the region's boundary for all) and no ring of the region's
+// boundary reaches into its interior.
+std::vector<char> convexInsideAll(const std::vector<const Polygon*>& ws, const RegionProbe& r) {
+  std::vector<char> out(ws.size(), 0);
+  std::vector<std::pair<Vec2, Vec2>> edges;
+  std::vector<std::size_t> owner;
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    const Polygon& w = *ws[i];
+    bool boxed = true;
+    for (const Vec2& v : w.vertices()) boxed = boxed && r.box.locate(v) != Containment::kOutside;
+    if (!boxed) continue;
+    bool hole = false;
+    for (const Vec2& q : r.firsts) hole = hole || w.locate(q) == Containment::kInside;
+    if (hole) continue;
+    out[i] = 1;
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      edges.emplace_back(w.vertex(j), w.vertex(j + 1));
+      owner.push_back(i);
+    }
+  }
+  const std::vector<SegmentPlacement> placed = r.region.classifySegments(edges);
+  for (std::size_t j = 0; j < placed.size(); ++j)
+    if (placed[j] != SegmentPlacement::kInside) out[owner[j]] = 0;
+  return out;
 }
 
 class Search {
@@ -112,6 +128,18 @@ class Search {
     std::vector<Vec2> points;
   };
   bool subsumed(const std::string& kind, const Goal& goal);
+  struct ReleaseCandidate {
+    std::size_t direction;  // index into the directions
+    Segment piece;          // a contact piece, or the point piece.a when `vertex`
+    bool vertex;
+    Polygon widening;
+    std::string key;        // the piece and direction, for the free-space cache
+  };
+  std::vector<ReleaseCandidate> releaseCandidates(const Node& parent,
+                                                  const std::vector<Vec2>& dirs) const;
+  // Does the direction u at the boundary point q point into free space (or along the
+  // boundary)? From the C-obstacle edges through q: one edge, or a corner of two.
+  bool leavesInto(const Vec2& q, const Vec2& u) const;
   std::map<std::string, std::vector<BoundaryGoal>> boundary_goals_;
   // Release widenings: whether a lift-off set's widening along a direction is free.
   std::optional<RegionProbe> free_probe_;
@@ -437,48 +465,95 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
   std::vector<Segment> id = parent.good_contacts;
   for (const Vec2& v : parent.good_vertices) id.push_back(Segment{v, v});
   if (!fresh(key("release", -1, id, 0.0))) return;
-  const PolygonSet& pre = parent.step.preimage;
-  const RegionProbe pre_probe(pre);
   if (!free_probe_) free_probe_.emplace(p_.cspace.free());
-  const double travel = kReleaseTravelFraction * scale_;
+  const std::vector<Vec2> dirs = directions(parent.good_contacts);
+  std::vector<ReleaseCandidate> cands = releaseCandidates(parent, dirs);
+  // Exact tests, batched: the widening in P, then in free space (cached across nodes).
+  std::vector<const Polygon*> ws;
+  for (const ReleaseCandidate& c : cands) ws.push_back(&c.widening);
+  const std::vector<char> in_pre = convexInsideAll(ws, RegionProbe(parent.step.preimage));
+  std::vector<const Polygon*> unknown;
+  for (std::size_t i = 0; i < cands.size(); ++i)
+    if (in_pre[i] && !free_widening_.count(cands[i].key)) unknown.push_back(&cands[i].widening);
+  const std::vector<char> in_free = convexInsideAll(unknown, *free_probe_);
+  for (std::size_t i = 0, u = 0; i < cands.size(); ++i)
+    if (in_pre[i] && !free_widening_.count(cands[i].key)) free_widening_[cands[i].key] = in_free[u++];
   const double tol = 1e-9 * scale_;
   Termination term;
   term.on = StopOn::kRelease;
-  for (const Vec2& d : directions(parent.good_contacts)) {
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
     if (timedOut()) return;
-    // The lift-off pieces whose widened set lies in P and in free space.
     Goal goal;
     goal.closed = false;
     std::vector<Polygon> widened;
-    const auto keep = [&](std::vector<Vec2> pts) {
-      Polygon w = releaseWidening(pts, d, p_.motion.cone_half_angle, travel);
-      if (!convexInside(w, pre_probe)) return false;
-      // In free space: the same lift-off set and direction recur across nodes.
-      std::ostringstream k;
-      k.precision(17);
-      for (const Vec2& q : pts) k << q.x() << ',' << q.y() << ';';
-      k << d.x() << ',' << d.y();
-      const auto [it, inserted] = free_widening_.try_emplace(k.str(), false);
-      if (inserted) it->second = convexInside(w, *free_probe_);
-      if (!it->second) return false;
-      widened.push_back(std::move(w));
-      return true;
-    };
-    for (const Segment& c : parent.good_contacts)
-      if (keep({c.a, c.b})) goal.segments.push_back(c);
-    for (const Vec2& v : parent.good_vertices) {
-      bool covered = false;
-      for (const Segment& c : goal.segments) covered = covered || distanceToSegment(v, c) <= tol;
-      if (!covered && keep({v})) goal.points.push_back(v);
+    for (std::size_t i = 0; i < cands.size(); ++i) {
+      const ReleaseCandidate& c = cands[i];
+      if (c.direction != k || !in_pre[i] || !free_widening_[c.key]) continue;
+      if (c.vertex) {
+        bool covered = false;
+        for (const Segment& g : goal.segments) covered = covered || distanceToSegment(c.piece.a, g) <= tol;
+        if (covered) continue;
+        goal.points.push_back(c.piece.a);
+      } else {
+        goal.segments.push_back(c.piece);
+      }
+      widened.push_back(c.widening);
     }
     if (goal.segments.empty() && goal.points.empty()) continue;
-    if (subsumed("release " + format(d), goal)) continue;
+    if (subsumed("release " + format(dirs[k]), goal)) continue;
     PlanStep proto;
     proto.stop = StopOn::kRelease;
-    proto.stop_travel = travel;
+    proto.stop_travel = kReleaseTravelFraction * scale_;
     proto.expected_region = PolygonSet::unionOf(widened);
-    backprojectOne(index, parent.depth + 1, term, goal, {}, proto, d, out);
+    backprojectOne(index, parent.depth + 1, term, goal, {}, proto, dirs[k], out);
   }
+}
+
+// The lift-off pieces and vertices of P, per direction, that pass the quick necessary test
+// (the cone's boundaries leave the boundary there), with their widenings. Segments come
+// before vertices for each direction (a vertex on a kept piece is redundant).
+std::vector<Search::ReleaseCandidate> Search::releaseCandidates(const Node& parent,
+                                                                const std::vector<Vec2>& dirs) const {
+  const double theta = p_.motion.cone_half_angle, travel = kReleaseTravelFraction * scale_;
+  std::vector<ReleaseCandidate> out;
+  const auto add = [&](std::size_t k, const Segment& piece, bool vertex) {
+    std::vector<Vec2> pts{piece.a};
+    if (!vertex) pts.push_back(piece.b);
+    ReleaseCandidate c{k, piece, vertex, releaseWidening(pts, dirs[k], theta, travel), {}};
+    std::ostringstream key;
+    key.precision(17);
+    for (const Vec2& q : pts) key << q.x() << ',' << q.y() << ';';
+    key << dirs[k].x() << ',' << dirs[k].y();
+    c.key = key.str();
+    out.push_back(std::move(c));
+  };
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    const Vec2 dl = rotated(dirs[k], theta), dr = rotated(dirs[k], -theta);
+    for (const Segment& c : parent.good_contacts) {
+      const Vec2 n = rotateCcw90((c.b - c.a).normalized());  // free space on the left
+      if (dl.dot(n) >= -1e-12 && dr.dot(n) >= -1e-12) add(k, c, false);
+    }
+    for (const Vec2& v : parent.good_vertices)
+      if (leavesInto(v, dl) && leavesInto(v, dr)) add(k, Segment{v, v}, true);
+  }
+  return out;
+}
+
+bool Search::leavesInto(const Vec2& q, const Vec2& u) const {
+  const double tol = 1e-9 * scale_, slack = 1e-12;
+  std::vector<const BoundaryEdge*> at;
+  for (const BoundaryEdge& e : p_.cspace.boundaryEdges())
+    if (e.kind == BoundaryEdge::kObstacle && distanceToSegment(q, Segment{e.a, e.b}) <= tol)
+      at.push_back(&e);
+  if (at.empty()) return true;
+  if (at.size() == 1) return u.dot(at[0]->normal) >= -slack;
+  if (at.size() > 2) return true;  // a pinch: leave it to the exact test
+  // A corner: the edge ending at q, then the one starting there.
+  const BoundaryEdge* in = (at[0]->b - q).norm() <= tol ? at[0] : at[1];
+  const BoundaryEdge* out = in == at[0] ? at[1] : at[0];
+  const bool convex = cross2(in->tangent, out->tangent) < 0.0;  // free space on the left
+  const bool ok_in = u.dot(in->normal) >= -slack, ok_out = u.dot(out->normal) >= -slack;
+  return convex ? ok_in || ok_out : ok_in && ok_out;
 }
 
 namespace {

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "viscon/geometry/polygon_with_holes.h"
@@ -67,6 +68,8 @@ class PolygonSet {
   /// cross its boundary? A segment that only touches the boundary from outside is kCrosses
   /// (it has points in the closed region); one that runs along the boundary is kInside.
   SegmentPlacement classifySegment(const Vec2& a, const Vec2& b) const;
+  /// classifySegment for many segments at once (the set's boundary is walked once).
+  std::vector<SegmentPlacement> classifySegments(std::span<const std::pair<Vec2, Vec2>> segments) const;
   /// Exact: does this set share interior points with `other`?
   bool overlaps(const PolygonSet& other) const;
 
