@@ -42,6 +42,7 @@ struct CurveInfo {
   // exact: a ray's end is from + length · to). For the intersections' intervals.
   enum Line : char { kNone, kSegment, kRay } line = kNone;
   Vec2 from = Vec2::Zero(), to = Vec2::Zero();
+  double length = 0.0;  // kRay: b = from + length · to
 };
 
 bool isDoublePoint(const cg::Point& p) { return cg::SweepTraits::isDoublePoint(p); }
@@ -113,6 +114,12 @@ Wide operator/(const Wide& a, const Wide& b) {
   return true;
 }
 
+// The end from + length · to of a ray, enclosed as meetUpward does.
+[[gnu::noinline]] void rayEndUpward(const CurveInfo& c, Wide& x, Wide& y) {
+  x = wide(c.from.x()) + wide(c.length) * wide(c.to.x());
+  y = wide(c.from.y()) + wide(c.length) * wide(c.to.y());
+}
+
 // v rounded toward zero to a double: the exact kernel's conversion of a rational
 // (mpq_get_d), which the reference mode uses.
 double towardZero(long double v) {
@@ -125,19 +132,26 @@ double towardZero(long double v) {
 // extended-precision enclosure decides it: the rounding is monotone, so if both ends of an
 // enclosure round to the same double, so does the exact value. False when the lines may be
 // parallel or a coordinate lies too close to a double.
-bool roundedMeet(const CurveInfo& c1, const CurveInfo& c2, Vec2& out) {
-  if (c1.line == CurveInfo::kNone || c2.line == CurveInfo::kNone) return false;
+// c2 null: the end of the ray c1. Each coordinate is decided on its own (x_known, y_known
+// are set, x and y written, for the ones that are).
+bool roundedMeet(const CurveInfo& c1, const CurveInfo* c2, double& out_x, double& out_y,
+                 bool& x_known, bool& y_known) {
+  if (c1.line == CurveInfo::kNone || (c2 && c2->line == CurveInfo::kNone)) return false;
   Wide x, y;
   const int mode = std::fegetround();
   std::fesetround(FE_UPWARD);
-  const bool ok = meetUpward(c1, c2, x, y);
+  bool ok = true;
+  if (c2)
+    ok = meetUpward(c1, *c2, x, y);
+  else
+    rayEndUpward(c1, x, y);
   std::fesetround(mode);
   asm volatile("" ::: "memory");  // the roundings below happen after the mode is restored
   if (!ok) return false;
   const double x0 = towardZero(x.lo), x1 = towardZero(x.hi);
   const double y0 = towardZero(y.lo), y1 = towardZero(y.hi);
-  if (x0 != x1 || y0 != y1) return false;
-  out = Vec2(x0, y0);
+  if (!x_known && x0 == x1) out_x = x0, x_known = true;
+  if (!y_known && y0 == y1) out_y = y0, y_known = true;
   return true;
 }
 
@@ -212,8 +226,8 @@ void Subdivision::Impl::build() {
 // whose end points have one double x (y likewise on horizontal ones, such as the bounds'
 // sides); and a vertex on two input curves with double descriptions (input segments with
 // double end points, rays from double points) is their lines' intersection, rounded from
-// an extended-precision enclosure (roundedMeet). Only otherwise is the exact value
-// evaluated and rounded.
+// an extended-precision enclosure (roundedMeet); so is a ray's far end. Only otherwise is
+// the exact value evaluated and rounded.
 template <class Vertex>
 Vec2 Subdivision::Impl::filteredDoubles(const Vertex& v, const std::vector<double>& vertical_x,
                                         const std::vector<double>& horizontal_y) const {
@@ -236,13 +250,15 @@ Vec2 Subdivision::Impl::filteredDoubles(const Vertex& v, const std::vector<doubl
   } while (++c != end);
   for (std::size_t k = 0; k < n && !(x_known && y_known); ++k) {
     for (std::size_t l = k + 1; l < n; ++l) {
-      Vec2 meet;
-      if (ids[k] == ids[l] || !roundedMeet(curves[ids[k]], curves[ids[l]], meet)) continue;
-      if (!x_known) x = meet.x(), x_known = true;
-      if (!y_known) y = meet.y(), y_known = true;
-      break;
+      if (ids[k] == ids[l]) continue;
+      if (roundedMeet(curves[ids[k]], &curves[ids[l]], x, y, x_known, y_known)) break;
     }
   }
+  // The far end of a ray, where most rays end (inside an obstacle, on no other curve): a
+  // vertex of degree one is an end point of its one curve, and not the ray's double source.
+  if (n == 1 && v->degree() == 1 && curves[ids[0]].line == CurveInfo::kRay &&
+      v->incident_halfedges()->curve().data().size() == 1)
+    roundedMeet(curves[ids[0]], nullptr, x, y, x_known, y_known);
   if (x_known && y_known) return Vec2(x, y);
   return cg::toVec(v->point());
 }
@@ -457,6 +473,7 @@ Subdivision Subdivision::withRays(std::span<const VertexRay> rays) const {
       c.line = CurveInfo::kRay;
       c.from = doublesOf(p);
       c.to = ray.direction;
+      c.length = ray.length;
     }
     impl->curves.push_back(std::move(c));
   }
