@@ -216,16 +216,25 @@ void Search::backprojectOne(int parent, int depth, const Termination& term, cons
   if (n.step.preimage.empty()) return;
   n.size = n.step.preimage.area();
   n.box = n.step.preimage.boundingBox();
+  // Where a previous step may end in contact: the good pieces and vertices that also lie in
+  // the (closed) reported preimage, so that a terminal set made of them lies in it.
+  std::vector<Segment> good;
+  std::vector<std::pair<Vec2, Vec2>> ends;
   for (const BoundaryPiece& piece : b.boundary)
     if (piece.good && (piece.segment.b - piece.segment.a).norm() > 1e-9 * scale_ &&
-        outsideBands(piece.segment))
-      n.good_contacts.push_back(piece.segment);
+        outsideBands(piece.segment)) {
+      good.push_back(piece.segment);
+      ends.emplace_back(piece.segment.a, piece.segment.b);
+    }
+  const std::vector<SegmentPlacement> placed = n.step.preimage.classifySegments(ends);
+  for (std::size_t i = 0; i < good.size(); ++i)
+    if (placed[i] == SegmentPlacement::kInside) n.good_contacts.push_back(good[i]);
   for (const Vec2& v : b.good_vertices) {
     bool outside = true;
     if (proto.stop == StopOn::kCrossing)
       for (const EarlyFiringZone& z : bo.early_firing)
         outside = outside && z.zone.locate(v) == Containment::kOutside;
-    if (outside) n.good_vertices.push_back(v);
+    if (outside && n.step.preimage.contains(v)) n.good_vertices.push_back(v);
   }
   if (n.size <= 1e-12 * scale_ * scale_) return;
   if (containsStart(n.step.preimage)) found_ = true;

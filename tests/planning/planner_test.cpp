@@ -26,8 +26,7 @@ PlannerOptions quick(bool vision) {
   PlannerOptions o;
   o.uniform_directions = 16;
   o.critical_directions = 8;
-  o.beam = 8;
-  o.max_steps = 5;
+  o.max_steps = 5;  // exhaustive (the default beam 0): statuses are proofs
   o.timeout_s = 3600.0;  // statuses must not depend on the machine's speed (or a sanitizer)
   if (!vision) o.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
   return o;
@@ -37,7 +36,6 @@ struct Case {
   const char* scene;
   PlanStatus with_vision;
   bool force_only_found;
-  int beam = 8;  // a closed search needs a beam wide enough to keep every new preimage
 };
 
 // Each found plan must chain: the first preimage contains the start ball, each step's
@@ -54,13 +52,14 @@ void checkChain(const Scene& scene, const Plan& plan) {
       if (!s.expected_region.empty()) {
         EXPECT_TRUE(s.expected_region.difference(next.preimage).empty()) << "step " << i + 1;
       }
+      // Every terminal position lies in the next preimage (closed): inside, not only touching.
       for (const Segment& seg : s.expected_segments)
-        EXPECT_NE(next.preimage.classifySegment(seg.a, seg.b), SegmentPlacement::kOutside)
-            << "step " << i + 1;
+        EXPECT_EQ(next.preimage.classifySegment(seg.a, seg.b), SegmentPlacement::kInside)
+            << "step " << i + 1 << ": expected piece " << format(seg.a) << " to " << format(seg.b);
     } else if (next.action == PlanStep::Action::kVisualCompliant) {
-      // A guarded move into contact where the vision + force law converges: every piece it
-      // may end on lies on one of the law's converging pieces.
-      EXPECT_EQ(s.stop, StopOn::kContact);
+      // A guarded move into contact (or a compliant one that sticks) where the vision +
+      // force law converges: every piece it may end on lies on one of its converging pieces.
+      EXPECT_TRUE(s.stop == StopOn::kContact || s.stop == StopOn::kStick);
       for (const Segment& seg : s.expected_segments) {
         bool covered = false;
         for (const Segment& c : next.preimage_segments) {
@@ -92,17 +91,6 @@ void checkChain(const Scene& scene, const Plan& plan) {
   }
 }
 
-// The large-uncertainty scene plans with the exact cone only: the 0.5° robust margin (plans
-// that never rely on a crawl along an edge met almost head-on) is more than it has to spare.
-TEST(Planner, LargeUncertaintyNeedsTheExactCone) {
-  const Scene scene = readSceneFile(dataPath("large_uncertainty")).scene;
-  PlannerOptions o = quick(true);
-  o.robust_margin_deg = 0.0;
-  const Plan exact = plan(scene, o);
-  EXPECT_EQ(exact.status, PlanStatus::kFound) << exact.message;
-  if (exact.status == PlanStatus::kFound) checkChain(scene, exact);
-}
-
 TEST(Planner, ABadRobustMarginIsRejected) {
   const Scene scene = readSceneFile(dataPath("wide_hole")).scene;
   PlannerOptions o = quick(true);
@@ -116,7 +104,6 @@ TEST_P(PlannerScenes, ExpectedStatusAndVisionNeverLonger) {
   const Case c = GetParam();
   const Scene scene = readSceneFile(dataPath(c.scene)).scene;
   PlannerOptions ov = quick(true), of = quick(false);
-  ov.beam = of.beam = c.beam;
   const Plan vision = plan(scene, ov);
   EXPECT_EQ(vision.status, c.with_vision)
       << c.scene << ": " << toString(vision.status) << ": " << vision.message;
@@ -138,21 +125,25 @@ TEST_P(PlannerScenes, ExpectedStatusAndVisionNeverLonger) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, PlannerScenes,
+    // Force alone plans narrow_hole in five steps with the command line's directions, not
+    // with this quick search's.
     ::testing::Values(Case{"narrow_hole", PlanStatus::kFound, false},
                       Case{"wide_hole", PlanStatus::kFound, true},
-                      Case{"camera_right", PlanStatus::kFound, false},
-                      // θ = 15° with the default robust margin of 0.5°: nothing within
-                      // this quick search (see LargeUncertaintyNeedsTheExactCone).
-                      Case{"large_uncertainty", PlanStatus::kStepLimit, false},
+                      Case{"camera_right", PlanStatus::kFound, true},
+                      // θ = 15° (+ the 0.5° robust margin): five steps with vision; force
+                      // alone is proven impossible (the search closes).
+                      Case{"large_uncertainty", PlanStatus::kFound, false},
+                      // Force alone needs more than this quick search's five steps.
                       Case{"friction", PlanStatus::kFound, false},
                       Case{"second_hole", PlanStatus::kFound, false},
-                      Case{"camera_blind", PlanStatus::kStepLimit, false},
-                      Case{"covered_hole", PlanStatus::kInfeasible, false, 32},
+                      // The camera sees nothing useful; force (with release) plans anyway.
+                      Case{"camera_blind", PlanStatus::kFound, true},
+                      Case{"covered_hole", PlanStatus::kInfeasible, false},
                       Case{"start_in_obstacle", PlanStatus::kInvalidStart, false},
                       Case{"goal_in_free_space", PlanStatus::kInvalidGoal, false},
                       Case{"start_above_hole", PlanStatus::kFound, true},
                       Case{"small_cone", PlanStatus::kFound, true},
-                      Case{"fig3_two_features", PlanStatus::kFound, false}),
+                      Case{"fig3_two_features", PlanStatus::kFound, true}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.scene); });
 
 TEST(Planner, Fig3VisionPlanIsShortAndForceOnlyIsNot) {
