@@ -15,7 +15,7 @@ mkdir -p "$images"
 start=$(date +%s.%N)
 "$exe" demo --out "$run" --examples "$root/examples" -q | tee "$run.summary.txt"
 end=$(date +%s.%N)
-for f in fig1 fig2 fig3 fig3_trials fig4_without fig4_with fig4_plan; do
+for f in fig1 fig2 fig3 fig3_force fig3_trials fig4_without fig4_with fig4_plan; do
   cp "$run/$f.png" "$images/$f.png"
 done
 {

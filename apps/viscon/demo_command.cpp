@@ -281,6 +281,16 @@ int runDemo(const DemoArgs& args) {
           {"fig3_trials", line, planPicture(fig3, *f3, true, "fig3: model-world trials")});
     }
   }
+  // The force-only plan beside it (paper §6: force alone needs more steps).
+  const DemoPlanRun* f3f = r.find("fig3.force");
+  if (f3f && f3f->plan.status == PlanStatus::kFound) {
+    std::snprintf(line, sizeof line,
+                  "Fig. 3, force only: the planner's %zu-step plan for examples/fig3.yaml "
+                  "(no vision; one step ends when contact is lost at the block's corner).",
+                  f3f->plan.steps.size());
+    r.figures.push_back({"fig3_force", line,
+                         planPicture(fig3, *f3f, false, "Fig. 3: fig3, force-only plan")});
+  }
   for (const bool with : {false, true}) {
     SceneDrawOptions so;
     Canvas canvas = makeSceneCanvas(fig4.scene, so);
