@@ -168,6 +168,7 @@ struct Subdivision::Impl {
   std::vector<std::uint32_t> vertex_regions;     // bit r: in closed region r
 
   std::vector<std::uint32_t> he_source, he_target, he_face, he_next;  // per half-edge
+  std::vector<std::uint32_t> edge_curve;  // per edge: one input curve that contains it
   std::vector<std::uint32_t> edge_label_start;  // CSR over edges
   std::vector<int> edge_labels;
   std::vector<std::int8_t> region_side;  // edges × regions
@@ -338,6 +339,7 @@ void Subdivision::Impl::flatten(Arr& arr) {
 
   // Edges: labels and region sides.
   edge_label_start.assign(edges + 1, 0);
+  edge_curve.assign(edges, 0);
   edge_labels.clear();
   region_side.assign(edges * regions, 0);
   // An edge runs along each of its curves, forwards or backwards: the two agree exactly
@@ -350,6 +352,7 @@ void Subdivision::Impl::flatten(Arr& arr) {
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
     const auto ei = static_cast<std::size_t>(e->data()) / 2;
     const bool rightward = e->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+    edge_curve[ei] = static_cast<std::uint32_t>(*e->curve().data().begin());
     labels.clear();
     for (auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) {
       const auto ci = static_cast<std::size_t>(*d);
@@ -556,6 +559,11 @@ int Subdivision::along(std::size_t h, const Vec2& d) const {
   return static_cast<int>(CGAL::sign((b - a) * Vector(d.x(), d.y())));
 }
 int Subdivision::turn(std::size_t h1, std::size_t h2) const {
+  // Two pieces of one input curve are collinear: an exact zero that no filter can certify
+  // (a straight corner where a ray meets an edge, met at every such vertex).
+  if (impl_->mode == SubdivisionMode::kFiltered &&
+      impl_->edge_curve[h1 / 2] == impl_->edge_curve[h2 / 2])
+    return 0;
   const auto& R = impl_->rounded;
   if (auto f = filteredTurn(R[impl_->he_source[h1]], R[impl_->he_target[h1]],
                             R[impl_->he_source[h2]], R[impl_->he_target[h2]]))
