@@ -11,7 +11,7 @@ exe="$build/apps/viscon/viscon"
 run="$root/out/images-run"
 images="$root/docs/images"
 rm -rf "$run"
-mkdir -p "$images"
+mkdir -p "$images" "$root/out"
 start=$(date +%s.%N)
 "$exe" demo --out "$run" --examples "$root/examples" -q | tee "$run.summary.txt"
 end=$(date +%s.%N)

@@ -122,6 +122,8 @@ class Builder {
   void classifyFace(const Subdivision& s, std::size_t f, CellGraph& g) const;
   void classifyEdge(const Subdivision& s, std::size_t e, CellGraph& g) const;
   void classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) const;
+  void sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t stick_sink,
+                   CellGraph& g) const;
 
   // Exact sign of cross(dir(h), d) for d = ±cone direction, short-cut for the rays that are
   // parallel to it by construction (the exact kernel would have to prove the zero).
@@ -518,11 +520,21 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
     if (fires_all) return;
   }
   const std::uint32_t stick_sink = term_.on == StopOn::kStick && on_goal ? g.good() : g.bad();
-  const std::size_t k = out.size();
-  if (k == 0) {
+  if (out.empty()) {
     g.arc(node, stick_sink);
     return;
   }
+  sweepVertex(s, v, stick_sink, g);
+}
+
+// The directions of the cone at vertex v: which faces, edges and slides a motion from v can
+// enter, and whether it can stick (to `stick_sink`).
+void Builder::sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t stick_sink,
+                          CellGraph& g) const {
+  const auto node = g.vertex(v);
+  const Vec2 p = s.point(v);
+  const auto out = s.outgoing(v);
+  const std::size_t k = out.size();
 
   // Sectors around v: sector i runs counter-clockwise from out[i] to out[i+1], face(out[i]).
   std::vector<double> ang(k);

@@ -15,6 +15,105 @@ namespace viscon {
 namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
+
+// The visible extent of the line of sight c + s·dir from the camera centre: up to where it
+// first enters an obstacle's interior (beyond that, P̂ would be hidden). Returns the depth
+// along the ray where it is blocked, and whether the feature at distance `sa` is visible.
+std::pair<double, bool> lineOfSight(const Camera2D& camera, const Vec2& dir, double sa,
+                                    const std::vector<Polygon>& obstacles, double diag) {
+  std::vector<double> hits{sa};
+  const Vec2 far = camera.centre() + dir * (2.0 * diag + sa);
+  for (const Polygon& o : obstacles)
+    for (std::size_t i = 0; i < o.size(); ++i)
+      if (auto t = rayHitsSegment(camera.centre(), dir, Segment{o.vertex(i), o.vertex(i + 1)}))
+        hits.push_back(*t);
+  hits.push_back((far - camera.centre()).norm());
+  std::sort(hits.begin(), hits.end());
+  double block = hits.back();
+  bool visible = true;
+  for (std::size_t i = 0; i + 1 < hits.size(); ++i) {
+    const double mid = 0.5 * (hits[i] + hits[i + 1]);
+    if (hits[i + 1] - hits[i] < 1e-12 * diag) continue;
+    bool inside = false;
+    for (const Polygon& o : obstacles)
+      inside = inside || o.locate(camera.centre() + dir * mid) == Containment::kInside;
+    if (inside) {
+      block = hits[i];
+      if (mid < sa) visible = false;
+      break;
+    }
+  }
+  return {block, visible};
+}
+
+// The C-space visual constraint surface of one feature, with its resolution band.
+CSpaceSurface surfaceOf(const Scene& scene, const Camera2D& camera, const SceneFeature& f,
+                        const std::vector<Polygon>& obstacles, const Box& bounds) {
+  const SceneCamera& c = *scene.camera;
+  const SceneUncertainty& u = scene.uncertainty;
+  const double diag = (bounds.hi() - bounds.lo()).norm();
+  CSpaceSurface s;
+  s.name = f.name;
+  const Vec2 to = f.point - camera.centre();
+  const double sa = to.norm();
+  if (sa == 0.0) throw InputError("feature " + f.name + ": at the camera centre");
+  const Vec2 dir = to / sa;
+  s.toward_camera = -dir;
+  const auto [block, visible] = lineOfSight(camera, dir, sa, obstacles, diag);
+  const PointSurface2D ws(camera, f.point, SurfaceOptions{0.0, 0.5, f.name});
+  s.in_view = visible && ws.inFieldOfView();
+  // Configuration-space segment: P̂ on the ray from just in front of the camera to the
+  // block, translated by −p̂, clipped to the bounds.
+  const Vec2 off = -scene.robot.point;
+  // The surface starts in front of the image plane: at depth (distance along the
+  // optical axis) 1.001 d_f, i.e. 1.001 d_f / cos α along a ray α off the axis.
+  const double cos_alpha = dir.dot(c.look.normalized());
+  if (!(cos_alpha > 0.0)) s.in_view = false;
+  const double near = std::max(c.focal_length * 1.001 / std::max(cos_alpha, 1e-6), 1e-6 * diag);
+  if (near >= block) s.in_view = false;  // nothing of the ray is in front of the image plane
+  Vec2 a = camera.centre() + dir * near + off,
+       b = camera.centre() + dir * std::max(block, near * (1 + 1e-9)) + off;
+  // Clip [a, b] to the bounds (Liang–Barsky).
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  bool empty = false;
+  for (int k = 0; k < 2 && !empty; ++k) {
+    const double lo = bounds.lo()[k], hi = bounds.hi()[k];
+    if (d[k] == 0.0) {
+      if (a[k] < lo || a[k] > hi) empty = true;
+      continue;
+    }
+    double ta = (lo - a[k]) / d[k], tb = (hi - a[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 >= t1) empty = true;
+  }
+  if (empty) {
+    s.in_view = false;
+    s.segment = Segment{a, b};
+  } else {
+    s.segment = Segment{a + t0 * d, a + t1 * d};
+  }
+  // Band: the wedge of image half-width visual_px pixels, over the same depths.
+  if (u.visual_px > 0.0 && s.in_view) {
+    const double sigma = ws.sigma();
+    const auto lambdaAt = [&](double dist) { return (sa - dist) / (sigma * sa); };
+    const double d0 = (s.segment.a - off - camera.centre()).norm();
+    const double d1 = (s.segment.b - off - camera.centre()).norm();
+    const double lmax = std::min(lambdaAt(d0), 0.999 / sigma);
+    const double lmin = lambdaAt(d1);
+    if (lmax > lmin) {
+      const PointSurface2D band_surface(camera, f.point, SurfaceOptions{lmin, lmax, f.name});
+      std::vector<Vec2> poly = band_surface.configurationSpace(scene.robot.point).bandPolygon(u.visual_px);
+      s.band = PolygonSet(Polygon::anyOrientation(poly, "band of " + f.name));
+      s.band_half_width =
+          u.visual_px * camera.sensor().pixel_width * (d1 + 1e-9) / c.focal_length;
+    }
+  }
+  return s;
+}
+
 }  // namespace
 
 PlanningProblem makeProblem(const Scene& scene) {
@@ -52,91 +151,8 @@ PlanningProblem makeProblem(const Scene& scene) {
     const Camera2D camera = Camera2D::fromCentre(c.center, c.look, c.focal_length,
                                                  LineSensor::fromSize(c.width, c.pixels));
     p.camera = camera;
-    for (const SceneFeature& f : scene.features) {
-      CSpaceSurface s;
-      s.name = f.name;
-      const Vec2 to = f.point - camera.centre();
-      const double sa = to.norm();
-      if (sa == 0.0) throw InputError("feature " + f.name + ": at the camera centre");
-      const Vec2 dir = to / sa;
-      s.toward_camera = -dir;
-      // Visible extent of the ray c + s·dir: up to where it first enters an obstacle's
-      // interior (beyond that, P̂ would be hidden).
-      std::vector<double> hits{sa};
-      const Vec2 far = camera.centre() + dir * (2.0 * diag + sa);
-      for (const Polygon& o : obstacles)
-        for (std::size_t i = 0; i < o.size(); ++i)
-          if (auto t = rayHitsSegment(camera.centre(), dir, Segment{o.vertex(i), o.vertex(i + 1)}))
-            hits.push_back(*t);
-      hits.push_back((far - camera.centre()).norm());
-      std::sort(hits.begin(), hits.end());
-      double block = hits.back();
-      bool visible = true;
-      for (std::size_t i = 0; i + 1 < hits.size(); ++i) {
-        const double mid = 0.5 * (hits[i] + hits[i + 1]);
-        if (hits[i + 1] - hits[i] < 1e-12 * diag) continue;
-        bool inside = false;
-        for (const Polygon& o : obstacles)
-          inside = inside || o.locate(camera.centre() + dir * mid) == Containment::kInside;
-        if (inside) {
-          block = hits[i];
-          if (mid < sa) visible = false;
-          break;
-        }
-      }
-      const PointSurface2D ws(camera, f.point, SurfaceOptions{0.0, 0.5, f.name});
-      s.in_view = visible && ws.inFieldOfView();
-      // Configuration-space segment: P̂ on the ray from just in front of the camera to the
-      // block, translated by −p̂, clipped to the bounds.
-      const Vec2 off = -scene.robot.point;
-      // The surface starts in front of the image plane: at depth (distance along the
-      // optical axis) 1.001 d_f, i.e. 1.001 d_f / cos α along a ray α off the axis.
-      const double cos_alpha = dir.dot(c.look.normalized());
-      if (!(cos_alpha > 0.0)) s.in_view = false;
-      const double near = std::max(c.focal_length * 1.001 / std::max(cos_alpha, 1e-6), 1e-6 * diag);
-      if (near >= block) s.in_view = false;  // nothing of the ray is in front of the image plane
-      Vec2 a = camera.centre() + dir * near + off,
-           b = camera.centre() + dir * std::max(block, near * (1 + 1e-9)) + off;
-      // Clip [a, b] to the bounds (Liang–Barsky).
-      double t0 = 0.0, t1 = 1.0;
-      const Vec2 d = b - a;
-      bool empty = false;
-      for (int k = 0; k < 2 && !empty; ++k) {
-        const double lo = bounds.lo()[k], hi = bounds.hi()[k];
-        if (d[k] == 0.0) {
-          if (a[k] < lo || a[k] > hi) empty = true;
-          continue;
-        }
-        double ta = (lo - a[k]) / d[k], tb = (hi - a[k]) / d[k];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-        if (t0 >= t1) empty = true;
-      }
-      if (empty) {
-        s.in_view = false;
-        s.segment = Segment{a, b};
-      } else {
-        s.segment = Segment{a + t0 * d, a + t1 * d};
-      }
-      // Band: the wedge of image half-width visual_px pixels, over the same depths.
-      if (u.visual_px > 0.0 && s.in_view) {
-        const double sigma = ws.sigma();
-        const auto lambdaAt = [&](double dist) { return (sa - dist) / (sigma * sa); };
-        const double d0 = (s.segment.a - off - camera.centre()).norm();
-        const double d1 = (s.segment.b - off - camera.centre()).norm();
-        const double lmax = std::min(lambdaAt(d0), 0.999 / sigma);
-        const double lmin = lambdaAt(d1);
-        if (lmax > lmin) {
-          const PointSurface2D band_surface(camera, f.point, SurfaceOptions{lmin, lmax, f.name});
-          std::vector<Vec2> poly = band_surface.configurationSpace(scene.robot.point).bandPolygon(u.visual_px);
-          s.band = PolygonSet(Polygon::anyOrientation(poly, "band of " + f.name));
-          s.band_half_width =
-              u.visual_px * camera.sensor().pixel_width * (d1 + 1e-9) / c.focal_length;
-        }
-      }
-      p.surfaces.push_back(std::move(s));
-    }
+    for (const SceneFeature& f : scene.features)
+      p.surfaces.push_back(surfaceOf(scene, camera, f, obstacles, bounds));
   }
   return p;
 }
