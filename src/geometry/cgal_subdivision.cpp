@@ -3,6 +3,7 @@
 // arrays. The third CGAL translation unit of the module.
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arrangement_2.h>
+#include <gmpxx.h>
 
 #include <algorithm>
 #include <cfenv>
@@ -169,6 +170,11 @@ struct Subdivision::Impl {
 
   std::vector<std::uint32_t> he_source, he_target, he_face, he_next;  // per half-edge
   std::vector<std::uint32_t> edge_curve;  // per edge: one input curve that contains it
+  std::vector<std::int8_t> edge_along;     // +1: half-edge 2e runs along that curve, −1 against
+
+  // The exact direction of half-edge h up to a positive factor, from the double
+  // description of its curve (see CurveInfo::line); false when it has none.
+  bool exactDirection(std::size_t h, mpq_class& x, mpq_class& y) const;
   std::vector<std::uint32_t> edge_label_start;  // CSR over edges
   std::vector<int> edge_labels;
   std::vector<std::int8_t> region_side;  // edges × regions
@@ -340,6 +346,7 @@ void Subdivision::Impl::flatten(Arr& arr) {
   // Edges: labels and region sides.
   edge_label_start.assign(edges + 1, 0);
   edge_curve.assign(edges, 0);
+  edge_along.assign(edges, 1);
   edge_labels.clear();
   region_side.assign(edges * regions, 0);
   // An edge runs along each of its curves, forwards or backwards: the two agree exactly
@@ -353,6 +360,7 @@ void Subdivision::Impl::flatten(Arr& arr) {
     const auto ei = static_cast<std::size_t>(e->data()) / 2;
     const bool rightward = e->direction() == CGAL::ARR_LEFT_TO_RIGHT;
     edge_curve[ei] = static_cast<std::uint32_t>(*e->curve().data().begin());
+    edge_along[ei] = (curve_rightward[edge_curve[ei]] != 0) == rightward ? 1 : -1;
     labels.clear();
     for (auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) {
       const auto ci = static_cast<std::size_t>(*d);
@@ -544,9 +552,28 @@ std::optional<int> filteredTurn(const Vec2& a1, const Vec2& b1, const Vec2& a2, 
 
 }  // namespace
 
+bool Subdivision::Impl::exactDirection(std::size_t h, mpq_class& x, mpq_class& y) const {
+  if (mode != SubdivisionMode::kFiltered) return false;
+  const CurveInfo& c = curves[edge_curve[h / 2]];
+  if (c.line == CurveInfo::kNone) return false;
+  if (c.line == CurveInfo::kRay) {
+    x = c.to.x(), y = c.to.y();
+  } else {
+    x = mpq_class(c.to.x()) - mpq_class(c.from.x());
+    y = mpq_class(c.to.y()) - mpq_class(c.from.y());
+  }
+  if ((edge_along[h / 2] < 0) != ((h & 1u) != 0)) x = -x, y = -y;
+  return true;
+}
+
+// Where the filters cannot decide (nearly parallel directions, exact zeros), the signs come
+// from the curves' double descriptions in rational arithmetic on the input doubles, which
+// is much cheaper than evaluating the lazily constructed vertices.
 int Subdivision::side(std::size_t h, const Vec2& d) const {
   const std::size_t s = impl_->he_source[h], t = impl_->he_target[h];
   if (auto f = filteredSign(impl_->rounded[s], impl_->rounded[t], d, true)) return *f;
+  if (mpq_class x, y; impl_->exactDirection(h, x, y))
+    return sgn(mpq_class(x * d.y() - y * d.x()));
   const cg::Point& a = impl_->points[s];
   const cg::Point& b = impl_->points[t];
   return static_cast<int>(CGAL::sign(CGAL::determinant(b - a, Vector(d.x(), d.y()))));
@@ -554,6 +581,8 @@ int Subdivision::side(std::size_t h, const Vec2& d) const {
 int Subdivision::along(std::size_t h, const Vec2& d) const {
   const std::size_t s = impl_->he_source[h], t = impl_->he_target[h];
   if (auto f = filteredSign(impl_->rounded[s], impl_->rounded[t], d, false)) return *f;
+  if (mpq_class x, y; impl_->exactDirection(h, x, y))
+    return sgn(mpq_class(x * d.x() + y * d.y()));
   const cg::Point& a = impl_->points[s];
   const cg::Point& b = impl_->points[t];
   return static_cast<int>(CGAL::sign((b - a) * Vector(d.x(), d.y())));
@@ -568,6 +597,8 @@ int Subdivision::turn(std::size_t h1, std::size_t h2) const {
   if (auto f = filteredTurn(R[impl_->he_source[h1]], R[impl_->he_target[h1]],
                             R[impl_->he_source[h2]], R[impl_->he_target[h2]]))
     return *f;
+  if (mpq_class x1, y1, x2, y2; impl_->exactDirection(h1, x1, y1) && impl_->exactDirection(h2, x2, y2))
+    return sgn(mpq_class(x1 * y2 - y1 * x2));
   const auto& P = impl_->points;
   const Vector d1 = P[impl_->he_target[h1]] - P[impl_->he_source[h1]];
   const Vector d2 = P[impl_->he_target[h2]] - P[impl_->he_source[h2]];
