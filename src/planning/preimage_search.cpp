@@ -103,7 +103,8 @@ class Search {
   bool timedOut() const {
     return std::chrono::duration<double>(Clock::now() - t0_).count() > o_.timeout_s;
   }
-  std::vector<Vec2> directions(const std::vector<Segment>& goals) const;
+  std::vector<Vec2> directions(const std::vector<Segment>& goals, const Vec2& target) const;
+  Vec2 centre(const Goal& goal) const;
   void backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
                       const BackprojectionOptions& bo, PlanStep proto, std::vector<Node>& out);
   void backprojectOne(int parent, int depth, const Termination& term, const Goal& goal,
@@ -173,16 +174,37 @@ std::string key(const char* kind, int surface, const std::vector<Segment>& segs,
   return k.str();
 }
 
-std::vector<Vec2> Search::directions(const std::vector<Segment>& goals) const {
-  return candidateDirections(p_, goals, o_.uniform_directions,
-                             static_cast<std::size_t>(std::max(0, o_.critical_directions)));
+// The candidate directions, those nearest the bearing from the start to the goal first: the
+// level that finds a plan stops at its first preimage containing the start ball, so the
+// order decides how soon (the set tried, and so every proof, is the same).
+std::vector<Vec2> Search::directions(const std::vector<Segment>& goals, const Vec2& target) const {
+  std::vector<Vec2> dirs = candidateDirections(
+      p_, goals, o_.uniform_directions, static_cast<std::size_t>(std::max(0, o_.critical_directions)));
+  const Vec2 aim = target - p_.start;
+  if (aim.norm() <= 1e-12 * scale_) return dirs;
+  const Vec2 u = aim.normalized();
+  std::stable_sort(dirs.begin(), dirs.end(),
+                   [&](const Vec2& a, const Vec2& b) { return a.dot(u) > b.dot(u); });
+  return dirs;
+}
+
+Vec2 Search::centre(const Goal& goal) const {
+  Vec2 sum = Vec2::Zero();
+  double n = 0;
+  for (const Segment& s : goal.segments) sum += s.a + s.b, n += 2;
+  for (const Vec2& q : goal.points) sum += q, n += 1;
+  if (n == 0 && !goal.region.empty()) {
+    const Box b = goal.region.boundingBox();
+    return 0.5 * (b.lo() + b.hi());
+  }
+  return n > 0 ? Vec2(sum / n) : p_.start;
 }
 
 void Search::backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
                             const BackprojectionOptions& bo, PlanStep proto,
                             std::vector<Node>& out) {
-  for (const Vec2& d : directions(goal.segments)) {
-    if (timedOut()) return;
+  for (const Vec2& d : directions(goal.segments, centre(goal))) {
+    if (timedOut() || found_) return;
     backprojectOne(parent, depth, term, goal, bo, proto, d, out);
   }
 }
@@ -475,7 +497,10 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
   for (const Vec2& v : parent.good_vertices) id.push_back(Segment{v, v});
   if (!fresh(key("release", -1, id, 0.0))) return;
   if (!free_probe_) free_probe_.emplace(p_.cspace.free());
-  const std::vector<Vec2> dirs = directions(parent.good_contacts);
+  Goal all;
+  all.segments = parent.good_contacts;
+  all.points = parent.good_vertices;
+  const std::vector<Vec2> dirs = directions(parent.good_contacts, centre(all));
   std::vector<ReleaseCandidate> cands = releaseCandidates(parent, dirs);
   // Exact tests, batched: the widening in P, then in free space (cached across nodes).
   std::vector<const Polygon*> ws;
@@ -491,7 +516,7 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
   Termination term;
   term.on = StopOn::kRelease;
   for (std::size_t k = 0; k < dirs.size(); ++k) {
-    if (timedOut()) return;
+    if (timedOut() || found_) return;
     Goal goal;
     goal.closed = false;
     std::vector<Polygon> widened;
