@@ -129,6 +129,10 @@ struct Executor::Impl {
       : scene(s), plan(p), options(o), problem(makeProblem(s)), world(problem.cspace) {}
 
   TrialResult run(std::uint64_t seed, bool record) const;
+  // Runs one step from x with the given errors; false (r marked failed) when it fails.
+  bool runStep(const PreparedStep& p, const Vec2& x, const std::optional<Contact>& contact,
+               const StepErrors& errors, const RunOptions& run_options, TrialResult& r,
+               Outcome& out) const;
   bool inTerminalSet(const PreparedStep& p, const Vec2& x, double slack = 0.0) const;
   double distanceToTerminalSet(const PreparedStep& p, const Vec2& x) const;
 
@@ -387,14 +391,10 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
 
   for (const PreparedStep& p : steps) {
     // The position sensor's error at the end of this step (for the report and kRegion).
-    const Vec2 e = rng.inDisc(position, 0.3);
-    double eta = std::numeric_limits<double>::quiet_NaN();  // image error, pixels
+    StepErrors errors;
+    errors.position = rng.inDisc(position, 0.3);
     std::optional<sim_detail::TrialPolicy> policy;
     std::optional<sim_detail::TrialNormalSensor> sensor;
-    std::optional<sim_detail::ServoOutcome> servo;
-    Outcome out;
-    RunContext context;
-    context.contact = contact;
     switch (p.kind) {
       case PreparedStep::kContact:
       case PreparedStep::kStick:
@@ -402,121 +402,23 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
       case PreparedStep::kRelease:
         policy.emplace(rng, world, p.motion.unitVelocity(), p.motion.cone_half_angle, diagonal);
         sensor.emplace(rng.next(), normal);
-        context.normal_sensor = &*sensor;
-        out = p.kind == PreparedStep::kRegion
-                  ? p.task->shiftedWatch(-e).run(x, *policy, run_options, context)
-                  : p.task->run(x, *policy, run_options, context);
+        errors.normal_sensor = &*sensor;
         break;
-      case PreparedStep::kCrossing: {
+      case PreparedStep::kCrossing:
         policy.emplace(rng, world, p.motion.unitVelocity(), p.motion.cone_half_angle, diagonal);
-        eta = rng.symmetric(visual_px, 0.3);
-        Termination term;
-        term.on = StopOn::kCrossing;
-        const std::optional<Segment> seg = image->raySegment(p.feature, eta);
-        if (seg) term.crossings.push_back(*seg);
-        // Where the ray at offset η is hidden but the feature's own ray is not (beyond an
-        // occluding feature, one side of the band is hidden), P̂ vanishes or appears at the
-        // feature's image as it crosses that ray: the crossing is seen there, exactly.
-        const Segment& exact = surface_rays[static_cast<std::size_t>(p.feature)];
-        const double reach = seg ? (seg->b - exact.a).norm() : 0.0;
-        const Vec2 along = exact.b - exact.a;
-        const double length = along.norm();
-        if (length > 0.0 && reach < length - tolerance)
-          term.crossings.push_back({exact.a + (reach / length) * along, exact.b});
-        const MotionTask task(world, p.motion, term, Goal{});
-        out = task.run(x, *policy, run_options, context);
+        errors.image_px = rng.symmetric(visual_px, 0.3);
         break;
-      }
-      case PreparedStep::kAlong: {
-        // The servo's line: from x (image offset η0) to where the ray at offset η1 first meets
-        // the boundary, moving away from or toward the camera.
-        eta = rng.symmetric(visual_px, 0.3);
-        const Vec2 c = image->centre();
-        const Vec2 dir = image->rayDirection(p.feature, eta);
-        const Vec2 sense = p.toward_camera ? Vec2(-dir) : dir;
-        Vec2 heading = Vec2::Zero();
-        const Vec2 p1 = c + dir * (x - c).norm();
-        if (world.locate(p1) != Containment::kOutside)
-          if (const auto hit = world.shoot(p1, sense)) heading = hit->point - x;
-        if (!(heading.norm() > tolerance)) {
-          // Fall back on the projection ray through x itself (image offset held at η0).
-          heading = (x - c).normalized();
-          if (p.toward_camera) heading = -heading;
-        }
-        MotionModel m = p.motion;
-        m.velocity = heading;
-        m.cone_half_angle = 0.0;
-        Termination term;
-        term.on = StopOn::kContact;
-        const MotionTask task(world, m, term, Goal{});
-        ConstantPolicy straight(0.0);
-        out = task.run(x, straight, run_options, context);
+      case PreparedStep::kAlong:
+        errors.image_px = rng.symmetric(visual_px, 0.3);
         break;
-      }
-      case PreparedStep::kVisionForce: {
-        eta = rng.symmetric(visual_px, 0.3);
-        const double tilt = std::abs(rng.symmetric(p.motion.cone_half_angle, 0.3));
-        const Contact at = contact ? *contact : world.contactAt(x);
-        servo = sim_detail::runVisionForce(world, *image, p.target, x, at, eta, tilt,
-                                           p.motion.friction, record);
+      case PreparedStep::kVisionForce:
+        errors.image_px = rng.symmetric(visual_px, 0.3);
+        errors.tilt = std::abs(rng.symmetric(p.motion.cone_half_angle, 0.3));
         break;
-      }
     }
-    if (servo) {
-      out.point = servo->point;
-      out.contact = servo->contact;
-      out.path = std::move(servo->path);
-      out.status = servo->kind == sim_detail::ServoOutcome::kBounds ? RunStatus::kBounds
-                                                                    : RunStatus::kOutsideGoal;
-    }
-    if (record) {
-      if (!out.path.empty()) r.path.insert(r.path.end(), out.path.begin() + 1, out.path.end());
-      r.step_ends.push_back(out.point);
-    }
-    const Vec2 sensed = out.point + e;
-    // What was sensed and drawn, for the failure report only.
-    const auto seen = [&] {
-      std::string text = " (sensed position " + format(sensed);
-      if (p.kind == PreparedStep::kRegion) text += ", position error " + format(e);
-      if (!std::isnan(eta))
-        text += (p.kind == PreparedStep::kAlong ? ", servo image error " : ", image error ") +
-                format(eta) + " px";
-      if (policy) text += ", policy " + policy->describe();
-      return text + ")";
-    };
-    if (servo && servo->kind == sim_detail::ServoOutcome::kNotInContact)
-      return r.failed(p.number, FailureReason::kLostContact, out.point, sensed,
-                  p.name + " started in free space at " + format(out.point) +
-                      ": there is no contact to keep" + seen());
-    if (servo && servo->kind == sim_detail::ServoOutcome::kLostContact)
-      return r.failed(p.number, FailureReason::kLostContact, out.point, sensed,
-                  p.name + " reached the convex corner " + format(out.point) +
-                      ", where it would lose contact" + seen());
-    if (servo && servo->kind == sim_detail::ServoOutcome::kOutOfView)
-      return r.failed(p.number, FailureReason::kOutOfView, out.point, sensed,
-                  p.name + ": P̂ left the field of view at " + format(out.point) + seen());
-    switch (out.status) {
-      case RunStatus::kGoal:
-      case RunStatus::kOutsideGoal:
-        break;
-      case RunStatus::kBounds:
-        return r.failed(p.number, FailureReason::kBounds, out.point, sensed,
-                    p.name + " touched the workspace bounds at " + format(out.point) + seen());
-      case RunStatus::kStuck:
-        return r.failed(p.number, FailureReason::kStuck, out.point, sensed,
-                    p.name + " stuck at " + format(out.point) + seen());
-      case RunStatus::kBudget:
-        return r.failed(p.number, FailureReason::kBudget, out.point, sensed,
-                    p.name + " ran out of its event budget at " + format(out.point) + seen());
-      case RunStatus::kInvalidStart:
-        return r.failed(p.number, FailureReason::kStartNotFree, out.point, sensed,
-                    p.name + " started outside free space at " + format(out.point) + seen());
-    }
-    if (!inTerminalSet(p, out.point))
-      return r.failed(p.number, FailureReason::kOutsideExpected, out.point, sensed,
-                  p.name + " ended at " + format(out.point) + ", " +
-                      format(distanceToTerminalSet(p, out.point)) + " from its expected set" +
-                      seen());
+    if (policy) errors.policy = &*policy;
+    Outcome out;
+    if (!runStep(p, x, contact, errors, run_options, r, out)) return r;
     x = out.point;
     contact = out.contact;
   }
@@ -529,6 +431,164 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
   r.success = true;
   r.point = x;
   r.sensed = x;
+  return r;
+}
+
+bool Executor::Impl::runStep(const PreparedStep& p, const Vec2& x,
+                             const std::optional<Contact>& contact, const StepErrors& errors,
+                             const RunOptions& run_options, TrialResult& r, Outcome& out) const {
+  const bool record = run_options.record_path;
+  const Vec2 e = errors.position;
+  const bool images = p.kind == PreparedStep::kCrossing || p.kind == PreparedStep::kAlong ||
+                      p.kind == PreparedStep::kVisionForce;
+  const double eta = images ? errors.image_px : std::numeric_limits<double>::quiet_NaN();
+  VelocityPolicy* policy = nullptr;
+  ConstantPolicy commanded(0.0);
+  if (p.kind != PreparedStep::kAlong && p.kind != PreparedStep::kVisionForce)
+    policy = errors.policy ? errors.policy : &commanded;
+  std::optional<sim_detail::ServoOutcome> servo;
+  RunContext context;
+  context.contact = contact;
+  switch (p.kind) {
+    case PreparedStep::kContact:
+    case PreparedStep::kStick:
+    case PreparedStep::kRegion:
+    case PreparedStep::kRelease:
+      context.normal_sensor = errors.normal_sensor;
+      out = p.kind == PreparedStep::kRegion
+                ? p.task->shiftedWatch(-e).run(x, *policy, run_options, context)
+                : p.task->run(x, *policy, run_options, context);
+      break;
+    case PreparedStep::kCrossing: {
+      Termination term;
+      term.on = StopOn::kCrossing;
+      const std::optional<Segment> seg = image->raySegment(p.feature, eta);
+      if (seg) term.crossings.push_back(*seg);
+      // Where the ray at offset η is hidden but the feature's own ray is not (beyond an
+      // occluding feature, one side of the band is hidden), P̂ vanishes or appears at the
+      // feature's image as it crosses that ray: the crossing is seen there, exactly.
+      const Segment& exact = surface_rays[static_cast<std::size_t>(p.feature)];
+      const double reach = seg ? (seg->b - exact.a).norm() : 0.0;
+      const Vec2 along = exact.b - exact.a;
+      const double length = along.norm();
+      if (length > 0.0 && reach < length - tolerance)
+        term.crossings.push_back({exact.a + (reach / length) * along, exact.b});
+      const MotionTask task(world, p.motion, term, Goal{});
+      out = task.run(x, *policy, run_options, context);
+      break;
+    }
+    case PreparedStep::kAlong: {
+      // The servo's line: from x (image offset η0) to where the ray at offset η1 first meets
+      // the boundary, moving away from or toward the camera.
+      const Vec2 c = image->centre();
+      const Vec2 dir = image->rayDirection(p.feature, eta);
+      const Vec2 sense = p.toward_camera ? Vec2(-dir) : dir;
+      Vec2 heading = Vec2::Zero();
+      const Vec2 p1 = c + dir * (x - c).norm();
+      if (world.locate(p1) != Containment::kOutside)
+        if (const auto hit = world.shoot(p1, sense)) heading = hit->point - x;
+      if (!(heading.norm() > tolerance)) {
+        // Fall back on the projection ray through x itself (image offset held at η0).
+        heading = (x - c).normalized();
+        if (p.toward_camera) heading = -heading;
+      }
+      MotionModel m = p.motion;
+      m.velocity = heading;
+      m.cone_half_angle = 0.0;
+      Termination term;
+      term.on = StopOn::kContact;
+      const MotionTask task(world, m, term, Goal{});
+      ConstantPolicy straight(0.0);
+      out = task.run(x, straight, run_options, context);
+      break;
+    }
+    case PreparedStep::kVisionForce: {
+      const double tilt = errors.tilt;
+      const Contact at = contact ? *contact : world.contactAt(x);
+      servo = sim_detail::runVisionForce(world, *image, p.target, x, at, eta, tilt,
+                                         p.motion.friction, record);
+      break;
+    }
+  }
+  if (servo) {
+    out.point = servo->point;
+    out.contact = servo->contact;
+    out.path = std::move(servo->path);
+    out.status = servo->kind == sim_detail::ServoOutcome::kBounds ? RunStatus::kBounds
+                                                                  : RunStatus::kOutsideGoal;
+  }
+  if (record) {
+    if (!out.path.empty()) r.path.insert(r.path.end(), out.path.begin() + 1, out.path.end());
+    r.step_ends.push_back(out.point);
+  }
+  const Vec2 sensed = out.point + e;
+  // What was sensed and drawn, for the failure report only.
+  const auto seen = [&] {
+    std::string text = " (sensed position " + format(sensed);
+    if (p.kind == PreparedStep::kRegion) text += ", position error " + format(e);
+    if (!std::isnan(eta))
+      text += (p.kind == PreparedStep::kAlong ? ", servo image error " : ", image error ") +
+              format(eta) + " px";
+    if (policy) text += ", policy " + policy->describe();
+    return text + ")";
+  };
+  const auto fail = [&](FailureReason why, const Vec2& at, std::string what) {
+    r.failed(p.number, why, at, sensed, std::move(what));
+    return false;
+  };
+  if (servo && servo->kind == sim_detail::ServoOutcome::kNotInContact)
+    return fail(FailureReason::kLostContact, out.point,
+                p.name + " started in free space at " + format(out.point) +
+                    ": there is no contact to keep" + seen());
+  if (servo && servo->kind == sim_detail::ServoOutcome::kLostContact)
+    return fail(FailureReason::kLostContact, out.point,
+                p.name + " reached the convex corner " + format(out.point) +
+                    ", where it would lose contact" + seen());
+  if (servo && servo->kind == sim_detail::ServoOutcome::kOutOfView)
+    return fail(FailureReason::kOutOfView, out.point,
+                p.name + ": P̂ left the field of view at " + format(out.point) + seen());
+  switch (out.status) {
+    case RunStatus::kGoal:
+    case RunStatus::kOutsideGoal:
+      break;
+    case RunStatus::kBounds:
+      return fail(FailureReason::kBounds, out.point,
+                  p.name + " touched the workspace bounds at " + format(out.point) + seen());
+    case RunStatus::kStuck:
+      return fail(FailureReason::kStuck, out.point,
+                  p.name + " stuck at " + format(out.point) + seen());
+    case RunStatus::kBudget:
+      return fail(FailureReason::kBudget, out.point,
+                  p.name + " ran out of its event budget at " + format(out.point) + seen());
+    case RunStatus::kInvalidStart:
+      return fail(FailureReason::kStartNotFree, out.point,
+                  p.name + " started outside free space at " + format(out.point) + seen());
+  }
+  if (!inTerminalSet(p, out.point))
+    return fail(FailureReason::kOutsideExpected, out.point,
+                p.name + " ended at " + format(out.point) + ", " +
+                    format(distanceToTerminalSet(p, out.point)) + " from its expected set" +
+                    seen());
+  return true;
+}
+
+TrialResult Executor::runStep(int step, const Vec2& x, const StepErrors& errors,
+                              std::optional<Contact> contact, bool record_path) const {
+  const Impl& m = *impl_;
+  VISCON_CHECK(step >= 0 && step < static_cast<int>(m.steps.size()), "step out of range");
+  const PreparedStep& p = m.steps[static_cast<std::size_t>(step)];
+  TrialResult r;
+  RunOptions run_options = m.options.run;
+  run_options.record_path = record_path;
+  if (record_path) r.path.push_back(x);
+  if (!contact && m.world.locate(x) == Containment::kOutside)
+    return r.failed(p.number, FailureReason::kStartNotFree, x, x,
+                    p.name + " starts at " + format(x) + ", which is not in free space");
+  Outcome out;
+  if (!m.runStep(p, x, contact, errors, run_options, r, out)) return r;
+  r.success = true;
+  r.point = out.point;
+  r.sensed = out.point + errors.position;
   return r;
 }
 

@@ -12,3 +12,8 @@ viscon_add_test(planning_backprojection_oracle_test SOURCES backprojection_oracl
                 LIBS viscon::planning viscon::sim)
 viscon_add_test(planning_backprojection_filtered_test SOURCES backprojection_filtered_test.cpp
                 LIBS viscon::planning)
+viscon_add_test(planning_preimage_exact_test SOURCES preimage_exact_test.cpp
+                LIBS viscon::planning viscon::sim viscon::io)
+target_compile_definitions(planning_preimage_exact_test PRIVATE
+  VISCON_PLANNING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

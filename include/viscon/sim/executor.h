@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -70,6 +71,24 @@ struct TrialResult {
     detail = std::move(what);
     return *this;
   }
+};
+
+/// The errors of one step run on its own (Executor::runStep): what a trial draws for the
+/// step, chosen by the caller (e.g. at the extremes of their bounds, for exhaustive checks).
+struct StepErrors {
+  /// The velocity policy of a move step (a kMove action; reset() before the run); nullptr:
+  /// the commanded direction throughout (s = 0).
+  VelocityPolicy* policy = nullptr;
+  /// The force sensor of a contact step with a sensed-normal condition; nullptr: exact.
+  NormalSensor* normal_sensor = nullptr;
+  /// The sensed-position error e, constant over the step (|e| ≤ K ε): a position step
+  /// watches "x + e ∈ Q".
+  Vec2 position = Vec2::Zero();
+  /// The image error η, pixels (|η| ≤ K visual_px): a crossing's offset, a Type II servo's
+  /// end offset η1, or vision + force's error at the goal's image.
+  double image_px = 0.0;
+  /// Vision + force: the force controller's tilt into the edge, radians, in [0, K θ].
+  double tilt = 0.0;
 };
 
 /// A Plan prepared for trials in the model world of its Scene. Immutable once built; trials
@@ -140,6 +159,16 @@ class Executor {
   /// trialSeed(seed, trial), so a trial's result does not depend on which thread runs it
   /// or in which order. `record_path` keeps TrialResult::path and step_ends.
   TrialResult runTrial(std::uint64_t seed, std::uint64_t trial, bool record_path = false) const;
+
+  /// Runs step `step` (0-based) alone from the true configuration `x` with the given
+  /// errors, and applies runTrial's check to where it ends: success iff the step's predicate
+  /// fired inside its terminal set (inTerminalSet; the scene goal is not tested). On failure
+  /// `step`, `reason` and `detail` say why, as in runTrial. `contact`: the contact x lies on
+  /// when known (a point computed on a rounded edge need not lie on it exactly), else x is
+  /// located exactly. TrialResult::point is where the step ended (or failed).
+  TrialResult runStep(int step, const Vec2& x, const StepErrors& errors,
+                      std::optional<Contact> contact = std::nullopt,
+                      bool record_path = false) const;
 
   /// The seed of trial `trial` of a run seeded `seed` (a 64-bit hash of both).
   static std::uint64_t trialSeed(std::uint64_t seed, std::uint64_t trial);
