@@ -56,8 +56,18 @@ add_test(NAME app_plan_fig3 COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          -DSCENE=${PROJECT_SOURCE_DIR}/examples/fig3.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plan
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plan.cmake)
 add_test(NAME app_plan_infeasible COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
-         "-DARGS=plan;${PROJECT_SOURCE_DIR}/tests/planning/data/covered_hole.yaml;-q;--beam;32"
+         "-DARGS=plan;${PROJECT_SOURCE_DIR}/tests/planning/data/covered_hole.yaml;-q"
          -DEXPECT_RC=3 -DEXPECT_MESSAGE=infeasible
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# A beam that cuts the search proves nothing: 'pruned', exit 3.
+add_test(NAME app_plan_pruned COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=plan;${PROJECT_SOURCE_DIR}/tests/planning/data/covered_hole.yaml;-q;--beam;4"
+         -DEXPECT_RC=3 -DEXPECT_MESSAGE=pruned
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# Out-of-range search options name their flag: exit 2.
+add_test(NAME app_plan_bad_directions COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         "-DARGS=plan;${PROJECT_SOURCE_DIR}/examples/fig3.yaml;-q;--directions;100000000"
+         -DEXPECT_RC=2 -DEXPECT_MESSAGE=--directions
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME app_plan_invalid_start COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          "-DARGS=plan;${PROJECT_SOURCE_DIR}/tests/planning/data/start_in_obstacle.yaml;-q"

@@ -105,11 +105,18 @@ foreach(run fig3.vision fig3.force fig4.vision fig4.force)
     message(FATAL_ERROR "${run}: a results file for a plan that was not found")
   endif()
 endforeach()
-# The examples' published shape: vision + force finds plans, force only does not.
+# The examples' published shape: both find fig3 (force only with more steps, paper §6).
 report_cell(plan.fig3.vision.status s3 v)
 report_cell(plan.fig3.force.status f3 v)
-if(NOT s3 STREQUAL "found" OR f3 STREQUAL "found")
+if(NOT s3 STREQUAL "found" OR NOT f3 STREQUAL "found")
   message(FATAL_ERROR "fig3: vision + force '${s3}', force only '${f3}'")
+endif()
+file(READ ${OUT}/fig3_vision.plan.json vision_plan)
+file(READ ${OUT}/fig3_force.plan.json force_plan)
+string(JSON vision_steps LENGTH "${vision_plan}" steps)
+string(JSON force_steps LENGTH "${force_plan}" steps)
+if(force_steps LESS vision_steps)
+  message(FATAL_ERROR "fig3: force only ${force_steps} steps, fewer than vision's ${vision_steps}")
 endif()
 
 # Fig. 4: the same areas as `viscon plan --vision-force`.
