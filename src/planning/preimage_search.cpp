@@ -112,6 +112,7 @@ class Search {
                       std::vector<Node>& out);
   void expand(int index, std::vector<Node>& out);
   void releaseNodes(int index, std::vector<Node>& out);
+  void positionNodes(int parent, int depth, const PositionSubgoal& q, std::vector<Node>& out);
   void forceNodes(int index, std::vector<Node>& out);
   std::vector<Segment> alongSurface(std::size_t i, bool toward,
                                    const std::vector<Segment>& contacts) const;
@@ -420,17 +421,8 @@ void Search::expand(int index, std::vector<Node>& out) {
   // (c) Position: Q = P ⊖ ε is watched; the predicate is certain to fire in Q ⊖ ε.
   if (position_) {
     const PositionSubgoal q = positionSubgoal(pre, p_.position_sensing);
-    if (!q.goal.empty() && fresh(key("region", -1, {}, q.goal.area()))) {
-      Termination term;
-      term.on = StopOn::kRegion;
-      Goal goal;
-      goal.region = q.goal;
-      PlanStep proto;
-      proto.stop = StopOn::kRegion;
-      proto.stop_region = q.watched;
-      proto.expected_region = q.terminal;
-      backprojectAll(index, depth, term, goal, {}, proto, out);
-    }
+    if (!q.goal.empty() && fresh(key("region", -1, {}, q.goal.area())))
+      positionNodes(index, depth, q, out);
   }
 }
 
@@ -698,19 +690,23 @@ std::optional<std::pair<PlanStatus, std::string>> Search::invalidStartOrGoal() c
   return std::nullopt;
 }
 
+// A guarded move until the sensed position is in the subgoal's watched region.
+void Search::positionNodes(int parent, int depth, const PositionSubgoal& q, std::vector<Node>& out) {
+  Termination term;
+  term.on = StopOn::kRegion;
+  Goal goal;
+  goal.region = q.goal;
+  PlanStep proto;
+  proto.stop = StopOn::kRegion;
+  proto.stop_region = q.watched;
+  proto.expected_region = q.terminal;
+  backprojectAll(parent, depth, term, goal, {}, proto, out);
+}
+
 // Level 1: the final step into the goal.
 void Search::firstLevel(std::vector<Node>& level) {
   if (p_.goal_is_region) {
-    const PositionSubgoal q = positionSubgoal(p_.goal.region, p_.position_sensing);
-    Termination term;
-    term.on = StopOn::kRegion;
-    Goal goal;
-    goal.region = q.goal;
-    PlanStep proto;
-    proto.stop = StopOn::kRegion;
-    proto.stop_region = q.watched;
-    proto.expected_region = q.terminal;
-    backprojectAll(-1, 1, term, goal, {}, proto, level);
+    positionNodes(-1, 1, positionSubgoal(p_.goal.region, p_.position_sensing), level);
     return;
   }
   for (const StopOn on : {StopOn::kStick, StopOn::kContact}) {
