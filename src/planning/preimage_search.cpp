@@ -499,11 +499,15 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
   for (const ReleaseCandidate& c : cands) ws.push_back(&c.widening);
   const std::vector<char> in_pre = convexInsideAll(ws, RegionProbe(parent.step.preimage));
   std::vector<const Polygon*> unknown;
+  std::vector<const std::string*> unknown_keys;
+  std::set<std::string> asked;
   for (std::size_t i = 0; i < cands.size(); ++i)
-    if (in_pre[i] && !free_widening_.count(cands[i].key)) unknown.push_back(&cands[i].widening);
+    if (in_pre[i] && !free_widening_.count(cands[i].key) && asked.insert(cands[i].key).second) {
+      unknown.push_back(&cands[i].widening);
+      unknown_keys.push_back(&cands[i].key);
+    }
   const std::vector<char> in_free = convexInsideAll(unknown, *free_probe_);
-  for (std::size_t i = 0, u = 0; i < cands.size(); ++i)
-    if (in_pre[i] && !free_widening_.count(cands[i].key)) free_widening_[cands[i].key] = in_free[u++];
+  for (std::size_t u = 0; u < unknown_keys.size(); ++u) free_widening_[*unknown_keys[u]] = in_free[u];
   const double tol = 1e-9 * scale_;
   Termination term;
   term.on = StopOn::kRelease;
