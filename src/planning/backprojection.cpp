@@ -718,8 +718,15 @@ Backprojection Builder::run() {
   const Subdivision base(regions, segments,
                          options_.reference_arrangement ? SubdivisionMode::kReference
                                                         : SubdivisionMode::kFiltered);
+  const auto checkDeadline = [&] {
+    if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
+      throw BackprojectionCancelled();
+  };
+  checkDeadline();
   const std::vector<VertexRay> ray_list = rays(base);
+  checkDeadline();
   const Subdivision full = base.withRays(ray_list);
+  checkDeadline();
 
   goal_edge_cache_.assign(full.edgeCount(), 0);
   if (onBoundaryGoal())
@@ -732,6 +739,7 @@ Backprojection Builder::run() {
 
   CellGraph graph;
   classify(full, graph);
+  checkDeadline();
   if (term_.on == StopOn::kRelease) releaseArcs(full, graph);
   const std::vector<char> to_bad = graph.reaching(graph.bad());
 

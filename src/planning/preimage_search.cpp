@@ -215,9 +215,16 @@ void Search::backprojectOne(int parent, int depth, const Termination& term, cons
                             const Vec2& d, std::vector<Node>& out) {
   BackprojectionOptions opts = bo;
   opts.weak = false;
+  opts.deadline = t0_ + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(o_.timeout_s));
   MotionModel m = p_.motion;
   m.velocity = d;
-  const Backprojection b = backproject(p_.cspace, m, term, goal, opts);
+  Backprojection b;
+  try {
+    b = backproject(p_.cspace, m, term, goal, opts);
+  } catch (const BackprojectionCancelled&) {
+    return;  // the time budget ran out inside it: timedOut() says so from here on
+  }
   ++backprojections_;
   if (b.strong.empty()) return;
   Node n;

@@ -240,5 +240,22 @@ TEST(Backprojection, ReleaseLiftOffOnEdge) {
   EXPECT_THROW(backproject(cs, m, term, off), InputError);
 }
 
+// A deadline that has passed stops the construction with BackprojectionCancelled; one in
+// the future changes nothing.
+TEST(Backprojection, DeadlineCancels) {
+  const CSpace cs(Box(Vec2(-2, -0.5), Vec2(2, 3)), {blockWithHole(0.2)}, std::nullopt);
+  Goal goal;
+  goal.segments.push_back(Segment{Vec2(-0.1, 0.5), Vec2(0.1, 0.5)});
+  Termination term;
+  term.on = StopOn::kStick;
+  BackprojectionOptions late;
+  late.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  EXPECT_THROW(backproject(cs, down(5), term, goal, late), BackprojectionCancelled);
+  BackprojectionOptions early;
+  early.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  EXPECT_NEAR(backproject(cs, down(5), term, goal, early).strong.area(),
+              backproject(cs, down(5), term, goal).strong.area(), 1e-12);
+}
+
 }  // namespace
 }  // namespace viscon

@@ -1,7 +1,10 @@
 // Strong and weak backprojections B(G, v*, θ, μ, T) in the planar C-space (DESIGN §6).
 #pragma once
 
+#include <chrono>
 #include <cstddef>
+#include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "viscon/geometry/cspace.h"
@@ -26,6 +29,14 @@ struct BackprojectionOptions {
   /// Build the arrangement with the plain exact sweep (SubdivisionMode::kReference)
   /// instead of the filtered one: the same result, slower; for cross-checks and benchmarks.
   bool reference_arrangement = false;
+  /// Stop with BackprojectionCancelled once this time has passed (checked between the
+  /// construction's phases: the arrangement, the rays, the second arrangement, the cells).
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+};
+
+/// Thrown by backproject() when its deadline has passed.
+struct BackprojectionCancelled : std::runtime_error {
+  BackprojectionCancelled() : std::runtime_error("backprojection: the deadline passed") {}
 };
 
 /// A piece of the free-space boundary with its contact modes, for pictures and tests.
