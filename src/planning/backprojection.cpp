@@ -168,6 +168,8 @@ class Builder {
   // kRelease: a motion that leaves contact ends there, so every arc from a contact cell
   // to a cell off the boundary becomes an arc to GOOD (the cell is in G) or BAD.
   void releaseArcs(const Subdivision& s, CellGraph& g) const;
+  void boundaryCells(const Subdivision& full, const CellGraph& graph,
+                     const std::vector<char>& to_bad, Backprojection& out) const;
   // Does contact with an edge of free-space tangent `t` end a kContact motion?
   enum class Fires { kNever, kMaybe, kCertain };
   Fires contactFires(const Vec2& t) const {
@@ -693,6 +695,26 @@ void Builder::classify(const Subdivision& s, CellGraph& g) const {
     if (s.vertexInRegion(v, kFree)) classifyVertex(s, v, g);
 }
 
+// The free-space boundary pieces with their modes and whether they succeed, and the good
+// contact vertices.
+void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
+                            const std::vector<char>& to_bad, Backprojection& out) const {
+  for (std::size_t e = 0; e < full.edgeCount(); ++e) {
+    const auto hf = freeSide(full, e);
+    if (!hf || boundsEdge(full, e)) continue;
+    BoundaryPiece piece;
+    piece.segment = Segment{full.point(full.source(*hf)), full.point(full.target(*hf))};
+    piece.modes = edgeModes((piece.segment.b - piece.segment.a).normalized(), motion_);
+    piece.mode = summarize(piece.modes);
+    piece.goal = goal_edge_cache_[e] != 0;
+    piece.good = !to_bad[graph.edge(e)];
+    out.boundary.push_back(piece);
+  }
+  for (std::size_t v = 0; v < full.vertexCount(); ++v)
+    if (full.vertexInRegion(v, kFree) && contactVertex(full, v) && !to_bad[graph.vertex(v)])
+      out.good_vertices.push_back(full.point(v));
+}
+
 Backprojection Builder::run() {
   const auto t0 = std::chrono::steady_clock::now();
   cone_ = coneDirections(motion_);  // validates the motion
@@ -759,20 +781,7 @@ Backprojection Builder::run() {
       if (full.faceInRegion(f, kFree) && !full.faceUnbounded(f)) weak[f] = to_good[graph.face(f)];
     out.weak = full.unionOfFaces(weak);
   }
-  for (std::size_t e = 0; e < full.edgeCount(); ++e) {
-    const auto hf = freeSide(full, e);
-    if (!hf || boundsEdge(full, e)) continue;
-    BoundaryPiece piece;
-    piece.segment = Segment{full.point(full.source(*hf)), full.point(full.target(*hf))};
-    piece.modes = edgeModes((piece.segment.b - piece.segment.a).normalized(), motion_);
-    piece.mode = summarize(piece.modes);
-    piece.goal = goal_edge_cache_[e] != 0;
-    piece.good = !to_bad[graph.edge(e)];
-    out.boundary.push_back(piece);
-  }
-  for (std::size_t v = 0; v < full.vertexCount(); ++v)
-    if (full.vertexInRegion(v, kFree) && contactVertex(full, v) && !to_bad[graph.vertex(v)])
-      out.good_vertices.push_back(full.point(v));
+  boundaryCells(full, graph, to_bad, out);
   out.stats.rays = ray_list.size();
   out.stats.faces = free_faces;
   out.stats.edges = full.edgeCount();
