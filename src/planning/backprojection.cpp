@@ -101,6 +101,8 @@ struct CellGraph {
   }
 };
 
+struct VertexStar;
+
 class Builder {
  public:
   Builder(const CSpace& cspace, const MotionModel& motion, const Termination& termination,
@@ -124,6 +126,8 @@ class Builder {
   void classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) const;
   void sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t stick_sink,
                    CellGraph& g) const;
+  VertexStar vertexStar(const Subdivision& s, std::size_t v) const;
+  std::vector<double> vertexProbes(const VertexStar& st) const;
 
   // Exact sign of cross(dir(h), d) for d = ±cone direction, short-cut for the rays that are
   // parallel to it by construction (the exact kernel would have to prove the zero).
@@ -529,61 +533,67 @@ void Builder::classifyVertex(const Subdivision& s, std::size_t v, CellGraph& g) 
   sweepVertex(s, v, stick_sink, g);
 }
 
-// The directions of the cone at vertex v: which faces, edges and slides a motion from v can
-// enter, and whether it can stick (to `stick_sink`).
-void Builder::sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t stick_sink,
-                          CellGraph& g) const {
-  const auto node = g.vertex(v);
-  const Vec2 p = s.point(v);
-  const auto out = s.outgoing(v);
-  const std::size_t k = out.size();
-
-  // Sectors around v: sector i runs counter-clockwise from out[i] to out[i+1], face(out[i]).
-  std::vector<double> ang(k);
-  std::vector<Vec2> dir(k);
-  std::vector<char> free_sector(k);
-  for (std::size_t i = 0; i < k; ++i) {
-    dir[i] = (s.point(s.target(out[i])) - p).normalized();
-    ang[i] = angleOf(dir[i]);
-    const std::size_t f = s.face(out[i]);
-    free_sector[i] = s.faceInRegion(f, kFree) && !s.faceUnbounded(f);
-  }
-  // Obstacle wedges: maximal runs of non-free sectors, from out[i0] to out[i1].
+// The star of vertex v: its outgoing half-edges, their directions and angles, which sectors
+// between them are free (sector i runs counter-clockwise from out[i] to out[i+1], face of
+// out[i]), and the obstacle wedges (maximal runs of non-free sectors, from out[from] to
+// out[to]).
+struct VertexStar {
   struct Wedge {
     std::size_t from, to;  // indices into out
     double start, width;
   };
+  std::vector<std::uint32_t> out;
+  std::vector<Vec2> dir;
+  std::vector<double> ang;
+  std::vector<char> free_sector;
   std::vector<Wedge> wedges;
   bool any_free = false;
-  for (std::size_t i = 0; i < k; ++i) any_free = any_free || free_sector[i];
-  if (!any_free) return;  // not a free vertex
-  for (std::size_t i = 0; i < k; ++i) {
-    if (free_sector[i] || !free_sector[(i + k - 1) % k]) continue;  // run starts at i
-    std::size_t j = i;
-    while (!free_sector[j]) j = (j + 1) % k;
-    wedges.push_back(Wedge{i, j, ang[i], ccwAngle(ang[i], ang[j])});
-  }
+};
 
+VertexStar Builder::vertexStar(const Subdivision& s, std::size_t v) const {
+  VertexStar st;
+  const Vec2 p = s.point(v);
+  const auto out = s.outgoing(v);
+  st.out.assign(out.begin(), out.end());
+  const std::size_t k = st.out.size();
+  st.dir.resize(k);
+  st.ang.resize(k);
+  st.free_sector.resize(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    st.dir[i] = (s.point(s.target(st.out[i])) - p).normalized();
+    st.ang[i] = angleOf(st.dir[i]);
+    const std::size_t f = s.face(st.out[i]);
+    st.free_sector[i] = s.faceInRegion(f, kFree) && !s.faceUnbounded(f);
+    st.any_free = st.any_free || st.free_sector[i];
+  }
+  if (!st.any_free) return st;
+  for (std::size_t i = 0; i < k; ++i) {
+    if (st.free_sector[i] || !st.free_sector[(i + k - 1) % k]) continue;  // run starts at i
+    std::size_t j = i;
+    while (!st.free_sector[j]) j = (j + 1) % k;
+    st.wedges.push_back({i, j, st.ang[i], ccwAngle(st.ang[i], st.ang[j])});
+  }
+  return st;
+}
+
+// The directions of the cone (angles relative to v̂*) to probe at a vertex: its extremes
+// and every direction inside it at which an outcome can change, with the midpoints between
+// them; outcomes are constant between consecutive candidates.
+std::vector<double> Builder::vertexProbes(const VertexStar& st) const {
   const double mu = motion_.friction;
   const double phi = std::atan(mu);
   const Vec2 c = cone_.centre;
   const double theta = motion_.cone_half_angle;
-  const auto rel = [&](const Vec2& d) { return std::atan2(cross2(c, d), c.dot(d)); };
-  const auto fromRel = [&](double a) {
-    return Vec2(std::cos(a) * c.x() - std::sin(a) * c.y(), std::sin(a) * c.x() + std::cos(a) * c.y());
-  };
-
-  // Candidate directions: the cone's extremes and every direction inside it at which an
-  // outcome can change; outcomes are constant between consecutive candidates.
   std::vector<double> cand{-theta, theta};
   const auto addDir = [&](const Vec2& w) {
     if (w.norm() == 0.0) return;
-    const double r = rel(w.normalized());
+    const Vec2 u = w.normalized();
+    const double r = std::atan2(cross2(c, u), c.dot(u));
     if (std::abs(r) <= theta) cand.push_back(r);
   };
-  for (std::size_t i = 0; i < k; ++i) addDir(dir[i]);
-  for (const Wedge& w : wedges) {
-    const Vec2 tA = -dir[w.from], tB = dir[w.to];
+  for (const Vec2& d : st.dir) addDir(d);
+  for (const VertexStar::Wedge& w : st.wedges) {
+    const Vec2 tA = -st.dir[w.from], tB = st.dir[w.to];
     const Vec2 nA = rotateCcw90(tA), nB = rotateCcw90(tB);
     // ... and where the two slides are equally fast (the damper's choice changes there).
     const Vec2 tie = tA + tB + mu * (nB - nA);
@@ -592,9 +602,7 @@ void Builder::sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t sti
       addDir(-rotateCcw90(x));
     }
     for (const Vec2& n : {nA, nB})
-      for (const double sgn : {-1.0, 1.0})
-        addDir(-Vec2(std::cos(sgn * phi) * n.x() - std::sin(sgn * phi) * n.y(),
-                     std::sin(sgn * phi) * n.x() + std::cos(sgn * phi) * n.y()));
+      for (const double sgn : {-1.0, 1.0}) addDir(-rotated(n, sgn * phi));
   }
   std::sort(cand.begin(), cand.end());
   std::vector<double> probes;
@@ -602,23 +610,34 @@ void Builder::sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t sti
     probes.push_back(cand[i]);
     if (i + 1 < cand.size()) probes.push_back(0.5 * (cand[i] + cand[i + 1]));
   }
+  return probes;
+}
 
+// The directions of the cone at vertex v: which faces, edges and slides a motion from v can
+// enter, and whether it can stick (to `stick_sink`).
+void Builder::sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t stick_sink,
+                          CellGraph& g) const {
+  const VertexStar st = vertexStar(s, v);
+  if (!st.any_free) return;  // not a free vertex
+  const auto node = g.vertex(v);
+  const std::size_t k = st.out.size();
+  const double mu = motion_.friction;
   const double sl = kAngleSlack;
-  for (const double r : probes) {
-    const Vec2 d = fromRel(r);
+  for (const double r : vertexProbes(st)) {
+    const Vec2 d = rotated(cone_.centre, r);
     const double a = angleOf(d);
     bool strictly_free = false;
     for (std::size_t i = 0; i < k; ++i) {
-      const double width = ccwAngle(ang[i], ang[(i + 1) % k]);
+      const double width = ccwAngle(st.ang[i], st.ang[(i + 1) % k]);
       const double w = k == 1 ? 2.0 * kPi : width;
-      if (free_sector[i] && inArc(a, ang[i], w, sl)) g.arc(node, g.face(s.face(out[i])));
-      if (free_sector[i] && inArc(a, ang[i], w, -sl)) strictly_free = true;
-      const double off = std::abs(std::remainder(a - ang[i], 2.0 * kPi));
-      if (off <= sl && s.edgeInRegion(out[i] / 2, kFree)) g.arc(node, g.edge(out[i] / 2));
+      if (st.free_sector[i] && inArc(a, st.ang[i], w, sl)) g.arc(node, g.face(s.face(st.out[i])));
+      if (st.free_sector[i] && inArc(a, st.ang[i], w, -sl)) strictly_free = true;
+      const double off = std::abs(std::remainder(a - st.ang[i], 2.0 * kPi));
+      if (off <= sl && s.edgeInRegion(st.out[i] / 2, kFree)) g.arc(node, g.edge(st.out[i] / 2));
     }
-    for (const Wedge& w : wedges) {
+    for (const VertexStar::Wedge& w : st.wedges) {
       if (!inArc(a, w.start, w.width, sl)) continue;
-      const Vec2 tA = -dir[w.from], tB = dir[w.to];
+      const Vec2 tA = -st.dir[w.from], tB = st.dir[w.to];
       const Vec2 nA = rotateCcw90(tA), nB = rotateCcw90(tB);
       const double dnA = d.dot(nA), dtA = d.dot(tA), dnB = d.dot(nB), dtB = d.dot(tB);
       const double e = 1e-9;
@@ -628,15 +647,13 @@ void Builder::sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t sti
       const bool okB = dnB <= e && dtB > mu * std::max(0.0, -dnB) - e;
       const bool okA = dnA <= e && -dtA > mu * std::max(0.0, -dnA) - e;
       const double speedB = dtB - mu * std::max(0.0, -dnB), speedA = -dtA - mu * std::max(0.0, -dnA);
-      if (okB && (!okA || speedB >= speedA - e)) g.arc(node, g.edge(out[w.to] / 2));
-      if (okA && (!okB || speedA >= speedB - e)) g.arc(node, g.edge(out[w.from] / 2));
+      if (okB && (!okA || speedB >= speedA - e)) g.arc(node, g.edge(st.out[w.to] / 2));
+      if (okA && (!okB || speedA >= speedB - e)) g.arc(node, g.edge(st.out[w.from] / 2));
+      // It sticks only when no slide is feasible under friction and it cannot leave, as at
+      // any other contact (past a convex corner it leaves or slides on).
       const bool slides_strictly = (dnB <= 0.0 && dtB > mu * (-dnB) + e) ||
                                    (dnA <= 0.0 && -dtA > mu * (-dnA) + e) || strictly_free;
-      // At a convex corner the robot leaves or slides past it (the generalized damper's
-      // velocity goes to the faster feasible slide); it sticks only when no slide is
-      // feasible under friction, as at any other contact.
-      const bool stuck = !slides_strictly;
-      if (stuck) g.arc(node, stick_sink);
+      if (!slides_strictly) g.arc(node, stick_sink);
     }
   }
 }

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
-#include <unordered_map>
 #include <sstream>
+#include <unordered_map>
 
 #include "planner_internal.h"
 #include "viscon/common/check.h"
@@ -36,14 +36,16 @@ struct Node {
   std::optional<Box> box;  // of the 2-D preimage (kMove)
 };
 
-// Does the closed convex polygon w lie in the closed region? Its edges lie in the region
-// (exact) and no ring of the region's boundary reaches into its interior.
-// `firsts`: one vertex of every ring of the region's boundary; `box`: its bounding box.
+// A region prepared for convexInsideAll: `firsts` holds one vertex of every ring of its
+// boundary, `box` its bounding box grown a little (the set's rounded box may lie inside
+// its exact one).
+Box grownBox(const PolygonSet& r) {
+  const Box b = r.boundingBox();
+  return b.expanded(1e-9 * (1.0 + b.hi().norm() + b.lo().norm()));
+}
+
 struct RegionProbe {
-  // The box is grown a little: the set's rounded box may lie inside its exact one.
-  explicit RegionProbe(const PolygonSet& r)
-      : region(r), box(r.boundingBox().expanded(1e-9 * (1.0 + r.boundingBox().hi().norm() +
-                                                          r.boundingBox().lo().norm()))) {
+  explicit RegionProbe(const PolygonSet& r) : region(r), box(grownBox(r)) {
     for (const PolygonWithHoles& p : r.polygons()) {
       firsts.push_back(p.outer().vertex(0));
       for (const Polygon& h : p.holes()) firsts.push_back(h.vertex(0));
@@ -110,6 +112,7 @@ class Search {
   void backprojectOne(int parent, int depth, const Termination& term, const Goal& goal,
                       const BackprojectionOptions& bo, const PlanStep& proto, const Vec2& d,
                       std::vector<Node>& out);
+  void goodCells(const Backprojection& b, const std::vector<EarlyFiringZone>& bands, Node& n) const;
   void expand(int index, std::vector<Node>& out);
   void releaseNodes(int index, std::vector<Node>& out);
   void positionNodes(int parent, int depth, const PositionSubgoal& q, std::vector<Node>& out);
@@ -235,40 +238,43 @@ void Search::backprojectOne(int parent, int depth, const Termination& term, cons
   n.step.preimage = b.strong;
   // A crossing step cannot start inside the resolution band: with the image error placing
   // the firing line behind the robot, it would never see the crossing.
-  if (proto.stop == StopOn::kCrossing)
-    for (const EarlyFiringZone& z : bo.early_firing) n.step.preimage = n.step.preimage.difference(z.zone);
-  const auto outsideBands = [&](const Segment& piece) {
-    if (proto.stop != StopOn::kCrossing) return true;
-    for (const EarlyFiringZone& z : bo.early_firing)
-      if (z.zone.classifySegment(piece.a, piece.b) != SegmentPlacement::kOutside) return false;
-    return true;
-  };
+  static const std::vector<EarlyFiringZone> kNoBands;
+  const std::vector<EarlyFiringZone>& bands = proto.stop == StopOn::kCrossing ? bo.early_firing : kNoBands;
+  for (const EarlyFiringZone& z : bands) n.step.preimage = n.step.preimage.difference(z.zone);
   if (n.step.preimage.empty()) return;
   n.size = n.step.preimage.area();
+  if (n.size <= 1e-12 * scale_ * scale_) return;
   n.box = n.step.preimage.boundingBox();
-  // Where a previous step may end in contact: the good pieces and vertices that also lie in
-  // the (closed) reported preimage, so that a terminal set made of them lies in it.
+  goodCells(b, bands, n);
+  if (containsStart(n.step.preimage)) found_ = true;
+  out.push_back(std::move(n));
+}
+
+// Where a previous step may end in contact: the good pieces and vertices of the
+// backprojection that lie outside the bands and in the node's (closed) reported preimage,
+// so that a terminal set made of them lies in it.
+void Search::goodCells(const Backprojection& b, const std::vector<EarlyFiringZone>& bands,
+                       Node& n) const {
   std::vector<Segment> good;
   std::vector<std::pair<Vec2, Vec2>> ends;
-  for (const BoundaryPiece& piece : b.boundary)
-    if (piece.good && (piece.segment.b - piece.segment.a).norm() > 1e-9 * scale_ &&
-        outsideBands(piece.segment)) {
-      good.push_back(piece.segment);
-      ends.emplace_back(piece.segment.a, piece.segment.b);
-    }
+  for (const BoundaryPiece& piece : b.boundary) {
+    if (!piece.good || (piece.segment.b - piece.segment.a).norm() <= 1e-9 * scale_) continue;
+    const bool outside = std::all_of(bands.begin(), bands.end(), [&](const EarlyFiringZone& z) {
+      return z.zone.classifySegment(piece.segment.a, piece.segment.b) == SegmentPlacement::kOutside;
+    });
+    if (!outside) continue;
+    good.push_back(piece.segment);
+    ends.emplace_back(piece.segment.a, piece.segment.b);
+  }
   const std::vector<SegmentPlacement> placed = n.step.preimage.classifySegments(ends);
   for (std::size_t i = 0; i < good.size(); ++i)
     if (placed[i] == SegmentPlacement::kInside) n.good_contacts.push_back(good[i]);
   for (const Vec2& v : b.good_vertices) {
-    bool outside = true;
-    if (proto.stop == StopOn::kCrossing)
-      for (const EarlyFiringZone& z : bo.early_firing)
-        outside = outside && z.zone.locate(v) == Containment::kOutside;
+    const bool outside = std::all_of(bands.begin(), bands.end(), [&](const EarlyFiringZone& z) {
+      return z.zone.locate(v) == Containment::kOutside;
+    });
     if (outside && n.step.preimage.contains(v)) n.good_vertices.push_back(v);
   }
-  if (n.size <= 1e-12 * scale_ * scale_) return;
-  if (containsStart(n.step.preimage)) found_ = true;
-  out.push_back(std::move(n));
 }
 
 std::vector<Segment> Search::alongSurface(std::size_t i, bool toward,
