@@ -17,13 +17,7 @@ using namespace sim_test;
 // ---------------------------------------------------------------------------------------
 // The damper at one contact (ModelWorld::respond), closed form.
 
-// A horizontal obstacle top y = 3 (block [2, 8] × [1, 3]) in [0, 10]².
-struct BlockScene {
-  CSpace cs = pointSpace(Box({0, 0}, {10, 10}), {Polygon::rectangle(Box({2, 1}, {8, 3}))});
-  ModelWorld world{cs};
-  int top = edgeFromTo(world.edges(), Vec2(2, 3), Vec2(8, 3));
-  int right = edgeFromTo(world.edges(), Vec2(8, 3), Vec2(8, 1));
-};
+// BlockScene (sim_scenes.h): the block [2, 8] × [1, 3] in [0, 10]².
 
 TEST(ModelWorld, AdjacencyAndCornerTurns) {
   const BlockScene s;

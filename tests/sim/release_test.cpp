@@ -15,14 +15,7 @@ namespace {
 
 using namespace sim_test;
 
-// A block [2, 8] × [1, 3] in [0, 10]²: its top runs from (2, 3) to the convex corner (8, 3),
-// its right side from (8, 3) down to (8, 1).
-struct BlockScene {
-  CSpace cs = pointSpace(Box({0, 0}, {10, 10}), {Polygon::rectangle(Box({2, 1}, {8, 3}))});
-  ModelWorld world{cs};
-  int top = edgeFromTo(world.edges(), Vec2(2, 3), Vec2(8, 3));
-  int right = edgeFromTo(world.edges(), Vec2(8, 3), Vec2(8, 1));
-};
+// BlockScene (sim_scenes.h): the block [2, 8] × [1, 3] in [0, 10]².
 
 Goal goalPoints(std::vector<Vec2> points) {
   Goal g;

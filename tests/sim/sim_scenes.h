@@ -8,6 +8,7 @@
 
 #include "viscon/geometry/cspace.h"
 #include "viscon/planning/motion.h"
+#include "viscon/sim/model_world.h"
 
 namespace viscon::sim_test {
 
@@ -44,5 +45,14 @@ inline int edgeFromTo(const std::vector<BoundaryEdge>& edges, const Vec2& a, con
     if (edges[i].a == a && edges[i].b == b) return static_cast<int>(i);
   return -1;
 }
+
+// A block [2, 8] × [1, 3] in [0, 10]²: its top runs from (2, 3) to the convex corner (8, 3),
+// its right side from (8, 3) down to (8, 1).
+struct BlockScene {
+  CSpace cs = pointSpace(Box({0, 0}, {10, 10}), {Polygon::rectangle(Box({2, 1}, {8, 3}))});
+  ModelWorld world{cs};
+  int top = edgeFromTo(world.edges(), Vec2(2, 3), Vec2(8, 3));
+  int right = edgeFromTo(world.edges(), Vec2(8, 3), Vec2(8, 1));
+};
 
 }  // namespace viscon::sim_test
