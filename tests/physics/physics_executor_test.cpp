@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cmath>
 #include <cstdlib>
 
 #include "viscon/common/error.h"
@@ -26,7 +29,7 @@ std::size_t trials() {
 }
 
 MonteCarloResults run(const std::string& scene_file, const std::string& plan_file, bool rendered,
-                      double inflate, std::size_t n) {
+                      double inflate, std::size_t n, std::uint64_t seed = 5, int threads = 0) {
   const Scene scene = readSceneFile(data(scene_file)).scene;
   const Plan plan = readPlanFile(data(plan_file));
   PhysicsOptions o;
@@ -35,8 +38,9 @@ MonteCarloResults run(const std::string& scene_file, const std::string& plan_fil
   const PhysicsExecutor ex(scene, plan, o);
   MonteCarloOptions mo;
   mo.trials = n;
-  mo.seed = 5;
-  mo.keep_paths = 0;
+  mo.seed = seed;
+  mo.threads = threads;
+  mo.keep_paths = n;  // every trial's path, so that whole outcomes can be compared
   const MonteCarloResults r = runPhysicsMonteCarlo(ex, mo);
   std::printf("%s / %s (%s, K = %g): %s\n", scene_file.c_str(), plan_file.c_str(),
               rendered ? "rendered images" : "geometric images", inflate,
@@ -68,14 +72,92 @@ const Case kPlans[] = {{"fig3.yaml", "fig3_vision.json"},
 // a time: MuJoCo's renderer is used under one lock).
 class EveryPlan : public ::testing::TestWithParam<Case> {};
 
+void expectAllSucceed(const Case& c, const MonteCarloResults& r, std::size_t n) {
+  EXPECT_EQ(r.trials, n);
+  EXPECT_EQ(r.successes, r.trials) << c.scene << " " << c.plan;
+  EXPECT_TRUE(r.failures.empty());
+  // Every trial ran the plan: its recorded path leaves the start ball (inflate 1: radius ρ).
+  const Scene scene = readSceneFile(data(c.scene)).scene;
+  ASSERT_EQ(r.paths.size(), n);
+  for (const TrialPath& p : r.paths) {
+    ASSERT_GE(p.points.size(), 2u) << "trial " << p.trial;
+    EXPECT_LE((p.points.front() - scene.uncertainty.start_center).norm(),
+              scene.uncertainty.start_radius * (1 + 1e-9))
+        << "trial " << p.trial;
+    EXPECT_TRUE(p.success);
+  }
+}
+
 TEST_P(EveryPlan, SucceedsInsideTheBoundsWithRenderedImages) {
   std::string why;
   if (!offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
   const Case& c = GetParam();
-  const MonteCarloResults r = run(c.scene, c.plan, true, 1.0, trials());
-  EXPECT_EQ(r.trials, trials());
-  EXPECT_EQ(r.successes, r.trials) << c.scene << " " << c.plan;
-  EXPECT_TRUE(r.failures.empty());
+  expectAllSucceed(c, run(c.scene, c.plan, true, 1.0, trials()), trials());
+}
+
+// The geometric shortcut's trials per plan: the same physics as the rendered case without
+// the renderer, 50 per plan (about 2 s each in the normal build).
+std::size_t geometricTrials() {
+  return std::min<std::size_t>(trials(), 50);
+}
+
+// Inside the bounds (K = 1) with the geometric shortcut for the image (eq. 1 of the true P̂
+// plus an image error |η| ≤ visual_px): needs no offscreen rendering, so it always runs;
+// contact, friction, the force filter and the release predicate are the same as above.
+class ClearPlan : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ClearPlan, SucceedsInsideTheBoundsWithGeometricImages) {
+  const Case& c = GetParam();
+  expectAllSucceed(c, run(c.scene, c.plan, false, 1.0, geometricTrials()), geometricTrials());
+}
+
+// Every plan above except the two whose Type II step runs along the ray through a corner
+// of the hole's rim (fig3's feature A, wide_hole's A): see GrazingTypeTwoSteps... below.
+const Case kClearPlans[] = {{"fig4.yaml", "fig4_vision.json"},
+                            {"wide_hole.yaml", "wide_hole_force.json"},
+                            {"start_above_hole.yaml", "start_above_hole_force.json"},
+                            {"friction.yaml", "friction_vision.json"},
+                            {"ledge.yaml", "ledge_release.json"},
+                            {"ledge_friction.yaml", "ledge_friction_release.json"}};
+
+INSTANTIATE_TEST_SUITE_P(PhysicsExecutor, ClearPlan, ::testing::ValuesIn(kClearPlans),
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                           std::string name = param.param.plan;
+                           return name.substr(0, name.find('.'));
+                         });
+
+// A Type II step whose ray grazes a rim corner: the servo holds P̂'s image 0.8 visual_px to
+// the corner's clear side, which keeps a rendered image (extracted to a small fraction of a
+// pixel) clear, but not an image error drawn up to visual_px toward the block: then the
+// sphere's centre passes within its radius r of the corner and lands on the block's top.
+// Those trials must fail, be reported at the Type II step or the one after it, and end at
+// the corner: within r + slack of it, on the block's top (y ≥ the corner's y).
+TEST(PhysicsExecutor, GrazingTypeTwoStepsFailOnlyAtTheRimCorner) {
+  for (const Case& c : {Case{"fig3.yaml", "fig3_vision.json"},
+                        Case{"wide_hole.yaml", "wide_hole_vision.json"}}) {
+    const Scene scene = readSceneFile(data(c.scene)).scene;
+    const Plan plan = readPlanFile(data(c.plan));
+    const PhysicsExecutor ex(scene, plan);
+    const double r = ex.makeWorld().options().robot_radius;
+    int type_two = 0;
+    for (std::size_t k = 0; k < plan.steps.size(); ++k)
+      if (plan.steps[k].action == PlanStep::Action::kAlongSurface) type_two = int(k) + 1;
+    ASSERT_GT(type_two, 0) << c.plan;
+    const std::string& surface = plan.steps[std::size_t(type_two) - 1].surface;
+    Vec2 corner = Vec2::Constant(std::nan(""));
+    for (const SceneFeature& f : scene.features)
+      if (f.name == surface) corner = f.point;
+    ASSERT_TRUE(corner.allFinite()) << surface;
+    const MonteCarloResults res = run(c.scene, c.plan, false, 1.0, geometricTrials());
+    EXPECT_GT(res.successes, 0u) << c.plan;
+    for (const TrialFailure& f : res.failures) {
+      EXPECT_GE(f.step, type_two) << c.plan << " trial " << f.trial << ": " << f.detail;
+      EXPECT_LE(f.step, type_two + 1) << c.plan << " trial " << f.trial;
+      EXPECT_EQ(f.reason, FailureReason::kOutsideExpected) << f.detail;
+      EXPECT_LE((f.point - corner).norm(), r + ex.slack()) << c.plan << " trial " << f.trial;
+      EXPECT_GE(f.point.y(), corner.y()) << c.plan << " trial " << f.trial;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PhysicsExecutor, EveryPlan, ::testing::ValuesIn(kPlans),
@@ -95,14 +177,44 @@ TEST(PhysicsExecutor, InflatedErrorsFailAndEveryFailureIsReported) {
   }
 }
 
-TEST(PhysicsExecutor, SameSeedSameResults) {
-  const MonteCarloResults a = run("fig3.yaml", "fig3_vision.json", false, 3.0, 20);
-  const MonteCarloResults b = run("fig3.yaml", "fig3_vision.json", false, 3.0, 20);
+// Two outcomes are the same when every trial's verdict, failed step, reason, end point,
+// sensed point, sentence and whole recorded path are equal (bit for bit: the run is
+// deterministic given (seed, trial), whatever the thread count).
+void expectSameOutcomes(const MonteCarloResults& a, const MonteCarloResults& b) {
+  EXPECT_EQ(a.successes, b.successes);
+  ASSERT_EQ(a.paths.size(), b.paths.size());
+  for (std::size_t i = 0; i < a.paths.size(); ++i) {
+    EXPECT_EQ(a.paths[i].trial, b.paths[i].trial);
+    EXPECT_EQ(a.paths[i].success, b.paths[i].success) << "trial " << i;
+    EXPECT_EQ(a.paths[i].points, b.paths[i].points) << "trial " << i;
+  }
   ASSERT_EQ(a.failures.size(), b.failures.size());
   for (std::size_t i = 0; i < a.failures.size(); ++i) {
-    EXPECT_EQ(a.failures[i].trial, b.failures[i].trial);
-    EXPECT_EQ(a.failures[i].point, b.failures[i].point);
+    const TrialFailure &x = a.failures[i], &y = b.failures[i];
+    EXPECT_EQ(x.trial, y.trial);
+    EXPECT_EQ(x.step, y.step);
+    EXPECT_EQ(x.reason, y.reason);
+    EXPECT_EQ(x.point, y.point);
+    EXPECT_EQ(x.sensed, y.sensed);
+    EXPECT_EQ(x.detail, y.detail);
   }
+}
+
+TEST(PhysicsExecutor, SameSeedSameResults) {
+  // At K = 3 some trials fail and some succeed (asserted), so the comparison covers both
+  // kinds of outcome; one and two worker threads must not change any of it.
+  const MonteCarloResults a = run("fig3.yaml", "fig3_vision.json", false, 3.0, 20, 5, 1);
+  const MonteCarloResults b = run("fig3.yaml", "fig3_vision.json", false, 3.0, 20, 5, 2);
+  ASSERT_GT(a.successes, 0u);
+  ASSERT_FALSE(a.failures.empty());
+  expectSameOutcomes(a, b);
+  // Another seed draws other errors: the paths differ, so the comparison above can fail.
+  const MonteCarloResults c = run("fig3.yaml", "fig3_vision.json", false, 3.0, 20, 6, 1);
+  ASSERT_EQ(c.paths.size(), a.paths.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.paths.size(); ++i)
+    differ += a.paths[i].points != c.paths[i].points ? 1 : 0;
+  EXPECT_EQ(differ, a.paths.size());
 }
 
 // The release predicate (tests/sim/data/ledge_release.json): the robot slides along the
