@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake make pkg-config git
+  build-essential cmake make pkg-config git ccache
   clang libclang-rt-14-dev
   libeigen3-dev
   libcgal-dev libgmp-dev libmpfr-dev
