@@ -15,6 +15,7 @@ option(VISCON_BUILD_BENCH "Build the benchmarks" ON)
 option(VISCON_BUILD_APPS "Build the viscon command-line tool" ON)
 option(VISCON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VISCON_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(VISCON_TCMALLOC "Link viscon's executables with tcmalloc (gperftools) when found" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VisconModule)
@@ -31,6 +32,25 @@ if(VISCON_SANITIZE)
   target_compile_options(viscon_build_flags INTERFACE -fsanitize=address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(viscon_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The allocator of viscon's executables (the tool, tests, benchmarks; never a library, which
+# may be loaded after the process has allocated). The exact geometry allocates and frees
+# many small records (lazy-exact numbers, arrangement cells); gperftools' tcmalloc makes
+# a fig3-sized backprojection about 2.5x faster than glibc's malloc (docs/BENCHMARKS.md).
+# Sanitizer builds keep their own allocator.
+add_library(viscon_executable_flags INTERFACE)
+target_link_libraries(viscon_executable_flags INTERFACE viscon_build_flags)
+if(VISCON_TCMALLOC AND NOT VISCON_SANITIZE)
+  find_library(VISCON_TCMALLOC_LIBRARY NAMES tcmalloc_minimal)
+  if(VISCON_TCMALLOC_LIBRARY)
+    target_link_libraries(viscon_executable_flags INTERFACE
+                          "-Wl,--push-state,--no-as-needed" ${VISCON_TCMALLOC_LIBRARY}
+                          "-Wl,--pop-state")
+    message(STATUS "viscon: executables use tcmalloc (${VISCON_TCMALLOC_LIBRARY})")
+  else()
+    message(STATUS "viscon: tcmalloc not found; executables use the C library's malloc")
+  endif()
 endif()
 
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/viscon/version.h @ONLY)

@@ -5,14 +5,17 @@ function(viscon_add_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(viscon_bench_${name} ${ARG_SOURCES})
   target_link_libraries(viscon_bench_${name} PRIVATE ${ARG_LIBS} benchmark::benchmark
-                        viscon_build_flags)
+                        viscon_executable_flags)
 endfunction()
 
 viscon_add_bench(camera SOURCES camera_bench.cpp LIBS viscon::camera)
 viscon_add_bench(robot SOURCES robot_bench.cpp LIBS viscon::robot ${VISCON_KDL_LIBRARY})
 viscon_add_bench(geometry SOURCES geometry_bench.cpp LIBS viscon::geometry)
-# planning: backprojection, random scenes and critical directions on n-edge scenes.
-viscon_add_bench(planning SOURCES planning_bench.cpp LIBS viscon::planning)
+# planning: backprojection, random scenes and critical directions on n-edge scenes, and the
+# planner on the examples.
+viscon_add_bench(planning SOURCES planning_bench.cpp LIBS viscon::planning viscon::io)
+target_compile_definitions(viscon_bench_planning PRIVATE
+                           VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # physics: the planar physics world's rendered 1-D frame, the vision pipeline and whole trials.
 viscon_add_bench(physics SOURCES physics_bench.cpp LIBS viscon::physics viscon::io)

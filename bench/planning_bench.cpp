@@ -10,8 +10,10 @@
 #include <numbers>
 #include <optional>
 
+#include "viscon/io/scene_reader.h"
 #include "viscon/planning/backprojection.h"
 #include "viscon/planning/critical_directions.h"
+#include "viscon/planning/planner.h"
 #include "viscon/planning/random_scene.h"
 
 namespace {
@@ -132,6 +134,29 @@ BENCHMARK(BM_GenerateScene)
     ->Iterations(2)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNLogN);
+
+// The planner end to end on the paper's examples (examples/*.yaml), as `viscon plan` runs
+// it: the C-space built once outside the loop, then the whole search with the default
+// options. range(0): 0 fig3 vision + force, 1 fig3 force + position (exhaustive), 2 fig4
+// vision + force. The counters give the plan's steps and backprojections.
+void BM_PlanExample(benchmark::State& state) {
+  static const char* const kFiles[] = {"fig3.yaml", "fig3.yaml", "fig4.yaml"};
+  const std::int64_t which = state.range(0);
+  const viscon::Scene scene =
+      viscon::readSceneFile(std::string(VISCON_EXAMPLES_DIR "/") + kFiles[which]).scene;
+  const viscon::PlanningProblem problem = viscon::makeProblem(scene);
+  viscon::PlannerOptions options;
+  if (which == 1) options.sensing = {viscon::Sensing::kForce, viscon::Sensing::kPosition};
+  viscon::Plan result;
+  for (auto _ : state) {
+    result = viscon::plan(problem, scene.name, options);
+    benchmark::DoNotOptimize(result.steps.data());
+  }
+  if (result.status != viscon::PlanStatus::kFound) state.SkipWithError("no plan found");
+  state.counters["steps"] = static_cast<double>(result.steps.size());
+  state.counters["backprojections"] = static_cast<double>(result.backprojections);
+}
+BENCHMARK(BM_PlanExample)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // Edge events and the vertex pairs within two cells (the pruning a planner would use on a
 // cluttered scene; all O(V²) pairs at n = 16000 would be 2·10⁸ of them).

@@ -14,7 +14,7 @@ packages=(
   libvisp-dev
   libcairo2-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-  libtbb-dev
+  libtbb-dev libgoogle-perftools-dev
   libmujoco-dev libqhull-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev googletest libgmock-dev libbenchmark-dev
   chromium

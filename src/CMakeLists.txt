@@ -1,5 +1,6 @@
 # Modules in layer order; a module links only to those above it.
 viscon_add_module(common SOURCES common/error.cpp common/check.cpp common/random.cpp
+                  common/text_file.cpp common/spelling.cpp common/output_files.cpp
                   PUBLIC_DEPS Eigen3::Eigen)
 find_package(CGAL REQUIRED)
 viscon_add_module(geometry
@@ -15,6 +16,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
                               geometry/cgal_subdivision.cpp
                               PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
+# CGAL single-threaded: its lazy-exact numbers then skip the std::call_once (and the
+# futex wake of glibc's pthread_once) on every first exact evaluation, about a fifth of
+# planning time. viscon's exact geometry therefore runs on one thread at a time
+# (include/viscon/geometry/polygon_set.h); the parallel Monte Carlo trials use doubles only.
+set_property(SOURCE geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
+                    geometry/cgal_subdivision.cpp
+             APPEND PROPERTY COMPILE_DEFINITIONS CGAL_HAS_NO_THREADS)
 if(VISCON_SANITIZE)
   # CGAL's arrangement iterators static_cast DCEL records to their derived types, which
   # UBSan's vptr check flags inside CGAL's headers; every other check stays on.

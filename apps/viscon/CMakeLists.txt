@@ -5,6 +5,6 @@ add_executable(viscon_app main.cpp demo_command.cpp demo_report.cpp demo_physics
 target_compile_definitions(viscon_app PRIVATE
                            VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 set_target_properties(viscon_app PROPERTIES OUTPUT_NAME viscon)
-target_link_libraries(viscon_app PRIVATE viscon::viscon CLI11::CLI11 viscon_build_flags)
+target_link_libraries(viscon_app PRIVATE viscon::viscon CLI11::CLI11 viscon_executable_flags)
 target_include_directories(viscon_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS viscon_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -29,7 +29,7 @@ struct BoundaryEdge {
 /// convolution segments for m obstacle and k robot vertices, about m + k when both are
 /// convex), then a divide-and-conquer union and one difference with the bounds
 /// (bench/geometry_bench.cpp times it).
-/// Queries on one CSpace from several threads need a lock (see PolygonSet).
+/// Exact queries (free(), isFree()) run on one thread at a time (see PolygonSet).
 class CSpace {
  public:
   /// `bounds`: where the reference point must stay. `obstacles`: workspace obstacles.

@@ -28,9 +28,11 @@ enum class SegmentPlacement {
 /// Results are regularised (closure of the interior): a boolean operation never leaves
 /// isolated edges or points.
 ///
-/// A PolygonSet is an immutable value; copies share the exact representation. Because the
-/// exact numbers are evaluated lazily (and cached) inside const queries, do not query the
-/// same set, or copies of it, from several threads at once without a lock.
+/// A PolygonSet is an immutable value; copies share the exact representation. The exact
+/// numbers are evaluated lazily (and cached) inside const queries, and the exact kernel is
+/// built single-threaded (CGAL_HAS_NO_THREADS: no synchronisation on each evaluation), so
+/// viscon's exact geometry — PolygonSet, Subdivision, CSpace construction, the planner —
+/// runs on one thread at a time: callers on several threads take one lock around it.
 class PolygonSet {
  public:
   /// The empty set.

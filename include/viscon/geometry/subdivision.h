@@ -44,8 +44,8 @@ enum class SubdivisionMode { kFiltered, kReference };
 /// two half-edges 2e and 2e + 1 (twins), each with the face on its LEFT.
 ///
 /// Construction by one sweep (O((n + k) log n) for n segments and k intersections).
-/// Immutable after construction; const queries from several threads need a lock (the
-/// exact numbers are evaluated lazily).
+/// Immutable after construction; like PolygonSet, used by one thread at a time (the exact
+/// numbers are evaluated lazily, without synchronisation).
 class Subdivision {
  public:
   /// At most 32 regions. Segments must have distinct end points (InputError).
