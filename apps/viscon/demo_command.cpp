@@ -12,10 +12,12 @@
 #include "demo_extensions.h"
 #include "demo_report.h"
 #include "exit_codes.h"
+#include "interrupt.h"
 #include "plan_text.h"
 #include "progress.h"
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
+#include "viscon/common/output_files.h"
 #include "viscon/io/plan_json.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/sim/executor.h"
@@ -89,12 +91,16 @@ int runDemo(const DemoArgs& args) {
   if (!(args.timeout_s > 0)) throw InputError("--timeout: expected a positive number of seconds");
   const auto t_start = std::chrono::steady_clock::now();
   const std::string examples = resolveExamples(args.examples);
+  // The folder's parents are created now; its files are written into a temporary folder
+  // beside it and appear together at the end (OutputFiles).
   std::error_code ec;
-  fs::create_directories(args.out, ec);
-  if (ec) throw InputError("--out '" + args.out + "': cannot create folder: " + ec.message());
-  const auto outPath = [&](const std::string& name) {
-    return (fs::path(args.out) / name).string();
-  };
+  const fs::path parent = fs::path(args.out).lexically_normal().parent_path();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec) throw InputError("--out " + args.out + ": cannot create its folder: " + ec.message());
+  OutputFiles outputs;
+  outputs.addFolder(args.out, "--out");
+  const std::string staged = outputs.temporary(args.out);
+  const auto outPath = [&](const std::string& name) { return (fs::path(staged) / name).string(); };
 
   PhaseProgress progress(args.quiet);
   DemoResults r;
@@ -321,13 +327,15 @@ int runDemo(const DemoArgs& args) {
                         progress.end(std::to_string(r.figures.size()) + " figures"));
 
   r.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const std::string report = outPath("report.html");
+  const std::string report = (fs::path(args.out) / "report.html").string();
   {
-    std::ofstream out(report, std::ios::binary);
+    std::ofstream out(outPath("report.html"), std::ios::binary);
     const std::string html = reportHtml(r);
     out.write(html.data(), static_cast<std::streamsize>(html.size()));
     if (!out) throw InputError(report + ": cannot write the report");
   }
+  setActivity("writing the demo's files into " + args.out);
+  outputs.commit();
   std::fputs(summaryTable(r).c_str(), stdout);
   std::printf("wrote %s (%zu figures as PNG and SVG, plan and results JSON) in %.1f s\n",
               report.c_str(), r.figures.size(), r.total_s);

@@ -11,5 +11,8 @@ inline constexpr int kExitTrialsFailed = 4;  ///< `simulate`: some trials failed
 /// `servo`: the task did not succeed (tracking band left, no convergence, image lost,
 /// degenerate view, unreachable start, time limit); the printed outcome says which.
 inline constexpr int kExitServoFailed = 5;
+/// SIGINT (Ctrl-C) or SIGTERM: the command stopped, said what it had done, and left no
+/// output file (128 + SIGINT, the shell's convention).
+inline constexpr int kExitInterrupted = 130;
 
 }  // namespace viscon::app

@@ -1,23 +1,35 @@
 // The viscon command-line tool.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <exception>
 #include <string>
 
 #include "demo_command.h"
 #include "exit_codes.h"
+#include "integer_option.h"
+#include "interrupt.h"
 #include "plan_command.h"
 #include "render_command.h"
 #include "servo_command.h"
 #include "simulate_command.h"
+#include "validate_command.h"
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
+#include "viscon/planning/planner.h"
 #include "viscon/version.h"
 #include "viscon/viz/process_caches.h"
 
+namespace {
+// --seed: any 64-bit unsigned value.
+constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace viscon::app;
+  watchInterrupts();  // first, before any thread starts
   CLI::App app{
       "viscon: robot motion planning and execution with visual and physical constraints.\n"
       "Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no plan, 4 some "
@@ -38,22 +50,23 @@ int main(int argc, char** argv) {
   demo->add_option("--examples", demo_args.examples,
                    "Folder with fig3.yaml and fig4.yaml (default: ./examples, else the source "
                    "tree's)");
-  demo->add_option("--trials", demo_args.trials, "Model-world Monte Carlo trials per plan")
-      ->capture_default_str();
-  demo->add_option("--physics-trials", demo_args.physics_trials,
-                   "Physics-world trials per plan, when the physics world is available")
-      ->capture_default_str();
-  demo->add_option("--seed", demo_args.seed, "Seed of the trials")->capture_default_str();
+  addIntegerOption(demo, "--trials", demo_args.trials, 1, SimulateArgs::kMaxTrials,
+                   "Model-world Monte Carlo trials per plan");
+  addIntegerOption(demo, "--physics-trials", demo_args.physics_trials, 0,
+                   SimulateArgs::kMaxPhysicsTrials,
+                   "Physics-world trials per plan, when the physics world is available (0: "
+                   "none)");
+  addIntegerOption(demo, "--seed", demo_args.seed, 0, kMaxSeed, "Seed of the trials");
   demo->add_flag("-q,--quiet", demo_args.quiet, "No progress on stderr; only the summary");
 
-  std::string validate_scene;
-  bool strict = false;
+  ValidateArgs validate_args;
   CLI::App* validate = app.add_subcommand(
       "validate", "Read and fully validate a scene file; print a summary and any warnings. "
                   "Exit 0 when valid, 2 when not.");
-  validate->add_option("SCENE", validate_scene, "Scene file (YAML, docs/SCENE_FORMAT.md)")
+  validate->add_option("SCENE", validate_args.scene, "Scene file (YAML, docs/SCENE_FORMAT.md)")
       ->required();
-  validate->add_flag("--strict", strict, "Treat warnings (e.g. unknown keys) as errors");
+  validate->add_flag("--strict", validate_args.strict,
+                     "Treat warnings (e.g. unknown keys) as errors");
 
   RenderArgs render_args;
   CLI::App* render = app.add_subcommand(
@@ -86,17 +99,16 @@ int main(int argc, char** argv) {
   plan->add_option("--png", plan_args.png, "Write a picture of the plan as PNG");
   plan->add_option("--timeout", plan_args.timeout_s, "Planning time budget, seconds")
       ->capture_default_str();
-  plan->add_option("--beam", plan_args.beam,
+  addIntegerOption(plan, "--beam", plan_args.beam, 0, viscon::PlannerOptions::kMaxLevelNodes,
                    "Preimages kept per back-chaining level, largest first (a beam search; the "
-                   "status is then 'pruned' when it cut anything); 0: exhaustive")
-      ->capture_default_str();
-  plan->add_option("--max-level-nodes", plan_args.max_level_nodes,
-                   "Work cap: preimages kept per level at most (exhaustive search)")
-      ->capture_default_str();
-  plan->add_option("--directions", plan_args.directions,
+                   "status is then 'pruned' when it cut anything); 0: exhaustive");
+  addIntegerOption(plan, "--max-level-nodes", plan_args.max_level_nodes, 1,
+                   viscon::PlannerOptions::kMaxLevelNodes,
+                   "Work cap: preimages kept per level at most (exhaustive search)");
+  addIntegerOption(plan, "--directions", plan_args.directions, 4,
+                   viscon::PlannerOptions::kMaxDirections,
                    "Uniformly spaced commanded directions tried per subgoal (critical "
-                   "directions of the scene are added)")
-      ->capture_default_str();
+                   "directions of the scene are added)");
   plan->add_option("--margin", plan_args.margin_deg,
                    "Robust margin, degrees: plan for the control cone widened by this much, so "
                    "that no step relies on a crawl along an edge met almost head-on "
@@ -118,8 +130,11 @@ int main(int argc, char** argv) {
       ->required();
   simulate->add_option("--plan", sim_args.plan, "Plan file (viscon-plan/1 JSON from `viscon plan --json`)")
       ->required();
-  simulate->add_option("--trials", sim_args.trials, "Number of trials N > 0")->required();
-  simulate->add_option("--seed", sim_args.seed, "Seed S; trial i draws its errors from hash(S, i)")
+  addIntegerOption(simulate, "--trials", sim_args.trials, 1, SimulateArgs::kMaxTrials,
+                   "Number of trials N (at most 1000000 in the physics world)")
+      ->required();
+  addIntegerOption(simulate, "--seed", sim_args.seed, 0, kMaxSeed,
+                   "Seed S; trial i draws its errors from hash(S, i)")
       ->required();
   simulate->add_option("--world", sim_args.world,
                        "model (exact generalized-damper kinematics) or physics (MuJoCo: the "
@@ -133,8 +148,9 @@ int main(int argc, char** argv) {
                        "Multiply every error bound (start radius, cone, epsilon, delta, "
                        "visual_px) by K, for stress runs")
       ->capture_default_str();
-  simulate->add_option("--threads", sim_args.threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  addIntegerOption(simulate, "--threads", sim_args.threads, 0, SimulateArgs::kMaxThreads,
+                   "Worker threads (0: one per core; more than the cores run as many as the "
+                   "cores)");
   simulate->add_option("--json", sim_args.json, "Write the results (viscon-results/1 JSON)");
   simulate->add_option("--svg", sim_args.svg,
                        "Write the scene with the preimages and up to 100 trajectories "
@@ -154,8 +170,8 @@ int main(int argc, char** argv) {
   servo->add_option("--frames", servo_args.frames,
                     "Write rendered PNG frames of the first run, with the extracted marker and "
                     "edges drawn on them, into this folder (physics world)");
-  servo->add_option("--frame-every", servo_args.frame_every, "Write every n-th rendered frame")
-      ->capture_default_str();
+  addIntegerOption(servo, "--frame-every", servo_args.frame_every, 1, 1000000,
+                   "Write every n-th rendered frame");
   servo->add_option("--world", servo_args.world,
                     "auto (physics when offscreen rendering is available, else kinematic), "
                     "physics (MuJoCo + rendered camera + OpenCV) or kinematic")
@@ -196,27 +212,15 @@ int main(int argc, char** argv) {
       return runSimulate(sim_args);
     }
     if (*servo) return runServo(servo_args);
-    if (*validate) {
-      const viscon::SceneReadResult r = viscon::readSceneFile(validate_scene);
-      for (const std::string& w : r.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
-      const viscon::Scene& s = r.scene;
-      std::printf("%s: scene '%s' is valid: %zu obstacle(s), %s robot, %s, %zu feature(s), "
-                  "goal %s, sensing",
-                  validate_scene.c_str(), s.name.c_str(), s.obstacles.size(),
-                  s.robot.isPoint() ? "point" : "polygonal", s.camera ? "camera" : "no camera",
-                  s.features.size(),
-                  s.goal.kind == viscon::SceneGoal::Kind::kEdge ? "edge" : "region");
-      for (viscon::Sensing m : s.planner.sensing)
-        std::printf(" %s", std::string(viscon::toString(m)).c_str());
-      std::printf("\n");
-      if (strict && !r.warnings.empty()) {
-        std::fprintf(stderr, "viscon: error: %zu warning(s) with --strict\n", r.warnings.size());
-        return kExitBadInput;
-      }
-      return kExitOk;
-    }
+    if (*validate) return runValidate(validate_args);
     std::fputs(app.help().c_str(), stdout);
     return kExitOk;
+  } catch (const viscon::SceneReadError& e) {
+    // Warnings first: a misspelt key is often what caused the error.
+    for (const std::string& w : e.warnings())
+      std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
+    std::fprintf(stderr, "viscon: error: %s\n", e.what());
+    return kExitBadInput;
   } catch (const viscon::InputError& e) {
     std::fprintf(stderr, "viscon: error: %s\n", e.what());
     return kExitBadInput;

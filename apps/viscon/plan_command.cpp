@@ -6,9 +6,12 @@
 #include <sstream>
 
 #include "exit_codes.h"
+#include "interrupt.h"
 #include "plan_text.h"
+#include "scene_checks.h"
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
+#include "viscon/common/output_files.h"
 #include "viscon/io/plan_json.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/planning/planner.h"
@@ -35,9 +38,28 @@ std::vector<Sensing> parseSensingList(const std::string& text) {
   return out;
 }
 
+void writeOutputs(const PlanArgs& args, const Scene& scene, const Plan& plan,
+                  OutputFiles& outputs) {
+  if (!args.json.empty()) outputs.write(args.json, planToJson(plan) + "\n");
+  if (!args.svg.empty() || !args.png.empty()) {
+    Canvas canvas = renderScene(scene);
+    drawPlan(canvas, scene, plan);
+    if (!args.svg.empty()) outputs.write(args.svg, canvas.svg());
+    if (!args.png.empty()) outputs.write(args.png, canvas.png());
+  }
+  outputs.commit();
+  for (const std::string* f : {&args.json, &args.svg, &args.png})
+    if (!f->empty()) std::printf("wrote %s\n", f->c_str());
+}
+
 }  // namespace
 
 int runPlan(const PlanArgs& args) {
+  OutputFiles outputs;  // checked now, written all or nothing at the end
+  if (!args.json.empty()) outputs.add(args.json, "--json");
+  if (!args.svg.empty()) outputs.add(args.svg, "--svg");
+  if (!args.png.empty()) outputs.add(args.png, "--png");
+  setActivity("reading " + args.scene);
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
   const Scene& scene = read.scene;
@@ -59,13 +81,21 @@ int runPlan(const PlanArgs& args) {
       if (text.rfind(lib, 0) == 0) text = cli + text.substr(std::string(lib).size());
     throw InputError(text);
   }
-  if (!args.quiet)
-    options.progress = [](int level, std::size_t nodes, std::size_t bps) {
+  // Planning has no stopping point of its own: a signal ends it at once, saying how far
+  // it got (interrupt.h).
+  setActivity("building the configuration space of " + scene.name);
+  options.progress = [&, quiet = args.quiet](int level, std::size_t nodes, std::size_t bps) {
+    setActivity("planning " + scene.name + " (" + std::to_string(level) + " level(s) done, " +
+                std::to_string(bps) + " backprojection(s) so far)");
+    if (!quiet)
       std::fprintf(stderr, "  level %d: %zu preimage(s), %zu backprojection(s) so far\n", level,
                    nodes, bps);
-    };
-  const PlanningProblem problem = makeProblem(scene);
+  };
+  const PlanningProblem problem =
+      checkedProblem(scene, args.scene, options.sensing.value_or(scene.planner.sensing));
+  setActivity("planning " + scene.name + " (the first level)");
   const Plan plan = viscon::plan(problem, scene.name, options);
+  setActivity("reporting the plan of " + scene.name);
 
   const std::string sensing = sensingList(plan.sensing);
   std::printf("%s: %s with sensing [%s] in %.1f ms (%zu backprojections, %d level(s))\n",
@@ -87,22 +117,7 @@ int runPlan(const PlanArgs& args) {
     std::printf("  ratio (with / without): area %.3g, contact edges %.3g\n", a0 > 0 ? a1 / a0 : 0.0,
                 vf.length_without > 0 ? vf.length_with / vf.length_without : 0.0);
   }
-  if (!args.json.empty()) {
-    writePlanFile(plan, args.json);
-    std::printf("wrote %s\n", args.json.c_str());
-  }
-  if (!args.svg.empty() || !args.png.empty()) {
-    Canvas canvas = renderScene(scene);
-    drawPlan(canvas, scene, plan);
-    if (!args.svg.empty()) {
-      canvas.writeSvg(args.svg);
-      std::printf("wrote %s\n", args.svg.c_str());
-    }
-    if (!args.png.empty()) {
-      canvas.writePng(args.png);
-      std::printf("wrote %s\n", args.png.c_str());
-    }
-  }
+  writeOutputs(args, scene, plan, outputs);
   if (plan.status == PlanStatus::kFound) return kExitOk;
   // An invalid start or goal is bad input; every other status means no plan.
   if (plan.status == PlanStatus::kInvalidStart || plan.status == PlanStatus::kInvalidGoal) {

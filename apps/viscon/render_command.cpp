@@ -2,9 +2,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "exit_codes.h"
+#include "interrupt.h"
 #include "viscon/common/error.h"
+#include "viscon/common/output_files.h"
 #include "viscon/io/plan_reader.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/viz/plan_picture.h"
@@ -13,6 +16,13 @@
 namespace viscon::app {
 
 int runRender(const RenderArgs& args) {
+  std::string svg = args.svg;
+  if (svg.empty() && args.png.empty())
+    svg = std::filesystem::path(args.scene).stem().string() + ".svg";
+  OutputFiles outputs;  // checked now, written all or nothing at the end
+  if (!svg.empty()) outputs.add(svg, args.svg.empty() ? "the picture" : "--svg");
+  if (!args.png.empty()) outputs.add(args.png, "--png");
+  setActivity("drawing " + args.scene);
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings)
     std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
@@ -34,17 +44,11 @@ int runRender(const RenderArgs& args) {
                 drawn.preimages, drawn.cones, drawn.expected_sets);
   }
 
-  std::string svg = args.svg;
-  if (svg.empty() && args.png.empty())
-    svg = std::filesystem::path(args.scene).stem().string() + ".svg";
-  if (!svg.empty()) {
-    canvas.writeSvg(svg);
-    std::printf("wrote %s\n", svg.c_str());
-  }
-  if (!args.png.empty()) {
-    canvas.writePng(args.png);
-    std::printf("wrote %s\n", args.png.c_str());
-  }
+  if (!svg.empty()) outputs.write(svg, canvas.svg());
+  if (!args.png.empty()) outputs.write(args.png, canvas.png());
+  outputs.commit();
+  for (const std::string* f : {&std::as_const(svg), &args.png})
+    if (!f->empty()) std::printf("wrote %s\n", f->c_str());
   return kExitOk;
 }
 

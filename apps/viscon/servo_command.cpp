@@ -2,10 +2,11 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "exit_codes.h"
+#include "interrupt.h"
 #include "viscon/common/error.h"
+#include "viscon/common/output_files.h"
 #include "viscon/physics/offscreen_renderer.h"
 #include "viscon/servo/servo_task.h"
 #include "viscon/vision/frame_overlay.h"
@@ -14,6 +15,10 @@ namespace viscon::app {
 
 int runServo(const ServoArgs& args) {
   if (args.frame_every < 1) throw InputError("--frame-every: expected a positive number");
+  OutputFiles outputs;  // checked now, written all or nothing at the end
+  if (!args.json.empty()) outputs.add(args.json, "--json");
+  if (!args.frames.empty()) outputs.addFolder(args.frames, "--frames");
+  setActivity("reading " + args.task);
   const ServoTask task = readServoTask(args.task);
 
   ServoRunOptions options;
@@ -39,10 +44,8 @@ int runServo(const ServoArgs& args) {
   if (!args.frames.empty()) {
     if (options.world != ServoWorld::kPhysics)
       std::fprintf(stderr, "viscon: note: --frames needs the physics world; no frames written\n");
-    std::error_code ec;
-    std::filesystem::create_directories(args.frames, ec);
-    if (ec) throw InputError(args.frames + ": cannot create the frames folder: " + ec.message());
-    options.on_frame = [&](const ServoFrameOut& f) {
+    const std::string staged = outputs.temporary(args.frames);
+    options.on_frame = [&, staged](const ServoFrameOut& f) {
       if (f.index % args.frame_every != 0) return;
       vision::Overlay o;
       if (f.marker) o.markers.push_back(*f.marker);
@@ -52,7 +55,7 @@ int runServo(const ServoArgs& args) {
       o.caption = f.caption;
       char name[64];
       std::snprintf(name, sizeof name, "frame_%05ld.png", f.index);
-      vision::writeOverlayPng((std::filesystem::path(args.frames) / name).string(),
+      vision::writeOverlayPng((std::filesystem::path(staged) / name).string(),
                               vision::ImageView{f.width, f.height, f.rgb}, o);
     };
   }
@@ -60,18 +63,17 @@ int runServo(const ServoArgs& args) {
     std::printf("viscon servo: task '%s' (%s) in the %s world\n", task.name.c_str(),
                 std::string(toString(task.law)).c_str(),
                 std::string(toString(options.world)).c_str());
+  setActivity("running servo task '" + task.name + "'");
   const ServoReport report = runServoTask(task, options);
+  setActivity("writing the outputs of servo task '" + task.name + "'");
   if (args.quiet) {
     std::printf("task '%s': %s — %s\n", report.task.c_str(),
                 std::string(toString(report.outcome)).c_str(), report.message.c_str());
   } else {
     std::fputs(report.summary().c_str(), stdout);
   }
-  if (!args.json.empty()) {
-    std::ofstream out(args.json);
-    out << report.json();
-    if (!out) throw InputError(args.json + ": cannot write the report");
-  }
+  if (!args.json.empty()) outputs.write(args.json, report.json());
+  outputs.commit();
   return report.outcome == ServoOutcome::kSuccess ? kExitOk : kExitServoFailed;
 }
 

@@ -1,13 +1,14 @@
 #include "simulate_command.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "exit_codes.h"
+#include "interrupt.h"
+#include "progress.h"
 #include "viscon/common/error.h"
+#include "viscon/common/output_files.h"
 #include "viscon/io/plan_reader.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/physics/physics_executor.h"
@@ -20,20 +21,7 @@ namespace viscon::app {
 
 namespace {
 
-// A one-line bar on stderr, redrawn in place.
-void drawProgress(std::size_t done, std::size_t total) {
-  constexpr int kWidth = 40;
-  const double f = total ? double(done) / double(total) : 1.0;
-  const int filled = static_cast<int>(f * kWidth);
-  std::fprintf(stderr, "\r  [%.*s%*s] %3d%% %zu/%zu trials", filled,
-               "########################################", kWidth - filled, "",
-               static_cast<int>(100.0 * f), done, total);
-  if (done == total) std::fputc('\n', stderr);
-  std::fflush(stderr);
-}
-
-void writePicture(const Scene& scene, const Plan& plan, const MonteCarloResults& results,
-                  const std::string& path) {
+std::string picture(const Scene& scene, const Plan& plan, const MonteCarloResults& results) {
   Canvas canvas = renderScene(scene);
   std::vector<PreimageDrawing> pre;
   for (std::size_t i = 0; i < plan.steps.size(); ++i)
@@ -44,80 +32,99 @@ void writePicture(const Scene& scene, const Plan& plan, const MonteCarloResults&
   std::vector<TrajectoryDrawing> paths;
   for (const TrialPath& p : results.paths) paths.push_back({p.points, p.success});
   drawTrajectories(canvas, paths);
-  canvas.writeSvg(path);
+  return canvas.svg();
 }
 
-}  // namespace
-
-int runSimulate(const SimulateArgs& args) {
-  if (args.trials <= 0)
-    throw InputError("--trials: expected a positive number of trials, got " +
-                     std::to_string(args.trials));
+// The options CLI11 cannot check by type alone.
+void checkArgs(const SimulateArgs& args) {
   if (args.world != "model" && args.world != "physics")
     throw InputError("--world: unknown world '" + args.world + "'; expected model or physics");
   if (args.images != "rendered" && args.images != "geometric")
     throw InputError("--images: unknown image model '" + args.images +
                      "'; expected rendered or geometric");
-  if (args.threads < 0) throw InputError("--threads: expected >= 0 (0: one per core)");
+  if (args.world == "physics" && args.trials > SimulateArgs::kMaxPhysicsTrials)
+    throw InputError("--trials: got " + std::to_string(args.trials) +
+                     "; expected at most 1000000 in the physics world");
+  if (!(args.inflate > 0.0 && std::isfinite(args.inflate)))
+    throw InputError("--inflate: expected a finite factor > 0, got " +
+                     std::to_string(args.inflate));
+}
+
+MonteCarloResults run(const SimulateArgs& args, const Scene& scene, const Plan& plan,
+                      MonteCarloOptions& mo) {
+  ExecutorOptions eo;
+  eo.inflate = args.inflate;
+  const auto against = [&](const char* world, const auto& make) {
+    try {
+      return make();
+    } catch (const InputError& e) {
+      throw InputError(args.plan + " against " + args.scene + world + ": " + e.what());
+    }
+  };
+  const Executor executor = against("", [&] { return Executor(scene, plan, eo); });
+  const StopAtChecks checks;  // a signal ends the trials at the next chunk
+  mo.stop = interruptRequested;
+  if (args.world != "physics") return runMonteCarlo(executor, mo);
+  physics::PhysicsOptions po;
+  po.inflate = args.inflate;
+  po.rendered = args.images == "rendered";
+  const physics::PhysicsExecutor physics_executor =
+      against(" (physics world)", [&] { return physics::PhysicsExecutor(scene, plan, po); });
+  mo.keep_paths = std::min<std::size_t>(mo.trials, 100);
+  return physics::runPhysicsMonteCarlo(physics_executor, mo);
+}
+
+void printSummary(const SimulateArgs& args, const Scene& scene, const MonteCarloResults& results) {
+  std::printf("%s: %s\n", scene.name.c_str(), results.briefReport().c_str());
+  if (args.threads > results.threads)
+    std::fprintf(stderr, "viscon: note: --threads %d: ran on %d thread(s), the most this machine "
+                 "allows\n", args.threads, results.threads);
+  if (results.failures.empty()) return;
+  std::printf("failures by step and reason:\n");
+  for (const std::string& line : results.failureSummary()) std::printf("  %s\n", line.c_str());
+  const std::size_t shown = std::min<std::size_t>(results.failures.size(), 5);
+  std::printf("first %zu failure(s):\n", shown);
+  for (std::size_t i = 0; i < shown; ++i)
+    std::printf("  trial %zu: %s\n", results.failures[i].trial,
+                results.failures[i].detail.c_str());
+}
+
+}  // namespace
+
+int runSimulate(const SimulateArgs& args) {
+  checkArgs(args);
+  OutputFiles outputs;  // checked now, written all or nothing at the end
+  if (!args.json.empty()) outputs.add(args.json, "--json");
+  if (!args.svg.empty()) outputs.add(args.svg, "--svg");
+  setActivity("reading " + args.scene + " and " + args.plan);
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings)
     std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
   const Scene& scene = read.scene;
   const Plan plan = readPlanFile(args.plan);
-  ExecutorOptions eo;
-  eo.inflate = args.inflate;
-  if (!(eo.inflate > 0.0 && std::isfinite(eo.inflate)))
-    throw InputError("--inflate: expected a finite factor > 0, got " +
-                     std::to_string(args.inflate));
-  const Executor executor = [&] {
-    try {
-      return Executor(scene, plan, eo);
-    } catch (const InputError& e) {
-      throw InputError(args.plan + " against " + args.scene + ": " + e.what());
-    }
-  }();
 
   MonteCarloOptions mo;
   mo.trials = static_cast<std::size_t>(args.trials);
   mo.seed = args.seed;
   mo.threads = args.threads;
-  if (!args.quiet && isatty(fileno(stderr))) mo.progress = drawProgress;
-  MonteCarloResults results;
-  if (args.world == "physics") {
-    physics::PhysicsOptions po;
-    po.inflate = args.inflate;
-    po.rendered = args.images == "rendered";
-    const physics::PhysicsExecutor physics_executor = [&] {
-      try {
-        return physics::PhysicsExecutor(scene, plan, po);
-      } catch (const InputError& e) {
-        throw InputError(args.plan + " against " + args.scene + " (physics world): " + e.what());
-      }
-    }();
-    mo.keep_paths = std::min<std::size_t>(mo.trials, 100);
-    results = physics::runPhysicsMonteCarlo(physics_executor, mo);
-  } else {
-    results = runMonteCarlo(executor, mo);
+  mo.progress = CountProgress("trials", args.quiet);
+  setActivity("simulating " + scene.name);
+  const MonteCarloResults results = run(args, scene, plan, mo);
+  if (results.interrupted || interruptRequested()) {
+    std::fprintf(stderr,
+                 "viscon: interrupted after %zu of %lld trials (%zu successes, %zu failures); "
+                 "no output written\n",
+                 results.trials, args.trials, results.successes, results.failures.size());
+    return kExitInterrupted;
   }
-
-  std::printf("%s: %s\n", scene.name.c_str(), results.briefReport().c_str());
-  if (!results.failures.empty()) {
-    std::printf("failures by step and reason:\n");
-    for (const std::string& line : results.failureSummary()) std::printf("  %s\n", line.c_str());
-    const std::size_t shown = std::min<std::size_t>(results.failures.size(), 5);
-    std::printf("first %zu failure(s):\n", shown);
-    for (std::size_t i = 0; i < shown; ++i)
-      std::printf("  trial %zu: %s\n", results.failures[i].trial,
-                  results.failures[i].detail.c_str());
-  }
-  if (!args.json.empty()) {
-    writeResultsFile(results, args.json);
-    std::printf("wrote %s\n", args.json.c_str());
-  }
-  if (!args.svg.empty()) {
-    writePicture(scene, plan, results, args.svg);
+  printSummary(args, scene, results);
+  setActivity("writing the outputs");
+  if (!args.json.empty()) outputs.write(args.json, resultsToJson(results) + "\n");
+  if (!args.svg.empty()) outputs.write(args.svg, picture(scene, plan, results));
+  outputs.commit();
+  if (!args.json.empty()) std::printf("wrote %s\n", args.json.c_str());
+  if (!args.svg.empty())
     std::printf("wrote %s (%zu trajectories)\n", args.svg.c_str(), results.paths.size());
-  }
   return results.failures.empty() ? kExitOk : kExitTrialsFailed;
 }
 

@@ -7,10 +7,14 @@
 namespace viscon::app {
 
 struct SimulateArgs {
+  static constexpr long long kMaxTrials = 100000000;       ///< --trials, model world
+  static constexpr long long kMaxPhysicsTrials = 1000000;  ///< --trials, physics world
+  static constexpr int kMaxThreads = 1024;                 ///< --threads
+
   std::string scene;       ///< scene file (YAML)
   std::string plan;        ///< plan file (viscon-plan/1 JSON)
-  long long trials = 0;    ///< N > 0
-  std::uint64_t seed = 1;  ///< S
+  long long trials = 0;    ///< N in [1, kMaxTrials]
+  std::uint64_t seed = 1;  ///< S, any 64-bit unsigned value
   std::string world = "model";  ///< model or physics
   std::string images = "rendered";  ///< physics world: rendered or geometric vision
   double inflate = 1.0;  ///< K: every error bound × K

@@ -30,6 +30,9 @@ bool SimulationOptions::isValid(std::string* why) const {
     return fail("SimulationOptions.noise_px: expected a finite number >= 0 (px)");
   if (!std::isfinite(duration) || !(duration > 0))
     return fail("SimulationOptions.duration: expected a finite number > 0 (s)");
+  // The loop keeps one trace sample per tick: bound the tick count, not only each factor.
+  if (duration * servo_rate > 1e7)
+    return fail("SimulationOptions.duration: duration x servo_rate exceeds 1e7 servo ticks");
   if (!std::isfinite(table_stiffness) || !(table_stiffness > 0))
     return fail("SimulationOptions.table_stiffness: expected a finite number > 0 (N/m)");
   return true;

@@ -1,13 +1,12 @@
 #include "viscon/io/plan_reader.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
+#include "viscon/common/text_file.h"
 
 namespace viscon {
 
@@ -79,10 +78,15 @@ class Reader {
            "[x, y]");
     return Vec2(number(j[0], index(key, 0)), number(j[1], index(key, 1)));
   }
+  // A direction, returned as given unless its length over- or underflows (1e300 times a
+  // unit vector): then as the unit vector, scaled first by its largest component.
   Vec2 direction(const json& j, const std::string& key) const {
     const Vec2 v = point(j, key);
-    if (!(v.norm() > 0.0)) fail(key, "zero vector", "a non-zero direction [x, y]");
-    return v;
+    const double largest = v.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0)) fail(key, "zero vector", "a non-zero direction [x, y]");
+    const double n = v.norm();
+    if (std::isfinite(n) && n >= 1e-150 && n <= 1e150) return v;
+    return (v / largest).normalized();
   }
   std::vector<Segment> segments(const json& j, const std::string& key) const {
     array(j, key);
@@ -229,6 +233,12 @@ std::string position(std::string_view text, std::size_t byte, const std::string&
 
 }  // namespace
 
+namespace {
+
+Plan readPlan(const json& j, const std::string& source);
+
+}  // namespace
+
 Plan parsePlanJson(std::string_view json_text, const std::string& source) {
   json j;
   try {
@@ -243,7 +253,20 @@ Plan parsePlanJson(std::string_view json_text, const std::string& source) {
     std::string what = e.what();
     if (const auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
     throw InputError(source + ": malformed JSON: " + what);
+  } catch (const json::exception& e) {
+    throw InputError(source + ": malformed JSON: " + e.what());
   }
+  try {
+    return readPlan(j, source);
+  } catch (const json::exception& e) {
+    // The reader checks each value's type before it converts it; this is the last guard.
+    throw InputError(source + ": unexpected value: " + e.what());
+  }
+}
+
+namespace {
+
+Plan readPlan(const json& j, const std::string& source) {
   const Reader r(source);
   if (!j.is_object()) r.fail("(top level)", std::string("got ") + typeName(j), "a JSON object");
   const std::string format = r.string(r.member(j, "format", ""), "format");
@@ -291,13 +314,10 @@ Plan parsePlanJson(std::string_view json_text, const std::string& source) {
   return plan;
 }
 
+}  // namespace
+
 Plan readPlanFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the plan file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": reading the plan file failed");
-  return parsePlanJson(text.str(), path);
+  return parsePlanJson(readTextFile(path, "plan file"), path);
 }
 
 }  // namespace viscon

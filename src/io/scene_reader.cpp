@@ -2,19 +2,23 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <set>
-#include <sstream>
 
+#include "../common/yaml_document.h"
 #include "viscon/camera/camera2d.h"
 #include "viscon/common/error.h"
+#include "viscon/common/spelling.h"
+#include "viscon/common/text_file.h"
 #include "viscon/geometry/polygon.h"
 
 namespace viscon {
 
 namespace {
+
+constexpr double kMaxCoordinate = 1e9;
 
 // Reads one YAML document into a Scene, naming file, line, column and key in every
 // message. Keys are spelled as dotted paths ("uncertainty.control_cone_deg").
@@ -24,11 +28,7 @@ class Reader {
 
   std::vector<std::string> warnings;
 
-  std::string where(const YAML::Node& node) const {
-    const YAML::Mark m = node.Mark();
-    if (m.line < 0) return source_;
-    return source_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-  }
+  std::string where(const YAML::Node& node) const { return yaml::where(source_, node.Mark()); }
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
                          const std::string& message) const {
@@ -39,19 +39,17 @@ class Reader {
     if (!node.IsMap()) fail(node, key, "expected a mapping of keys to values");
   }
 
-  // Warns about keys of `node` not in `allowed`.
+  // Warns about keys of `node` not in `allowed`, suggesting the near miss of a typo.
   void checkKeys(const YAML::Node& node, const std::string& key,
                  std::initializer_list<const char*> allowed) {
+    const std::vector<std::string> names(allowed.begin(), allowed.end());
     for (const auto& kv : node) {
       const std::string name = kv.first.Scalar();
-      bool known = false;
-      for (const char* a : allowed) known = known || name == a;
-      if (!known) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        warnings.push_back(where(kv.first) + ": " + join(key, name) +
-                           ": unknown key (ignored); known keys here: " + list);
-      }
+      if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+      std::string list;
+      for (const std::string& a : names) list += (list.empty() ? "" : ", ") + a;
+      warnings.push_back(where(kv.first) + ": " + join(key, name) + ": unknown key, ignored" +
+                         didYouMean(name, names) + " (known keys here: " + list + ")");
     }
   }
 
@@ -104,9 +102,18 @@ class Reader {
     return node.Scalar();
   }
 
+  // A coordinate or length in metres: finite and at most kMaxCoordinate in magnitude, so
+  // that differences, areas and view boxes of the scene never overflow.
+  double coordinate(const YAML::Node& node, const std::string& key) const {
+    const double v = number(node, key);
+    if (!(std::abs(v) <= kMaxCoordinate))
+      fail(node, key, "got " + node.Scalar() + "; expected a coordinate of magnitude at most 1e9 (metres)");
+    return v;
+  }
+
   Vec2 point(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence() || node.size() != 2) fail(node, key, "expected a point [x, y]");
-    return Vec2(number(node[0], key + "[0]"), number(node[1], key + "[1]"));
+    return Vec2(coordinate(node[0], key + "[0]"), coordinate(node[1], key + "[1]"));
   }
 
   std::vector<Vec2> points(const YAML::Node& node, const std::string& key) const {
@@ -174,8 +181,9 @@ void Reader::readWorld(const YAML::Node& node, Scene& scene) {
   const YAML::Node b = required(node, "world", "bounds");
   if (!b.IsSequence() || b.size() != 4)
     fail(b, "world.bounds", "expected [xmin, ymin, xmax, ymax]");
-  scene.bounds = SceneBounds{number(b[0], "world.bounds[0]"), number(b[1], "world.bounds[1]"),
-                             number(b[2], "world.bounds[2]"), number(b[3], "world.bounds[3]")};
+  scene.bounds =
+      SceneBounds{coordinate(b[0], "world.bounds[0]"), coordinate(b[1], "world.bounds[1]"),
+                  coordinate(b[2], "world.bounds[2]"), coordinate(b[3], "world.bounds[3]")};
   if (!(scene.bounds.xmin < scene.bounds.xmax) || !(scene.bounds.ymin < scene.bounds.ymax))
     fail(b, "world.bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
   const YAML::Node obs = node["obstacles"];
@@ -212,11 +220,11 @@ void Reader::readCamera(const YAML::Node& node, Scene& scene) {
   cam.look = point(required(node, "camera", "look"), "camera.look");
   if (!(cam.look.norm() > 0)) fail(node["look"], "camera.look", "expected a non-zero direction");
   const YAML::Node f = required(node, "camera", "focal_length");
-  cam.focal_length = number(f, "camera.focal_length");
+  cam.focal_length = coordinate(f, "camera.focal_length");
   if (!(cam.focal_length > 0)) fail(f, "camera.focal_length", "expected a number > 0 (metres)");
   cam.pixels = integer(required(node, "camera", "pixels"), "camera.pixels", 1, 1 << 24);
   const YAML::Node w = required(node, "camera", "width");
-  cam.width = number(w, "camera.width");
+  cam.width = coordinate(w, "camera.width");
   if (!(cam.width > 0)) fail(w, "camera.width", "expected a sensor width > 0 (metres)");
   scene.camera = cam;
 }
@@ -258,7 +266,8 @@ void Reader::readUncertainty(const YAML::Node& node, Scene& scene) {
   checkKeys(start, "uncertainty.start", {"center", "radius"});
   u.start_center = point(required(start, "uncertainty.start", "center"), "uncertainty.start.center");
   u.start_radius = numberIn(required(start, "uncertainty.start", "radius"),
-                            "uncertainty.start.radius", 0, INFINITY, false, "a radius >= 0");
+                            "uncertainty.start.radius", 0, kMaxCoordinate, false,
+                            "a radius in [0, 1e9] (metres)");
   if (!scene.bounds.contains(u.start_center))
     fail(start["center"], "uncertainty.start.center", "the start lies outside world.bounds");
   u.control_cone_deg = numberIn(required(node, "uncertainty", "control_cone_deg"),
@@ -266,16 +275,16 @@ void Reader::readUncertainty(const YAML::Node& node, Scene& scene) {
                                 "an angle in degrees in [0, 90)");
   if (node["position_sensing"])
     u.position_sensing = numberIn(node["position_sensing"], "uncertainty.position_sensing", 0,
-                                  INFINITY, false, "a distance >= 0");
+                                  kMaxCoordinate, false, "a distance in [0, 1e9] (metres)");
   if (node["force_normal_deg"])
     u.force_normal_deg = numberIn(node["force_normal_deg"], "uncertainty.force_normal_deg", 0,
                                   90, true, "an angle in degrees in [0, 90)");
   if (node["friction"])
-    u.friction = numberIn(node["friction"], "uncertainty.friction", 0, INFINITY, false,
-                          "a Coulomb coefficient >= 0");
+    u.friction = numberIn(node["friction"], "uncertainty.friction", 0, 1e9, false,
+                          "a Coulomb coefficient in [0, 1e9]");
   if (node["visual_px"])
-    u.visual_px = numberIn(node["visual_px"], "uncertainty.visual_px", 0, INFINITY, false,
-                           "a number of pixels >= 0");
+    u.visual_px = numberIn(node["visual_px"], "uncertainty.visual_px", 0, 1e9, false,
+                           "a number of pixels in [0, 1e9]");
 }
 
 void Reader::readGoal(const YAML::Node& node, Scene& scene) {
@@ -327,32 +336,24 @@ void Reader::readPlanner(const YAML::Node& node, Scene& scene) {
 }  // namespace
 
 SceneReadResult parseScene(std::string_view yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = yaml::loadDocument(std::string(yaml_text), source);
   Reader reader(source);
   SceneReadResult out;
   try {
     out.scene = reader.read(root);
+  } catch (const InputError& e) {
+    throw SceneReadError(e.what(), std::move(reader.warnings));
   } catch (const YAML::Exception& e) {
     // yaml-cpp reports structural surprises (e.g. a scalar where a map was indexed).
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed scene: " + e.msg);
+    throw SceneReadError(yaml::where(source, e.mark) + ": malformed scene: " + e.msg,
+                         std::move(reader.warnings));
   }
   out.warnings = std::move(reader.warnings);
   return out;
 }
 
 SceneReadResult readSceneFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << f.rdbuf();
-  if (f.bad()) throw InputError(path + ": read error");
-  return parseScene(text.str(), path);
+  return parseScene(readTextFile(path, "scene file"), path);
 }
 
 }  // namespace viscon

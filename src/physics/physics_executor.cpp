@@ -568,39 +568,45 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
   r.trials = options.trials;
   r.seed = options.seed;
   r.inflate = executor.options().inflate;
-  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena(monteCarloThreads(options.threads));
   r.threads = arena.max_concurrency();
-  const std::size_t n = options.trials;
-  std::vector<TrialResult> results(n);
+  std::size_t n = options.trials;
+  // One chunk's results at a time: memory does not grow with the number of trials.
+  std::vector<TrialResult> results;
   tbb::enumerable_thread_specific<std::unique_ptr<PlanarWorld>> worlds;
   const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(16, n / 20 + 1));
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t first = 0; first < n; first += chunk) {
     const std::size_t last = std::min(n, first + chunk);
+    results.assign(last - first, TrialResult{});
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
                         [&](const tbb::blocked_range<std::size_t>& range) {
                           auto& world = worlds.local();
                           if (!world) world = std::make_unique<PlanarWorld>(executor.makeWorld());
                           for (std::size_t i = range.begin(); i != range.end(); ++i)
-                            results[i] = executor.runTrial(*world, options.seed, i,
-                                                           i < options.keep_paths);
+                            results[i - first] = executor.runTrial(*world, options.seed, i,
+                                                                   i < options.keep_paths);
                         });
     });
+    for (std::size_t i = first; i < last; ++i) {
+      TrialResult& t = results[i - first];
+      if (i < options.keep_paths) r.paths.push_back({i, t.success, std::move(t.path)});
+      if (t.success) {
+        ++r.successes;
+        continue;
+      }
+      r.failures.push_back({i, t.step, t.reason, t.point, t.sensed, std::move(t.detail)});
+    }
     if (options.progress) options.progress(last, n);
+    if (last < n && options.stop && options.stop()) {
+      r.interrupted = true;
+      r.trials = n = last;
+    }
   }
   r.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.ms_per_trial = r.wall_ms / static_cast<double>(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    TrialResult& t = results[i];
-    if (i < options.keep_paths) r.paths.push_back({i, t.success, t.path});
-    if (t.success) {
-      ++r.successes;
-      continue;
-    }
-    r.failures.push_back({i, t.step, t.reason, t.point, t.sensed, std::move(t.detail)});
-  }
   VISCON_CHECK(r.trials - r.successes == r.failures.size(), "a trial neither succeeded nor failed");
   return r;
 }

@@ -23,6 +23,9 @@ bool PhysicsServoOptions::isValid(std::string* why) const {
     return fail("PhysicsServoOptions.latency_frames: expected 0..16 frames");
   if (!std::isfinite(duration) || !(duration > 0))
     return fail("PhysicsServoOptions.duration: expected a finite number > 0 (s)");
+  // The loop keeps one trace sample per tick: bound the tick count, not only each factor.
+  if (duration * servo_rate > 1e7)
+    return fail("PhysicsServoOptions.duration: duration x servo_rate exceeds 1e7 servo ticks");
   if (!std::isfinite(marker_search_px) || marker_search_px < 0)
     return fail("PhysicsServoOptions.marker_search_px: expected a finite number >= 0 (px)");
   const double steps = 1.0 / (servo_rate * world.timestep);

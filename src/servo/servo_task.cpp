@@ -69,6 +69,13 @@ void ServoTask::validate() const {
   if (latency_frames < 0 || latency_frames > 16)
     throw InputError("task servo.latency_frames: expected 0..16");
   requirePositive(duration, "task servo.duration");
+  if (servo_rate > kMaxServoRate)
+    throw InputError("task servo.rate: got " + format(servo_rate) +
+                     " Hz; expected at most 100000 Hz");
+  if (duration * servo_rate > kMaxServoTicks)
+    throw InputError("task servo.duration: " + format(duration) + " s at servo.rate " +
+                     format(servo_rate) + " Hz is " + format(duration * servo_rate) +
+                     " servo ticks; expected at most 2000000 (e.g. 2000 s at 1 kHz)");
   if (!std::isfinite(noise_px) || noise_px < 0)
     throw InputError("task servo.noise_px: expected >= 0");
   if (!std::isfinite(quantisation_px) || quantisation_px < 0)

@@ -2,12 +2,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <set>
-#include <sstream>
 
+#include "../common/yaml_document.h"
 #include "viscon/common/error.h"
+#include "viscon/common/spelling.h"
+#include "viscon/common/text_file.h"
 #include "viscon/servo/servo_task.h"
 
 namespace viscon {
@@ -22,18 +23,27 @@ class Map {
   Map(const YAML::Node& node, std::string path, std::string file, std::set<std::string> keys)
       : node_(node), path_(std::move(path)), file_(std::move(file)), keys_(std::move(keys)) {
     if (!node_.IsMap()) error("", "expected a mapping");
+    // yaml::loadDocument has checked that every key is a plain name, given once.
     for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = kv.first.Scalar();
       if (!keys_.count(k)) {
         std::string list;
         for (const std::string& s : keys_) list += (list.empty() ? "" : ", ") + s;
-        error(k, "unknown key (expected one of: " + list + ")");
+        const std::vector<std::string> known(keys_.begin(), keys_.end());
+        throw InputError(file_ + ": " + this->key(k) + ": unknown key" + didYouMean(k, known) +
+                         " (expected one of: " + list + ")" + lineOf(kv.first));
       }
     }
   }
+  // "FILE: PATH.KEY: what (line N)", the line of the key's value when it is there.
   [[noreturn]] void error(const std::string& key, const std::string& what) const {
     const std::string name = path_.empty() ? key : key.empty() ? path_ : path_ + "." + key;
-    throw InputError(file_ + ": " + name + ": " + what);
+    const YAML::Node at = !key.empty() && has(key) ? get(key) : node_;
+    throw InputError(file_ + ": " + name + ": " + what + lineOf(at));
+  }
+  static std::string lineOf(const YAML::Node& n) {
+    const YAML::Mark m = n.Mark();
+    return m.line < 0 ? std::string() : " (line " + std::to_string(m.line + 1) + ")";
   }
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
   YAML::Node get(const std::string& key) const { return node_[key]; }
@@ -283,23 +293,18 @@ ServoTask parse(const YAML::Node& root, const std::string& what) {
 }  // namespace
 
 ServoTask parseServoTask(const std::string& yaml, const std::string& what) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(what + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = yaml::loadDocument(yaml, what);
   if (!root.IsMap()) throw InputError(what + ": expected a mapping of task keys");
-  return parse(root, what);
+  try {
+    return parse(root, what);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own surprises (a conversion it refuses) still name the line.
+    throw InputError(yaml::where(what, e.mark) + ": malformed task: " + e.msg);
+  }
 }
 
 ServoTask readServoTask(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the task file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseServoTask(text.str(), path);
+  return parseServoTask(readTextFile(path, "task file"), path);
 }
 
 }  // namespace viscon

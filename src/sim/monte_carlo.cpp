@@ -1,6 +1,7 @@
 #include "viscon/sim/monte_carlo.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -46,6 +47,11 @@ std::string MonteCarloResults::briefReport() const {
   return line;
 }
 
+int monteCarloThreads(int requested) {
+  const int cores = tbb::info::default_concurrency();
+  return requested > 0 ? std::min(requested, cores) : cores;
+}
+
 MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOptions& options) {
   std::string why;
   if (!options.isValid(&why)) throw InputError("Monte Carlo options: " + why);
@@ -54,12 +60,14 @@ MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOption
   r.trials = options.trials;
   r.seed = options.seed;
   r.inflate = executor.options().inflate;
-  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  // TBB runs no more workers than its concurrency limit, whatever an arena asks for.
+  tbb::task_arena arena(monteCarloThreads(options.threads));
   r.threads = arena.max_concurrency();
 
-  // Chunks keep the memory per chunk bounded and let progress be reported from this thread.
-  const std::size_t n = options.trials;
-  const std::size_t chunk = std::clamp<std::size_t>(n / 200, 256, 65536);
+  // Chunks keep the memory per chunk bounded and let progress be reported, and a stop
+  // request seen, from this thread.
+  std::size_t n = options.trials;
+  const std::size_t chunk = std::clamp<std::size_t>(n / 200, 256, 4096);
   std::vector<TrialResult> results;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t first = 0; first < n; first += chunk) {
@@ -81,6 +89,10 @@ MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOption
       r.failures.push_back({i, t.step, t.reason, t.point, t.sensed, std::move(t.detail)});
     }
     if (options.progress) options.progress(last, n);
+    if (last < n && options.stop && options.stop()) {
+      r.interrupted = true;
+      r.trials = n = last;
+    }
   }
   r.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -109,8 +109,10 @@ viscon_simulate_error(malformed_plan "malformed_plan.json:7:1: malformed JSON"
 viscon_simulate_error(missing_plan "no_such_plan.json: cannot read"
                       ${sim_data}/fig3.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/no_such_plan.json
                       --trials 10 --seed 1)
-viscon_simulate_error(zero_trials "--trials: expected a positive number" ${fig3_args} --trials 0)
-viscon_simulate_error(negative_trials "--trials: expected a positive number" ${fig3_args} --trials -5)
+viscon_simulate_error(zero_trials "--trials: expected an integer in [1, 100000000], got '0'"
+                      ${fig3_args} --trials 0)
+viscon_simulate_error(negative_trials "--trials: expected an integer in [1, 100000000], got '-5'"
+                      ${fig3_args} --trials -5)
 viscon_simulate_error(unknown_world "unknown world 'moon'" ${fig3_args} --trials 10 --world moon)
 viscon_simulate_error(unknown_images "unknown image model 'sonar'" ${fig3_args} --trials 10
                       --world physics --images sonar)
@@ -139,3 +141,104 @@ add_test(NAME app_servo_unknown_world COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_ex
 add_test(NAME app_servo_degenerate COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          "-DARGS=servo;${CMAKE_CURRENT_SOURCE_DIR}/data/servo_degenerate.yaml;--world;kinematic"
          -DEXPECT_RC=5 -DEXPECT_MESSAGE=degenerate -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# Issue 15: every bad input is answered with exit 2 and a message naming the problem.
+function(viscon_app_error name rc message)
+  add_test(NAME app_${name} COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+           "-DARGS=${ARGN}" -DEXPECT_RC=${rc} "-DEXPECT_MESSAGE=${message}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(fig3_sim ${sim_data}/fig3.yaml --plan ${sim_data}/fig3_vision.json)
+# Integer options: a range each, no wrap-around of negatives, nothing that does not fit.
+viscon_app_error(demo_negative_trials 2 "--trials: expected an integer in [1, 100000000], got '-5'"
+                 demo --trials -5 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+viscon_app_error(demo_negative_physics_trials 2 "--physics-trials: expected an integer in [0, 1000000]"
+                 demo --physics-trials -1 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+viscon_app_error(demo_negative_seed 2 "--seed: expected an integer in [0, 18446744073709551615], got '-1'"
+                 demo --seed -1 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+viscon_app_error(simulate_huge_trials 2 "got '99999999999999999999' (out of range)"
+                 simulate ${fig3_sim} --seed 1 --trials 99999999999999999999)
+viscon_app_error(simulate_fraction_trials 2 "--trials: expected an integer in [1, 100000000], got '1.5'"
+                 simulate ${fig3_sim} --seed 1 --trials 1.5)
+viscon_app_error(simulate_negative_seed 2 "--seed: expected an integer in [0, 18446744073709551615]"
+                 simulate ${fig3_sim} --trials 10 --seed -1)
+viscon_app_error(simulate_seed_past_64_bits 2 "got '18446744073709551616' (out of range)"
+                 simulate ${fig3_sim} --trials 10 --seed 18446744073709551616)
+viscon_app_error(simulate_negative_threads 2 "--threads: expected an integer in [0, 1024]"
+                 simulate ${fig3_sim} --trials 10 --seed 1 --threads -1)
+viscon_app_error(simulate_physics_trials_cap 2 "expected at most 1000000 in the physics world"
+                 simulate ${fig3_sim} --seed 1 --trials 2000000 --world physics)
+# More threads than cores: the results say how many ran, and a note says so.
+viscon_app_error(simulate_threads_capped 0 "the most this machine allows"
+                 simulate ${fig3_sim} --trials 50 --seed 1 --threads 1000)
+viscon_app_error(plan_negative_beam 2 "--beam: expected an integer in [0, 100000], got '-1'"
+                 plan ${PROJECT_SOURCE_DIR}/examples/fig3.yaml --beam -1)
+viscon_app_error(plan_huge_directions 2 "--directions: expected an integer in [4, 3600]"
+                 plan ${PROJECT_SOURCE_DIR}/examples/fig3.yaml --directions 99999999999999999999)
+viscon_app_error(plan_zero_level_nodes 2 "--max-level-nodes: expected an integer in [1, 100000]"
+                 plan ${PROJECT_SOURCE_DIR}/examples/fig3.yaml --max-level-nodes 0)
+viscon_app_error(servo_zero_frame_every 2 "--frame-every: expected an integer in [1, 1000000]"
+                 servo ${PROJECT_SOURCE_DIR}/examples/servo_type1.yaml --frame-every 0)
+# Servo tasks: the tick count is bounded; every yaml-cpp surprise names the key and line.
+viscon_app_error(servo_huge_duration 2 "servo.duration: 1000000000 s at servo.rate 1000 Hz"
+                 servo ${data}/servo_huge_duration.yaml --world kinematic)
+viscon_app_error(servo_huge_rate 2 "servo.rate: got 1000000000 Hz; expected at most 100000 Hz"
+                 servo ${data}/servo_huge_rate.yaml --world kinematic)
+viscon_app_error(servo_complex_key 2 "servo_complex_key.yaml:24:3: (top level): a key that is not a plain name"
+                 servo ${data}/servo_complex_key.yaml --world kinematic)
+viscon_app_error(servo_duplicate_key 2 "servo_duplicate_key.yaml:24:1: law: duplicate key (first given at line 7)"
+                 servo ${data}/servo_duplicate_key.yaml --world kinematic)
+viscon_app_error(servo_two_documents 2 "servo_two_documents.yaml:25:1: a second YAML document"
+                 servo ${data}/servo_two_documents.yaml --world kinematic)
+viscon_app_error(servo_typo_key 2 "servo_typo_key.yaml: featur: unknown key; did you mean 'feature'?"
+                 servo ${data}/servo_typo_key.yaml --world kinematic)
+viscon_app_error(servo_directory 2 "is a directory; expected a task file" servo ${data})
+# Plan files: an overflowing number is malformed JSON; a huge velocity is its direction.
+viscon_app_error(simulate_number_overflow 2 "plan_number_overflow.json: malformed JSON: number overflow"
+                 simulate ${sim_data}/fig3.yaml --plan ${data}/plan_number_overflow.json --trials 10 --seed 1)
+viscon_app_error(simulate_huge_velocity 0 "20 successes (100.00 %)"
+                 simulate ${sim_data}/fig3.yaml --plan ${data}/plan_huge_velocity.json --trials 20 --seed 1 -q)
+viscon_app_error(simulate_plan_directory 2 "is a directory; expected a plan file"
+                 simulate ${sim_data}/fig3.yaml --plan ${data} --trials 10 --seed 1)
+# Scenes: duplicate keys, two documents, overflowing coordinates, typos with a suggestion;
+# validate runs every check that plan makes before planning, with the same message.
+viscon_app_error(validate_duplicate_key 2 "scene_duplicate_key.yaml:26:3: uncertainty.control_cone_deg: duplicate key (first given at line 25)"
+                 validate ${data}/scene_duplicate_key.yaml)
+viscon_app_error(validate_two_documents 2 "scene_two_documents.yaml:36:1: a second YAML document"
+                 validate ${data}/scene_two_documents.yaml)
+viscon_app_error(validate_typo_warning_first 2 "camra: unknown key, ignored; did you mean 'camera'?"
+                 validate ${data}/scene_typo_camera.yaml)
+viscon_app_error(validate_directory 2 "is a directory; expected a scene file" validate ${data})
+foreach(cmd validate render plan)
+  viscon_app_error(${cmd}_huge_bounds 2 "scene_huge_bounds.yaml:6:12: world.bounds[0]: got -1e308; expected a coordinate of magnitude at most 1e9"
+                   ${cmd} ${data}/scene_huge_bounds.yaml)
+endforeach()
+viscon_app_error(validate_huge_obstacle 2 "world.obstacles[0].polygon ('table')[1][0]: got 1e300"
+                 validate ${data}/scene_huge_obstacle.yaml)
+foreach(cmd validate plan)
+  viscon_app_error(${cmd}_start_in_obstacle 2 "uncertainty.start: the start ball"
+                   ${cmd} ${PROJECT_SOURCE_DIR}/tests/planning/data/start_in_obstacle.yaml)
+endforeach()
+# Outputs: checked before the work, written all or nothing.
+add_test(NAME app_outputs_checked_first COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
+         -DSCENE=${sim_data}/fig3.yaml -DPLAN=${sim_data}/fig3_vision.json
+         -DTASK=${PROJECT_SOURCE_DIR}/examples/servo_vision_force.yaml
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/outputs
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)
+# SIGINT and SIGTERM: exit 130, what was done, no output left. The simulate run lasts past
+# 5 s so that its progress line (stderr is not a terminal) shows an estimate of the time left.
+set(interrupt ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh)
+set(iout ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+add_test(NAME app_interrupt_simulate COMMAND sh ${interrupt} ${iout}/simulate INT 7
+         "interrupted after" -- ${viscon_exe} simulate ${fig3_sim} --trials 100000000 --seed 1
+         --json ${iout}/simulate/r.json --svg ${iout}/simulate/r.svg)
+set_tests_properties(app_interrupt_simulate PROPERTIES TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "left\n.*stopped with 130")
+add_test(NAME app_interrupt_plan COMMAND sh ${interrupt} ${iout}/plan TERM 3
+         "while planning covered_hole" -- ${viscon_exe} plan
+         ${PROJECT_SOURCE_DIR}/tests/planning/data/covered_hole.yaml -q --directions 3600
+         --json ${iout}/plan/p.json --svg ${iout}/plan/p.svg)
+add_test(NAME app_interrupt_demo COMMAND sh ${interrupt} ${iout}/demo INT 3
+         "while running the demo's phase" -- ${viscon_exe} demo --out ${iout}/demo/report -q)
+set_tests_properties(app_interrupt_plan app_interrupt_demo PROPERTIES TIMEOUT 60)

@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
@@ -293,6 +296,42 @@ TEST(PlanReader, RejectsBadGeometry) {
   EXPECT_THAT(errorOfJson(j), HasSubstr("plan.json: steps[3].terminate.region[0].outer"));
 }
 
+// A direction whose length overflows (or underflows) is still the direction it names.
+TEST(PlanReader, HugeAndTinyVelocitiesAreNormalisedWithoutOverflow) {
+  for (const double scale : {1e300, -1e300, 1e-310, 1.0}) {
+    json j = base();
+    j["steps"][0]["velocity"] = {0.6 * scale, -0.8 * scale};
+    const Plan p = parsePlanJson(j.dump(), "plan.json");
+    const Vec2 v = p.steps[0].velocity.normalized();
+    EXPECT_TRUE(std::isfinite(p.steps[0].velocity.norm())) << scale;
+    EXPECT_NEAR(v.x(), scale > 0 ? 0.6 : -0.6, 1e-12) << scale;
+    EXPECT_NEAR(v.y(), scale > 0 ? -0.8 : 0.8, 1e-12) << scale;
+  }
+  json j = base();
+  j["steps"][0]["velocity"] = {std::numeric_limits<double>::max(),
+                               std::numeric_limits<double>::max()};
+  const Vec2 v = parsePlanJson(j.dump(), "plan.json").steps[0].velocity;
+  EXPECT_NEAR(v.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(v.y(), std::sqrt(0.5), 1e-12);
+}
+
+// Every nlohmann exception is an InputError naming the file: overflowing numbers anywhere,
+// invalid UTF-8, truncated text.
+TEST(PlanReader, EveryJsonErrorIsAnInputError) {
+  std::string text = base().dump();
+  const std::string velocity = "\"velocity\":[";
+  const auto at = text.find(velocity);
+  ASSERT_NE(at, std::string::npos);
+  std::string overflow = text;
+  overflow.insert(at + velocity.size(), "1e999,");
+  EXPECT_THAT(errorOf(overflow), HasSubstr("plan.json: malformed JSON"));
+  std::string bad_utf8 = text;
+  bad_utf8.replace(bad_utf8.find("\"scene\":\"") + 9, 1, "\xff");
+  EXPECT_THAT(errorOf(bad_utf8), HasSubstr("plan.json"));
+  EXPECT_THAT(errorOf(text.substr(0, text.size() / 2)), HasSubstr("plan.json:1:"));
+  EXPECT_THAT(errorOf(std::string(100000, '[')), HasSubstr("plan.json"));
+}
+
 TEST(PlanReader, FoundNeedsSteps) {
   EXPECT_THAT(errorOf(R"({"format": "viscon-plan/1", "scene": "s", "status": "found",
                           "sensing": ["force"], "steps": []})"),
@@ -310,6 +349,12 @@ TEST(PlanReader, MissingFileIsAnInputError) {
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("/nonexistent/plan.json: cannot read"));
+  }
+  try {
+    readPlanFile(VISCON_SIM_TEST_DATA);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is a directory; expected a plan file"));
   }
 }
 

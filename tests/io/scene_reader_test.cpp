@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -13,7 +14,9 @@
 namespace viscon {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string validText() {
   std::ifstream f(std::string(VISCON_TEST_DATA) + "/peg_in_hole.yaml");
@@ -101,8 +104,8 @@ TEST(SceneReader, BadInputNamesFileKeyAndExpectedForm) {
       {"name: peg_in_hole\n", "", {"name", "required key is missing", ""}},
       {"control_cone_deg: 10", "control_cone_deg: 95", {"uncertainty.control_cone_deg", "[0, 90)", "95"}},
       {"control_cone_deg: 10", "control_cone_deg: ten", {"uncertainty.control_cone_deg", "expected a number", "ten"}},
-      {"radius: 0.05", "radius: -1", {"uncertainty.start.radius", ">= 0", ""}},
-      {"friction: 0.0", "friction: -0.1", {"uncertainty.friction", ">= 0", ""}},
+      {"radius: 0.05", "radius: -1", {"uncertainty.start.radius", "in [0, 1e9]", ""}},
+      {"friction: 0.0", "friction: -0.1", {"uncertainty.friction", "in [0, 1e9]", ""}},
       {"focal_length: 0.05", "focal_length: 0", {"camera.focal_length", "> 0", ""}},
       {"pixels: 1024", "pixels: 0", {"camera.pixels", "integer in [1,", ""}},
       {"width: 0.04", "width: -0.04", {"camera.width", "> 0", ""}},
@@ -156,8 +159,82 @@ TEST(SceneReader, SyntaxErrorsEmptyFilesAndMissingFiles) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("/nonexistent/scene.yaml"));
-    EXPECT_THAT(e.what(), HasSubstr("cannot open"));
+    EXPECT_THAT(e.what(), HasSubstr("cannot read the scene file"));
   }
+  try {
+    readSceneFile(VISCON_TEST_DATA);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is a directory; expected a scene file"));
+  }
+}
+
+// The 1-based line of the first occurrence of `needle` in the valid scene.
+int lineOf(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+TEST(SceneReader, DuplicateKeysAreErrorsNamingBothLines) {
+  const std::string t = mutate("  control_cone_deg: 10\n",
+                               "  control_cone_deg: 10\n  control_cone_deg: 120\n");
+  const int first = lineOf(t, "control_cone_deg: 10");
+  EXPECT_THAT(errorOf(t),
+              AllOf(HasSubstr("scene.yaml:" + std::to_string(first + 1) + ":3: "
+                              "uncertainty.control_cone_deg: duplicate key"),
+                    HasSubstr("first given at line " + std::to_string(first))));
+  // At any depth and in flow mappings; and at the top level.
+  EXPECT_THAT(errorOf(mutate("radius: 0.05", "radius: 0.05, radius: 0.07")),
+              HasSubstr("uncertainty.start.radius: duplicate key"));
+  EXPECT_THAT(errorOf(mutate("name: table,", "name: table, name: desk,")),
+              HasSubstr("world.obstacles[0].name: duplicate key"));
+  EXPECT_THAT(errorOf(validText() + "name: again\n"), HasSubstr(": name: duplicate key"));
+}
+
+TEST(SceneReader, OneDocumentPerFileAndPlainKeysOnly) {
+  const std::string t = validText();
+  const int second = 1 + static_cast<int>(std::count(t.begin(), t.end(), '\n')) + 1;
+  EXPECT_THAT(errorOf(t + "---\nversion: 1\n"),
+              HasSubstr("scene.yaml:" + std::to_string(second) + ":1: a second YAML document"));
+  // An empty trailing document holds nothing: accepted.
+  EXPECT_EQ(parseScene(t + "---\n", "s.yaml").scene.name, "peg_in_hole");
+  EXPECT_THAT(errorOf(t + "? [a, b]\n: 1\n"), HasSubstr("a key that is not a plain name"));
+  EXPECT_THAT(errorOf(mutate("friction: 0.0", "{friction: 1}: 0.0")),
+              HasSubstr("uncertainty: a key that is not a plain name"));
+}
+
+TEST(SceneReader, CoordinatesWhoseDifferencesCouldOverflowAreRejectedByKey) {
+  EXPECT_THAT(errorOf(mutate("bounds: \\[-1.0, -0.2, 1.0, 1.5\\]",
+                             "bounds: [-1e308, -1e308, 1e308, 1e308]")),
+              AllOf(HasSubstr("world.bounds[0]: got -1e308"), HasSubstr("at most 1e9")));
+  EXPECT_THAT(errorOf(mutate("\\[1.0, -0.2\\], \\[1.0, 0.0\\]", "[1e300, -0.2], [1e300, 0.0]")),
+              HasSubstr("world.obstacles[0].polygon ('table')[1][0]: got 1e300"));
+  EXPECT_THAT(errorOf(mutate("radius: 0.05", "radius: 1e300")),
+              HasSubstr("uncertainty.start.radius"));
+  EXPECT_THAT(errorOf(mutate("focal_length: 0.05", "focal_length: 1e300")),
+              HasSubstr("camera.focal_length"));
+  // Large but representable scenes stay valid.
+  EXPECT_NO_THROW(parseScene(mutate("bounds: \\[-1.0, -0.2, 1.0, 1.5\\]",
+                                    "bounds: [-1e9, -0.2, 1e9, 1.5]"), "s.yaml"));
+}
+
+TEST(SceneReader, AReadErrorCarriesTheWarningsBeforeIt) {
+  // `camra:` is ignored, so feature A has no camera: the warning says why.
+  const std::string t = mutate("\ncamera:", "\ncamra:");
+  try {
+    parseScene(t, "typo.yaml");
+    FAIL() << "no error";
+  } catch (const SceneReadError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("feature 'A' needs a camera"));
+    ASSERT_EQ(e.warnings().size(), 1u);
+    EXPECT_THAT(e.warnings()[0], AllOf(HasSubstr("typo.yaml:"), HasSubstr("camra: unknown key"),
+                                       HasSubstr("did you mean 'camera'?")));
+  }
+  // A warning that is not a near miss suggests nothing.
+  const SceneReadResult r = parseScene(validText() + "colour: red\n", "s.yaml");
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_THAT(r.warnings[0], Not(HasSubstr("did you mean")));
 }
 
 }  // namespace

@@ -77,6 +77,12 @@ struct ServoTask {
   double quantisation_px = 0.1;            ///< kinematic world: rounding of the image
   bool compare_without_correction = true;  ///< also run with gain 0 and report the drift
 
+  /// Highest servo.rate, Hz.
+  static constexpr double kMaxServoRate = 100000.0;
+  /// Most servo ticks in one run (servo.duration × servo.rate): every tick keeps a trace
+  /// sample, so this bounds a run's memory (e.g. 2000 s at 1 kHz).
+  static constexpr double kMaxServoTicks = 2e6;
+
   /// Throws InputError naming the field unless every value is valid.
   void validate() const;
 };

@@ -15,7 +15,9 @@ namespace viscon {
 struct MonteCarloOptions {
   std::size_t trials = 1000;  ///< N > 0
   std::uint64_t seed = 1;     ///< S: trial i uses Executor::trialSeed(S, i)
-  /// Worker threads; 0: one per core (TBB's default). Results do not depend on it.
+  /// Worker threads; 0: one per core (TBB's default). More than the cores TBB may use run
+  /// as that many (MonteCarloResults::threads says how many ran). Results do not depend
+  /// on it.
   int threads = 0;
   /// Trajectories to keep for pictures: up to half of them failures, the rest the first
   /// successes (recorded by running those trials again, which gives the same results).
@@ -23,6 +25,10 @@ struct MonteCarloOptions {
   /// Called on the calling thread with (trials done, trials in all), a few hundred times
   /// per run at most. May be empty.
   std::function<void(std::size_t, std::size_t)> progress;
+  /// Checked on the calling thread between chunks of trials (at most a few seconds apart);
+  /// when it returns true the run ends early: MonteCarloResults::interrupted is set and
+  /// `trials` counts the trials done. May be empty.
+  std::function<bool()> stop;
 
   bool isValid(std::string* why = nullptr) const;
 };
@@ -54,6 +60,7 @@ struct MonteCarloResults {
   std::uint64_t seed = 0;
   double inflate = 1.0;
   int threads = 1;            ///< worker threads used
+  bool interrupted = false;   ///< MonteCarloOptions::stop ended the run early
   double wall_ms = 0.0;       ///< elapsed time of the trials (all threads together)
   double ms_per_trial = 0.0;  ///< wall_ms / trials (throughput, not latency)
   std::vector<TrialPath> paths;
@@ -65,6 +72,10 @@ struct MonteCarloResults {
   /// One line: trials, successes and rate, failures, time per trial and threads.
   std::string briefReport() const;
 };
+
+/// The worker threads a run with `requested` threads uses: the cores TBB may use when
+/// `requested` is 0 or more than that, else `requested`.
+int monteCarloThreads(int requested);
 
 /// Runs options.trials trials of `executor` in parallel (oneTBB), deterministic for a given
 /// seed whatever the thread count. Throws InputError on invalid options.

@@ -1,0 +1,76 @@
+#include "interrupt.h"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+
+#include "exit_codes.h"
+#include "viscon/common/output_files.h"
+
+namespace viscon::app {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_checks{0};  // live StopAtChecks scopes
+std::mutex g_mutex;            // guards g_activity
+std::string g_activity = "starting";
+
+sigset_t signalsWatched() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+
+[[noreturn]] void stopNow(int sig) {
+  OutputFiles::discardAll();
+  {
+    const std::lock_guard lock(g_mutex);
+    std::fprintf(stderr, "\nviscon: interrupted (%s) while %s; no output written\n",
+                 sig == SIGINT ? "SIGINT" : "SIGTERM", g_activity.c_str());
+  }
+  std::fflush(stderr);
+  std::_Exit(kExitInterrupted);
+}
+
+void receive() {
+  const sigset_t set = signalsWatched();
+  for (;;) {
+    int sig = 0;
+    if (sigwait(&set, &sig) != 0) continue;
+    const bool again = g_interrupted.exchange(true);
+    if (again || g_checks.load() == 0) stopNow(sig);
+    std::fprintf(stderr,
+                 "\nviscon: interrupted (%s): stopping at the next check (again to stop at "
+                 "once)\n",
+                 sig == SIGINT ? "SIGINT" : "SIGTERM");
+    std::fflush(stderr);
+  }
+}
+
+}  // namespace
+
+void watchInterrupts() {
+  const sigset_t set = signalsWatched();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread(receive).detach();
+}
+
+bool interruptRequested() { return g_interrupted.load(); }
+
+void setActivity(const std::string& activity) {
+  const std::lock_guard lock(g_mutex);
+  g_activity = activity;
+}
+
+StopAtChecks::StopAtChecks() { ++g_checks; }
+StopAtChecks::~StopAtChecks() { --g_checks; }
+
+}  // namespace viscon::app
