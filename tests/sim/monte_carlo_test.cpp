@@ -143,7 +143,7 @@ TEST(MonteCarlo, ResultsDependOnTheSeedOnlyNotOnThreads) {
   const MonteCarloResults two = monteCarlo(scene, plan, 3000, 3.0, 42, 2);
   const MonteCarloResults again = monteCarlo(scene, plan, 3000, 3.0, 42, 0);
   EXPECT_EQ(one.threads, 1);
-  EXPECT_EQ(two.threads, 2);
+  EXPECT_EQ(two.threads, std::min(2, monteCarloThreads(0)));
   for (const MonteCarloResults* r : {&two, &again}) {
     EXPECT_EQ(r->successes, one.successes);
     ASSERT_EQ(r->failures.size(), one.failures.size());
@@ -178,6 +178,44 @@ TEST(MonteCarlo, ReportsProgressAndRejectsBadOptions) {
   o.trials = 10;
   o.threads = -1;
   EXPECT_THROW(runMonteCarlo(executor, o), InputError);
+}
+
+// A stop request ends the run between chunks; what is reported is what ran.
+TEST(MonteCarlo, StopEndsTheRunEarlyWithTheTrialsDone) {
+  const Executor executor(fig3(), simPlan("fig3_vision"), ExecutorOptions{3.0});
+  MonteCarloOptions o;
+  o.trials = 100000;
+  o.seed = 7;
+  std::size_t seen = 0;
+  o.progress = [&](std::size_t done, std::size_t) { seen = done; };
+  o.stop = [&] { return seen >= 1000; };
+  const MonteCarloResults r = runMonteCarlo(executor, o);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.trials, seen);
+  EXPECT_GE(r.trials, 1000u);
+  EXPECT_LT(r.trials, 100000u);
+  EXPECT_EQ(r.trials - r.successes, r.failures.size());
+  for (const TrialFailure& f : r.failures) EXPECT_LT(f.trial, r.trials);
+  // The trials that ran are the first ones of the full run, with the same outcomes.
+  o.trials = r.trials;
+  o.stop = nullptr;
+  const MonteCarloResults full = runMonteCarlo(executor, o);
+  EXPECT_FALSE(full.interrupted);
+  EXPECT_EQ(full.successes, r.successes);
+  ASSERT_EQ(full.failures.size(), r.failures.size());
+  for (std::size_t i = 0; i < r.failures.size(); ++i)
+    EXPECT_EQ(full.failures[i].trial, r.failures[i].trial);
+}
+
+// More threads than the cores are not reported as more: the count is what ran.
+TEST(MonteCarlo, ThreadsBeyondTheCoresAreReportedAsTheyRan) {
+  const int cores = monteCarloThreads(0);
+  EXPECT_GE(cores, 1);
+  EXPECT_EQ(monteCarloThreads(1000), cores);
+  EXPECT_EQ(monteCarloThreads(1), 1);
+  const MonteCarloResults r = monteCarlo(fig3(), simPlan("fig3_vision"), 300, 1.0, 1, 1000);
+  EXPECT_EQ(r.threads, cores);
+  EXPECT_THAT(r.briefReport(), HasSubstr("on " + std::to_string(cores) + " thread(s)"));
 }
 
 }  // namespace
