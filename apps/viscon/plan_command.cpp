@@ -117,14 +117,14 @@ int runPlan(const PlanArgs& args) {
     std::printf("  ratio (with / without): area %.3g, contact edges %.3g\n", a0 > 0 ? a1 / a0 : 0.0,
                 vf.length_without > 0 ? vf.length_with / vf.length_without : 0.0);
   }
-  writeOutputs(args, scene, plan, outputs);
-  if (plan.status == PlanStatus::kFound) return kExitOk;
-  // An invalid start or goal is bad input; every other status means no plan.
+  // An invalid start or goal is bad input (exit 2, no output written, as for any other
+  // bad input); every other status is a result, written with its reason.
   if (plan.status == PlanStatus::kInvalidStart || plan.status == PlanStatus::kInvalidGoal) {
     std::fprintf(stderr, "viscon: error: %s: %s\n", args.scene.c_str(), plan.message.c_str());
     return kExitBadInput;
   }
-  return kExitNoPlan;
+  writeOutputs(args, scene, plan, outputs);
+  return plan.status == PlanStatus::kFound ? kExitOk : kExitNoPlan;
 }
 
 }  // namespace viscon::app

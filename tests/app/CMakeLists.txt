@@ -224,6 +224,7 @@ endforeach()
 add_test(NAME app_outputs_checked_first COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          -DSCENE=${sim_data}/fig3.yaml -DPLAN=${sim_data}/fig3_vision.json
          -DTASK=${PROJECT_SOURCE_DIR}/examples/servo_vision_force.yaml
+         -DBAD_GOAL_SCENE=${PROJECT_SOURCE_DIR}/tests/planning/data/goal_in_free_space.yaml
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/outputs
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)
 # SIGINT and SIGTERM: exit 130, what was done, no output left. The simulate run lasts past
@@ -242,3 +243,9 @@ add_test(NAME app_interrupt_plan COMMAND sh ${interrupt} ${iout}/plan TERM 3
 add_test(NAME app_interrupt_demo COMMAND sh ${interrupt} ${iout}/demo INT 3
          "while running the demo's phase" -- ${viscon_exe} demo --out ${iout}/demo/report -q)
 set_tests_properties(app_interrupt_plan app_interrupt_demo PROPERTIES TIMEOUT 60)
+# The physics world without offscreen rendering (EGL finds no vendor library): exit 2
+# saying why, as docs/CLI.md states; the geometric image model runs without it.
+viscon_app_error(simulate_physics_without_egl 2 "rendered images need offscreen rendering"
+                 simulate ${fig3_sim} --trials 2 --seed 1 --world physics)
+set_tests_properties(app_simulate_physics_without_egl PROPERTIES
+                     ENVIRONMENT __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json)

@@ -54,3 +54,10 @@ file(GLOB temps ${OUT}/.*tmp*)
 if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/s.svg OR NOT EXISTS ${OUT}/s.png OR temps)
   message(FATAL_ERROR "render: rc ${rc}, temporaries '${temps}'\n${out}\n${err}")
 endif()
+
+# Bad input found by the planner (a goal edge in free space) is exit 2 with no plan file.
+execute_process(COMMAND ${EXE} plan ${BAD_GOAL_SCENE} -q --json ${OUT}/bad_goal.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR EXISTS ${OUT}/bad_goal.json)
+  message(FATAL_ERROR "plan with an invalid goal: rc ${rc}, file written?\n${out}\n${err}")
+endif()
