@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <mutex>
 #include <set>
+#include <utility>
 
 #include "viscon/common/error.h"
 
@@ -76,10 +77,15 @@ void OutputFiles::reserve(const std::string& path, const std::string& what, bool
   if (path.empty()) throw InputError(what + ": expected a name, got an empty one");
   if (!fs::path(path).lexically_normal().has_filename() && !folder)
     throw InputError(who + ": expected a file name, not a folder");
-  const fs::path base = target(path);
+  std::error_code ec;
+  fs::path base = target(path);
+  // A device or pipe is written in place; a link to a file is followed to it.
+  const fs::file_status st = fs::status(base, ec);
+  const bool special = !folder && fs::exists(st) && !fs::is_regular_file(st) &&
+                       !fs::is_directory(st);
+  if (!special && fs::is_symlink(base, ec)) base = fs::weakly_canonical(base, ec);
   const fs::path name_part = base.filename();
   const fs::path dir = base.has_parent_path() ? base.parent_path() : fs::path(".");
-  std::error_code ec;
   if (!fs::exists(dir, ec))
     throw InputError(who + ": the folder '" + dir.string() + "' does not exist");
   if (!fs::is_directory(dir, ec))
@@ -92,6 +98,12 @@ void OutputFiles::reserve(const std::string& path, const std::string& what, bool
   for (const Entry& e : entries_)
     if (fs::weakly_canonical(e.path, ec) == fs::weakly_canonical(base, ec))
       throw InputError(who + ": the same name is given for two outputs");
+  if (special) {
+    if (::access(base.c_str(), W_OK) != 0)
+      throw InputError(who + ": cannot write (" + errnoText() + ")");
+    entries_.push_back({target(path).string(), base.string(), "", false, true, ""});
+    return;
+  }
   std::string name = name_part.string();
   name.insert(name.begin(), '.');
   name.append(".tmp-XXXXXX");
@@ -108,29 +120,52 @@ void OutputFiles::reserve(const std::string& path, const std::string& what, bool
     ::fchmod(fd, newFileMode());
     ::close(fd);
   }
-  entries_.push_back({base.string(), pattern, folder});
+  entries_.push_back({target(path).string(), base.string(), pattern, folder, false, ""});
 }
 
 const OutputFiles::Entry& OutputFiles::find(const std::string& path) const {
-  const std::string t = target(path).string();
+  const std::string key = target(path).string();
   for (const Entry& e : entries_)
-    if (e.path == t) return e;
+    if (e.key == key) return e;
   throw InternalError("OutputFiles: '" + path + "' was not added");
+}
+
+OutputFiles::Entry& OutputFiles::find(const std::string& path) {
+  return const_cast<Entry&>(std::as_const(*this).find(path));
 }
 
 const std::string& OutputFiles::temporary(const std::string& path) const {
   const std::lock_guard lock(registryMutex());
-  return find(path).temporary;
+  const Entry& e = find(path);
+  if (e.special) throw InternalError("OutputFiles: '" + path + "' is written in place");
+  return e.temporary;
 }
 
-void OutputFiles::write(const std::string& path, std::string_view bytes) {
-  const std::string temp = temporary(path);
-  std::FILE* f = std::fopen(temp.c_str(), "wb");
-  if (!f) throw InputError(path + ": cannot write (" + errnoText() + ")");
+namespace {
+
+void writeFile(const std::string& file, std::string_view bytes, const std::string& name) {
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (!f) throw InputError(name + ": cannot write (" + errnoText() + ")");
   const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
   const int saved = errno;
   if (std::fclose(f) != 0 || !ok)
-    throw InputError(path + ": writing failed (" + std::strerror(ok ? errno : saved) + ")");
+    throw InputError(name + ": writing failed (" + std::strerror(ok ? errno : saved) + ")");
+}
+
+}  // namespace
+
+void OutputFiles::write(const std::string& path, std::string_view bytes) {
+  std::string temp;
+  {
+    const std::lock_guard lock(registryMutex());
+    Entry& e = find(path);
+    if (e.special) {
+      e.bytes.assign(bytes);
+      return;
+    }
+    temp = e.temporary;
+  }
+  writeFile(temp, bytes, path);
 }
 
 void OutputFiles::commit() {
@@ -138,10 +173,18 @@ void OutputFiles::commit() {
   while (!entries_.empty()) {
     const Entry e = entries_.front();
     std::error_code ec;
-    if (e.folder)
+    if (e.special) {
+      try {
+        writeFile(e.path, e.bytes, e.path);
+      } catch (const InputError&) {
+        discardLocked();
+        throw;
+      }
+    } else if (e.folder) {
       commitFolder(e, ec);
-    else
+    } else {
       fs::rename(e.temporary, e.path, ec);
+    }
     if (ec) {
       discardLocked();
       throw InputError(e.path + ": cannot write (" + ec.message() + ")");
@@ -158,6 +201,7 @@ void OutputFiles::discard() noexcept {
 void OutputFiles::discardLocked() noexcept {
   for (const Entry& e : entries_) {
     std::error_code ec;
+    if (e.special) continue;
     if (e.folder)
       fs::remove_all(e.temporary, ec);
     else

@@ -155,5 +155,25 @@ TEST_F(OutputFilesTest, FoldersAppearWholeOrNotAtAll) {
   EXPECT_THAT(errorOf([&] { out.addFolder(path("plain"), "--out"); }), HasSubstr("is a file"));
 }
 
+// A link is followed: the file it points to is replaced, the link stays a link. A device
+// (/dev/null here, as /dev/stdout would be) is written in place, never renamed onto.
+TEST_F(OutputFilesTest, LinksAreFollowedAndDevicesWrittenInPlace) {
+  fs::create_directories(path("real"));
+  std::ofstream(path("real/out.json")) << "old";
+  fs::create_symlink(path("real/out.json"), path("link.json"));
+  {
+    OutputFiles out;
+    out.add(path("link.json"), "--json");
+    out.add("/dev/null", "--svg");
+    out.write(path("link.json"), "new");
+    out.write("/dev/null", "discarded");
+    out.commit();
+  }
+  EXPECT_TRUE(fs::is_symlink(path("link.json")));
+  EXPECT_EQ(contents(path("real/out.json")), "new");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(listing(), (std::vector<std::string>{"link.json", "real"}));
+}
+
 }  // namespace
 }  // namespace viscon

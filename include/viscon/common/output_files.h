@@ -25,7 +25,9 @@ class OutputFiles {
   /// ".NAME.tmp-XXXXXX" in the same folder, so that the final rename is atomic). `what`
   /// names where the path came from in messages ("--json"). Throws InputError
   /// "WHAT PATH: problem" when the path is empty, its folder is missing or not writable,
-  /// it names a folder, or it was added already.
+  /// it names a folder, or it was added already. A symbolic link is followed (the
+  /// temporary goes beside its target); a device or pipe such as /dev/stdout is written in
+  /// place at commit(), since it cannot be renamed onto.
   void add(const std::string& path, const std::string& what);
   /// Checks that the folder `dir` can be written (it exists, or its parent does) and
   /// reserves a temporary folder beside it; files written into temporary(dir) appear in
@@ -50,11 +52,16 @@ class OutputFiles {
 
  private:
   struct Entry {
-    std::string path;
+    std::string key;   ///< the path as added (normalised): what write() and temporary() take
+    std::string path;  ///< where the output goes (a link followed)
     std::string temporary;
     bool folder = false;
+    /// A device or pipe (/dev/stdout, a FIFO): written in place at commit, from `bytes`.
+    bool special = false;
+    std::string bytes;
   };
   const Entry& find(const std::string& path) const;
+  Entry& find(const std::string& path);
   void discardLocked() noexcept;
   void reserve(const std::string& path, const std::string& what, bool folder);
   static void commitFolder(const Entry& e, std::error_code& ec);
