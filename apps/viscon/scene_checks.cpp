@@ -13,7 +13,7 @@ PlanningProblem checkedProblem(const Scene& scene, const std::string& source,
     try {
       return makeProblem(scene);
     } catch (const InputError& e) {
-      throw InputError(source + ": " + e.what());
+      throw InputError(source + ": cannot build the planning problem: " + e.what());
     }
   }();
   const auto fail = [&](const std::string& key, const std::string& problem_text) {

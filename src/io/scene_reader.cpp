@@ -18,7 +18,7 @@ namespace viscon {
 
 namespace {
 
-constexpr double kMaxCoordinate = 1e9;
+constexpr double kMaxCoordinate = 1e6;  // metres: 1000 km
 
 // Reads one YAML document into a Scene, naming file, line, column and key in every
 // message. Keys are spelled as dotted paths ("uncertainty.control_cone_deg").
@@ -107,7 +107,8 @@ class Reader {
   double coordinate(const YAML::Node& node, const std::string& key) const {
     const double v = number(node, key);
     if (!(std::abs(v) <= kMaxCoordinate))
-      fail(node, key, "got " + node.Scalar() + "; expected a coordinate of magnitude at most 1e9 (metres)");
+      fail(node, key,
+           "got " + node.Scalar() + "; expected a coordinate of magnitude at most 1e6 (metres)");
     return v;
   }
 
@@ -267,7 +268,7 @@ void Reader::readUncertainty(const YAML::Node& node, Scene& scene) {
   u.start_center = point(required(start, "uncertainty.start", "center"), "uncertainty.start.center");
   u.start_radius = numberIn(required(start, "uncertainty.start", "radius"),
                             "uncertainty.start.radius", 0, kMaxCoordinate, false,
-                            "a radius in [0, 1e9] (metres)");
+                            "a radius in [0, 1e6] (metres)");
   if (!scene.bounds.contains(u.start_center))
     fail(start["center"], "uncertainty.start.center", "the start lies outside world.bounds");
   u.control_cone_deg = numberIn(required(node, "uncertainty", "control_cone_deg"),
@@ -275,7 +276,7 @@ void Reader::readUncertainty(const YAML::Node& node, Scene& scene) {
                                 "an angle in degrees in [0, 90)");
   if (node["position_sensing"])
     u.position_sensing = numberIn(node["position_sensing"], "uncertainty.position_sensing", 0,
-                                  kMaxCoordinate, false, "a distance in [0, 1e9] (metres)");
+                                  kMaxCoordinate, false, "a distance in [0, 1e6] (metres)");
   if (node["force_normal_deg"])
     u.force_normal_deg = numberIn(node["force_normal_deg"], "uncertainty.force_normal_deg", 0,
                                   90, true, "an angle in degrees in [0, 90)");

@@ -211,7 +211,7 @@ viscon_app_error(validate_typo_warning_first 2 "camra: unknown key, ignored; did
                  validate ${data}/scene_typo_camera.yaml)
 viscon_app_error(validate_directory 2 "is a directory; expected a scene file" validate ${data})
 foreach(cmd validate render plan)
-  viscon_app_error(${cmd}_huge_bounds 2 "scene_huge_bounds.yaml:6:12: world.bounds[0]: got -1e308; expected a coordinate of magnitude at most 1e9"
+  viscon_app_error(${cmd}_huge_bounds 2 "scene_huge_bounds.yaml:6:12: world.bounds[0]: got -1e308; expected a coordinate of magnitude at most 1e6"
                    ${cmd} ${data}/scene_huge_bounds.yaml)
 endforeach()
 viscon_app_error(validate_huge_obstacle 2 "world.obstacles[0].polygon ('table')[1][0]: got 1e300"

@@ -104,7 +104,7 @@ TEST(SceneReader, BadInputNamesFileKeyAndExpectedForm) {
       {"name: peg_in_hole\n", "", {"name", "required key is missing", ""}},
       {"control_cone_deg: 10", "control_cone_deg: 95", {"uncertainty.control_cone_deg", "[0, 90)", "95"}},
       {"control_cone_deg: 10", "control_cone_deg: ten", {"uncertainty.control_cone_deg", "expected a number", "ten"}},
-      {"radius: 0.05", "radius: -1", {"uncertainty.start.radius", "in [0, 1e9]", ""}},
+      {"radius: 0.05", "radius: -1", {"uncertainty.start.radius", "in [0, 1e6]", ""}},
       {"friction: 0.0", "friction: -0.1", {"uncertainty.friction", "in [0, 1e9]", ""}},
       {"focal_length: 0.05", "focal_length: 0", {"camera.focal_length", "> 0", ""}},
       {"pixels: 1024", "pixels: 0", {"camera.pixels", "integer in [1,", ""}},
@@ -207,7 +207,7 @@ TEST(SceneReader, OneDocumentPerFileAndPlainKeysOnly) {
 TEST(SceneReader, CoordinatesWhoseDifferencesCouldOverflowAreRejectedByKey) {
   EXPECT_THAT(errorOf(mutate("bounds: \\[-1.0, -0.2, 1.0, 1.5\\]",
                              "bounds: [-1e308, -1e308, 1e308, 1e308]")),
-              AllOf(HasSubstr("world.bounds[0]: got -1e308"), HasSubstr("at most 1e9")));
+              AllOf(HasSubstr("world.bounds[0]: got -1e308"), HasSubstr("at most 1e6")));
   EXPECT_THAT(errorOf(mutate("\\[1.0, -0.2\\], \\[1.0, 0.0\\]", "[1e300, -0.2], [1e300, 0.0]")),
               HasSubstr("world.obstacles[0].polygon ('table')[1][0]: got 1e300"));
   EXPECT_THAT(errorOf(mutate("radius: 0.05", "radius: 1e300")),
@@ -216,7 +216,7 @@ TEST(SceneReader, CoordinatesWhoseDifferencesCouldOverflowAreRejectedByKey) {
               HasSubstr("camera.focal_length"));
   // Large but representable scenes stay valid.
   EXPECT_NO_THROW(parseScene(mutate("bounds: \\[-1.0, -0.2, 1.0, 1.5\\]",
-                                    "bounds: [-1e9, -0.2, 1e9, 1.5]"), "s.yaml"));
+                                    "bounds: [-1e6, -0.2, 1e6, 1.5]"), "s.yaml"));
 }
 
 TEST(SceneReader, AReadErrorCarriesTheWarningsBeforeIt) {

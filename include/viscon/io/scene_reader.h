@@ -36,7 +36,7 @@ class SceneReadError : public InputError {
 /// required key, a value of the wrong type or out of range, an unsupported version, an
 /// invalid polygon (self-intersecting, clockwise, zero area, repeated vertices), a start
 /// or goal outside the bounds, a feature behind the camera, a camera with no sensor, a
-/// duplicate name, vision sensing without a camera, a coordinate or length beyond 1e9 m
+/// duplicate name, vision sensing without a camera, a coordinate or length beyond 1e6 m
 /// in magnitude, a key given twice in one mapping (naming both lines), a key that is not a
 /// plain name, or a second YAML document. Unknown keys produce warnings (with a "did you
 /// mean" for near misses); when reading fails, the error is a SceneReadError that carries
