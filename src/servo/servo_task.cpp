@@ -43,15 +43,40 @@ std::string_view toString(ServoOutcome outcome) {
   return "unknown";
 }
 
+namespace {
+
+// Lengths and speeds of a task stay within the work cell's scale, so that no reach test,
+// image or message computes with an infinity.
+constexpr double kMaxLength = 100.0;  // metres (m/s for speeds)
+
+void requireWithin(double v, std::string_view what) {
+  requireFinite(v, what);
+  if (std::abs(v) > kMaxLength)
+    throw InputError(std::string(what) + ": got " + format(v) +
+                     "; expected a magnitude of at most 100 (metres, or m/s)");
+}
+
+void requireWithin(const Vec3& v, std::string_view what) {
+  requireFinite(v, what);
+  if (!(v.cwiseAbs().maxCoeff() <= kMaxLength))
+    throw InputError(std::string(what) + ": got " + format(v) +
+                     "; expected coordinates of magnitude at most 100 (metres)");
+}
+
+}  // namespace
+
 void ServoTask::validate() const {
-  requireFinite(point_in_tool, "task tool.point");
+  requireWithin(point_in_tool, "task tool.point");
   requirePositive(marker_radius, "task tool.marker_radius");
+  requireWithin(marker_radius, "task tool.marker_radius");
   cell.validate();
-  requireFinite(speed, "task motion.speed");
-  requireFinite(tau_end, "task motion.tau_end");
+  requireWithin(speed, "task motion.speed");
+  requireWithin(tau_end, "task motion.tau_end");
   requirePositive(travel, "task motion.travel");
-  requireFinite(velocity, "task motion.velocity");
+  requireWithin(travel, "task motion.travel");
+  requireWithin(velocity, "task motion.velocity");
   requirePositive(nominal_speed, "task motion.nominal_speed");
+  requireWithin(nominal_speed, "task motion.nominal_speed");
   if (starts < 1 || starts > 10000) throw InputError("task motion.starts: expected 1..10000");
   requirePositive(start_radius_min, "task motion.start_radius[0]");
   if (!(start_radius_max >= start_radius_min) || !std::isfinite(start_radius_max))
@@ -82,10 +107,12 @@ void ServoTask::validate() const {
     throw InputError("task servo.quantisation_px: expected >= 0");
   requireFiniteJoints(start.seed_joints, "task start.seed_joints");
   if (start.joints) requireFiniteJoints(*start.joints, "task start.joints");
-  if (start.point) requireFinite(*start.point, "task start.point");
-  requireFinite(start.tau, "task start.on_surface.tau");
-  requireFinite(start.standoff, "task start.on_surface.standoff");
-  requireFinite(start.shift, "task start.on_surface.shift");
+  if (start.point) requireWithin(*start.point, "task start.point");
+  requireWithin(start.tau, "task start.on_surface.tau");
+  requireWithin(start.standoff, "task start.on_surface.standoff");
+  requireWithin(start.shift, "task start.on_surface.shift");
+  requireWithin(start_radius_max, "task motion.start_radius[1]");
+  requireWithin(camera.centre(), "task camera.center");
   if (law != ServoLawKind::kVisionForce && !cell.edge(feature))
     throw InputError("task feature: unknown edge '" + feature +
                      "' (expected block_px, block_nx, block_py, block_ny, hole_px, hole_nx, "

@@ -160,6 +160,10 @@ ServoTask parse(const YAML::Node& root, const std::string& what) {
     if (px[0] < 16 || px[1] < 16 || px[0] > 4096 || px[1] > 4096 || px[0] != std::floor(px[0]) ||
         px[1] != std::floor(px[1]))
       c.error("pixels", "expected [columns, rows], whole numbers in 16..4096");
+    // The camera's frame is built from differences of these points: keep them in scale.
+    for (const char* k : {"center", "look_at"})
+      if (!(c.vec3(k, Vec3::Zero()).cwiseAbs().maxCoeff() <= 100.0))
+        c.error(k, "expected coordinates of magnitude at most 100 (metres)");
     try {
       t.camera = Camera::lookAt(
           c.vec3("center", Vec3::Zero()), c.vec3("look_at", Vec3::Zero()),

@@ -249,3 +249,6 @@ viscon_app_error(simulate_physics_without_egl 2 "rendered images need offscreen 
                  simulate ${fig3_sim} --trials 2 --seed 1 --world physics)
 set_tests_properties(app_simulate_physics_without_egl PROPERTIES
                      ENVIRONMENT __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json)
+# Servo lengths stay in the work cell's scale: no reach test or message with an infinity.
+viscon_app_error(servo_huge_tool 2 "task tool.point: got (0, 0, 1e+300); expected coordinates of magnitude at most 100"
+                 servo ${data}/servo_huge_tool.yaml --world kinematic)
