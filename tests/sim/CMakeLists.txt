@@ -18,3 +18,5 @@ target_compile_definitions(sim_monte_carlo_test PRIVATE ${sim_test_paths})
 find_package(nlohmann_json 3 REQUIRED)
 viscon_add_test(sim_results_json_test SOURCES results_json_test.cpp
                 LIBS viscon::sim nlohmann_json::nlohmann_json)
+# The 1-D vision pipeline on its own (renderer and extraction against closed forms).
+viscon_add_test(sim_line_image_test SOURCES line_image_test.cpp LIBS viscon::sim viscon::io)
