@@ -7,6 +7,7 @@
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/common/text_file.h"
+#include "viscon/planning/planner.h"
 
 namespace viscon {
 
@@ -307,6 +308,9 @@ Plan readPlan(const json& j, const std::string& source) {
   }
   const json& steps = r.member(j, "steps", "");
   r.array(steps, "steps");
+  if (steps.size() > static_cast<std::size_t>(PlannerOptions::kMaxSteps))
+    r.fail("steps", std::to_string(steps.size()) + " steps",
+           "at most " + std::to_string(PlannerOptions::kMaxSteps) + " (the planner's limit)");
   for (std::size_t i = 0; i < steps.size(); ++i)
     plan.steps.push_back(r.step(steps[i], Reader::index("steps", i)));
   if (plan.status == PlanStatus::kFound && plan.steps.empty())

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "viscon/common/error.h"
+#include "viscon/planning/planner.h"
 #include "viscon/io/plan_json.h"
 
 namespace viscon {
@@ -330,6 +331,19 @@ TEST(PlanReader, EveryJsonErrorIsAnInputError) {
   EXPECT_THAT(errorOf(bad_utf8), HasSubstr("plan.json"));
   EXPECT_THAT(errorOf(text.substr(0, text.size() / 2)), HasSubstr("plan.json:1:"));
   EXPECT_THAT(errorOf(std::string(100000, '[')), HasSubstr("plan.json"));
+}
+
+// No planner makes more than PlannerOptions::kMaxSteps steps; a longer plan is refused
+// before anything draws or runs it.
+TEST(PlanReader, AtMostThePlannersStepLimit) {
+  json j = base();
+  json steps = json::array();
+  for (int i = 0; i < PlannerOptions::kMaxSteps + 1; ++i) steps.push_back(j["steps"][0]);
+  j["steps"] = steps;
+  EXPECT_THAT(errorOfJson(j), HasSubstr("plan.json: steps: 65 steps; expected at most 64"));
+  steps.erase(steps.begin());
+  j["steps"] = steps;
+  EXPECT_EQ(parsePlanJson(j.dump(), "plan.json").steps.size(), 64u);
 }
 
 TEST(PlanReader, FoundNeedsSteps) {
