@@ -4,8 +4,27 @@
 
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
+#include "viscon/geometry/segment_distance.h"
 
 namespace viscon::app {
+
+namespace {
+
+// Whether `goal` lies on one C-obstacle edge of the free space's boundary, to the
+// planner's tolerance (the backprojection refuses a contact goal that does not).
+bool onObstacleEdge(const CSpace& cspace, const Segment& goal) {
+  constexpr double kTolerance = 1e-9;
+  for (const BoundaryEdge& be : cspace.boundaryEdges()) {
+    if (be.kind != BoundaryEdge::kObstacle) continue;
+    const Segment edge{be.a, be.b};
+    if (distanceToSegment(goal.a, edge) <= kTolerance &&
+        distanceToSegment(goal.b, edge) <= kTolerance)
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 PlanningProblem checkedProblem(const Scene& scene, const std::string& source,
                                const std::vector<Sensing>& sensing) {
@@ -37,6 +56,12 @@ PlanningProblem checkedProblem(const Scene& scene, const std::string& source,
   } else if (!uses(Sensing::kForce)) {
     fail("goal.edge", "a goal edge can only be recognized with force sensing; add force to "
                       "planner.sensing");
+  } else if (!onObstacleEdge(problem.cspace, problem.goal.segments.front())) {
+    const Segment& g = problem.goal.segments.front();
+    fail("goal.edge", "the goal edge from " + format(g.a) + " to " + format(g.b) +
+                          " does not lie on one C-obstacle edge of the free-space boundary "
+                          "(an obstacle's edge grown by the robot's shape); expected an edge "
+                          "the robot can touch");
   }
   return problem;
 }

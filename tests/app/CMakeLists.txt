@@ -252,3 +252,5 @@ set_tests_properties(app_simulate_physics_without_egl PROPERTIES
 # Servo lengths stay in the work cell's scale: no reach test or message with an infinity.
 viscon_app_error(servo_huge_tool 2 "task tool.point: got (0, 0, 1e+300); expected coordinates of magnitude at most 100"
                  servo ${data}/servo_huge_tool.yaml --world kinematic)
+viscon_app_error(validate_goal_in_free_space 2 "goal.edge: the goal edge from (-0.05, 0.6) to (0.05, 0.6) does not lie on one C-obstacle edge"
+                 validate ${PROJECT_SOURCE_DIR}/tests/planning/data/goal_in_free_space.yaml)
