@@ -59,6 +59,7 @@ int runPlan(const PlanArgs& args) {
   if (!args.json.empty()) outputs.add(args.json, "--json");
   if (!args.svg.empty()) outputs.add(args.svg, "--svg");
   if (!args.png.empty()) outputs.add(args.png, "--png");
+  outputs.refuseInput(args.scene, "the scene");
   setActivity("reading " + args.scene);
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());

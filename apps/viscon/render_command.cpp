@@ -22,6 +22,8 @@ int runRender(const RenderArgs& args) {
   OutputFiles outputs;  // checked now, written all or nothing at the end
   if (!svg.empty()) outputs.add(svg, args.svg.empty() ? "the picture" : "--svg");
   if (!args.png.empty()) outputs.add(args.png, "--png");
+  outputs.refuseInput(args.scene, "the scene");
+  if (!args.plan.empty()) outputs.refuseInput(args.plan, "the plan");
   setActivity("drawing " + args.scene);
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings)

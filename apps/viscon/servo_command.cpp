@@ -18,6 +18,7 @@ int runServo(const ServoArgs& args) {
   OutputFiles outputs;  // checked now, written all or nothing at the end
   if (!args.json.empty()) outputs.add(args.json, "--json");
   if (!args.frames.empty()) outputs.addFolder(args.frames, "--frames");
+  outputs.refuseInput(args.task, "the task");
   setActivity("reading " + args.task);
   const ServoTask task = readServoTask(args.task);
 

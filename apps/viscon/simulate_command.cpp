@@ -96,6 +96,8 @@ int runSimulate(const SimulateArgs& args) {
   OutputFiles outputs;  // checked now, written all or nothing at the end
   if (!args.json.empty()) outputs.add(args.json, "--json");
   if (!args.svg.empty()) outputs.add(args.svg, "--svg");
+  outputs.refuseInput(args.scene, "the scene");
+  outputs.refuseInput(args.plan, "the plan");
   setActivity("reading " + args.scene + " and " + args.plan);
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings)

@@ -123,6 +123,15 @@ void OutputFiles::reserve(const std::string& path, const std::string& what, bool
   entries_.push_back({target(path).string(), base.string(), pattern, folder, false, ""});
 }
 
+void OutputFiles::refuseInput(const std::string& input, const std::string& what) const {
+  const std::lock_guard lock(registryMutex());
+  for (const Entry& e : entries_) {
+    std::error_code ec;
+    if (fs::equivalent(e.path, input, ec))
+      throw InputError(e.path + ": is " + what + " (an input); expected another output file");
+  }
+}
+
 const OutputFiles::Entry& OutputFiles::find(const std::string& path) const {
   const std::string key = target(path).string();
   for (const Entry& e : entries_)

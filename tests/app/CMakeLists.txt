@@ -254,3 +254,6 @@ viscon_app_error(servo_huge_tool 2 "task tool.point: got (0, 0, 1e+300); expecte
                  servo ${data}/servo_huge_tool.yaml --world kinematic)
 viscon_app_error(validate_goal_in_free_space 2 "goal.edge: the goal edge from (-0.05, 0.6) to (0.05, 0.6) does not lie on one C-obstacle edge"
                  validate ${PROJECT_SOURCE_DIR}/tests/planning/data/goal_in_free_space.yaml)
+# No command overwrites what it reads.
+viscon_app_error(plan_output_is_the_scene 2 "is the scene (an input)"
+                 plan ${PROJECT_SOURCE_DIR}/examples/fig3.yaml -q --svg ${PROJECT_SOURCE_DIR}/examples/fig3.yaml)

@@ -175,5 +175,14 @@ TEST_F(OutputFilesTest, LinksAreFollowedAndDevicesWrittenInPlace) {
   EXPECT_EQ(listing(), (std::vector<std::string>{"link.json", "real"}));
 }
 
+TEST_F(OutputFilesTest, AnInputIsNeverAnOutput) {
+  std::ofstream(path("scene.yaml")) << "version: 1";
+  OutputFiles out;
+  out.add(path("./scene.yaml"), "--svg");
+  EXPECT_THAT(errorOf([&] { out.refuseInput(path("scene.yaml"), "the scene"); }),
+              HasSubstr("is the scene (an input)"));
+  EXPECT_NO_THROW(out.refuseInput(path("other.yaml"), "the plan"));  // missing: no clash
+}
+
 }  // namespace
 }  // namespace viscon

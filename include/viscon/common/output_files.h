@@ -34,6 +34,10 @@ class OutputFiles {
   /// `dir` at commit(), which creates `dir` when missing (replacing files of the same
   /// names, keeping others). Throws InputError "WHAT DIR: problem".
   void addFolder(const std::string& dir, const std::string& what);
+  /// Throws InputError "WHAT PATH: is also an input; expected another file" when an
+  /// output added so far is the input file `input` (`what` names the input, e.g. "the
+  /// scene"), so that no command overwrites what it reads.
+  void refuseInput(const std::string& input, const std::string& what) const;
   /// Writes `bytes` to the temporary of `path` (added before). Throws InputError naming
   /// `path` when writing fails (e.g. the disk is full).
   void write(const std::string& path, std::string_view bytes);
