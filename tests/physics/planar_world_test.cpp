@@ -9,6 +9,7 @@
 #include <random>
 
 #include "viscon/common/error.h"
+#include "viscon/geometry/polygon.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/physics/offscreen_renderer.h"
 #include "viscon/sim/line_image.h"
@@ -59,12 +60,42 @@ TEST(Triangulate, EarClippingCoversThePolygon) {
   EXPECT_NEAR(area, 0.85 * 0.4 - 0.1 * 0.2, 1e-12);
 }
 
-TEST(PlanarWorld, ModelsOfEveryExampleCompile) {
+// The generated model's obstacles are the scene's polygons: with the robot's sphere (radius
+// r) placed at rest beside the middle of every free obstacle edge, it is touched when its
+// centre is 0.9 r from the edge, with the force along the edge's outward normal, and not
+// at 1.1 r. Edges whose outside is another obstacle (the block standing on the table) are
+// not free and are skipped.
+TEST(PlanarWorld, EveryExamplesObstaclesAreWhereTheSceneSays) {
   for (const char* name : {"fig3.yaml", "fig4.yaml"}) {
     const Scene s = readSceneFile(examples() + "/" + name).scene;
     PlanarWorld w(s);
-    EXPECT_NE(w.mjcf().find("<velocity name=\"vx\""), std::string::npos);
-    EXPECT_GT(w.options().speed, 0.0);
+    const double r = w.options().robot_radius;
+    ASSERT_GT(r, 0.0);
+    std::vector<Polygon> polygons;
+    for (const SceneObstacle& o : s.obstacles) polygons.push_back(Polygon::anyOrientation(o.polygon));
+    const auto inObstacle = [&](const Vec2& p) {
+      for (const Polygon& poly : polygons)
+        if (poly.contains(p)) return true;
+      return false;
+    };
+    int probed = 0;
+    for (const Polygon& poly : polygons) {
+      const std::vector<Vec2>& v = poly.vertices();
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const Vec2 a = v[i], b = v[(i + 1) % v.size()];
+        const Vec2 t = (b - a).normalized(), n(t.y(), -t.x());  // outward (counter-clockwise)
+        const Vec2 mid = 0.5 * (a + b);
+        if (inObstacle(mid + 2 * r * n) || !s.bounds.contains(mid + 2 * r * n)) continue;
+        w.place(mid + 0.9 * r * n - s.robot.point);
+        const PlanarTouch in = w.touch();
+        EXPECT_TRUE(in.obstacle) << name << " edge " << a.transpose() << " -> " << b.transpose();
+        EXPECT_GT(in.force.normalized().dot(n), std::cos(0.01)) << name << " edge " << i;
+        w.place(mid + 1.1 * r * n - s.robot.point);
+        EXPECT_FALSE(w.touch().obstacle) << name << " edge " << i;
+        ++probed;
+      }
+    }
+    EXPECT_GE(probed, 6) << name;
   }
 }
 
