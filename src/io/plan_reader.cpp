@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <numbers>
+#include <set>
 
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
@@ -218,6 +220,46 @@ PlanStep Reader::step(const json& j, const std::string& key) const {
   return s;
 }
 
+// Finds the first key given twice in one object (nlohmann would keep the last silently),
+// as a path such as steps[0].velocity; a parser callback that keeps every value.
+class DuplicateKeys {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    if (!frames_.empty() && frames_.back().array &&
+        (event == E::value || event == E::object_start || event == E::array_start))
+      ++frames_.back().index;
+    if (event == E::object_start || event == E::array_start) {
+      frames_.push_back({event == E::array_start, -1, "", {}});
+    } else if (event == E::object_end || event == E::array_end) {
+      if (!frames_.empty()) frames_.pop_back();
+    } else if (event == E::key && !frames_.empty()) {
+      Frame& f = frames_.back();
+      f.key = parsed.is_string() ? parsed.get<std::string>() : std::string();
+      if (!f.keys.insert(f.key).second && first_.empty()) first_ = path();
+    }
+    return true;
+  }
+  /// Empty when every key was given once.
+  const std::string& first() const { return first_; }
+
+ private:
+  struct Frame {
+    bool array = false;
+    long index = -1;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  std::string path() const {
+    std::string out;
+    for (const Frame& f : frames_)
+      out += f.array ? "[" + std::to_string(f.index) + "]" : (out.empty() ? "" : ".") + f.key;
+    return out;
+  }
+  std::vector<Frame> frames_;
+  std::string first_;
+};
+
 // "SOURCE:LINE:COL" of byte offset `byte` (1-based, as nlohmann reports it) in `text`.
 std::string position(std::string_view text, std::size_t byte, const std::string& source) {
   std::size_t line = 1, col = 1;
@@ -242,8 +284,9 @@ Plan readPlan(const json& j, const std::string& source);
 
 Plan parsePlanJson(std::string_view json_text, const std::string& source) {
   json j;
+  DuplicateKeys duplicates;
   try {
-    j = json::parse(json_text.begin(), json_text.end());
+    j = json::parse(json_text.begin(), json_text.end(), std::ref(duplicates));
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     // nlohmann's message starts "[json.exception.parse_error.101] parse error at line …: ".
@@ -257,6 +300,9 @@ Plan parsePlanJson(std::string_view json_text, const std::string& source) {
   } catch (const json::exception& e) {
     throw InputError(source + ": malformed JSON: " + e.what());
   }
+  if (!duplicates.first().empty())
+    throw InputError(source + ": " + duplicates.first() +
+                     ": duplicate key; expected each key once in an object");
   try {
     return readPlan(j, source);
   } catch (const json::exception& e) {

@@ -346,6 +346,19 @@ TEST(PlanReader, AtMostThePlannersStepLimit) {
   EXPECT_EQ(parsePlanJson(j.dump(), "plan.json").steps.size(), 64u);
 }
 
+// JSON keeps the last of two equal keys silently; a plan file refuses them, naming the key.
+TEST(PlanReader, DuplicateKeysAreErrorsNamingTheKey) {
+  std::string text = base().dump();
+  const auto at = text.find("\"velocity\":");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"velocity\":[1,0],");
+  EXPECT_THAT(errorOf(text), HasSubstr("plan.json: steps[0].velocity: duplicate key"));
+  EXPECT_THAT(errorOf(R"({"format": "viscon-plan/1", "format": "viscon-plan/1"})"),
+              HasSubstr("plan.json: format: duplicate key"));
+  // Equal keys in different objects are fine: every step has its "action".
+  EXPECT_NO_THROW(parsePlanJson(base().dump(), "plan.json"));
+}
+
 TEST(PlanReader, FoundNeedsSteps) {
   EXPECT_THAT(errorOf(R"({"format": "viscon-plan/1", "scene": "s", "status": "found",
                           "sensing": ["force"], "steps": []})"),
