@@ -147,6 +147,13 @@ PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const Phy
     for (const SceneFeature& f : scene.features)
       m.feature_px.push_back(m.camera->projectToPixel(f.point).value_or(std::nan("")));
   }
+  // An offscreen buffer wider than OpenGL's smallest guaranteed renderbuffer (16384) fails
+  // inside MuJoCo, which then waits for a key press: refuse it here.
+  constexpr int kMaxRenderedPixels = 16384;
+  if (options.rendered && scene.camera && scene.camera->pixels > kMaxRenderedPixels)
+    throw InputError("camera.pixels: " + std::to_string(scene.camera->pixels) +
+                     "; rendered images are at most 16384 pixels wide (or run with the "
+                     "geometric image model)");
   if (options.rendered && scene.camera) {
     bool vision = false;
     for (const PlanStep& s : plan.steps)

@@ -257,3 +257,7 @@ viscon_app_error(validate_goal_in_free_space 2 "goal.edge: the goal edge from (-
 # No command overwrites what it reads.
 viscon_app_error(plan_output_is_the_scene 2 "is the scene (an input)"
                  plan ${PROJECT_SOURCE_DIR}/examples/fig3.yaml -q --svg ${PROJECT_SOURCE_DIR}/examples/fig3.yaml)
+# A rendered image wider than OpenGL guarantees is refused (MuJoCo would wait for a key).
+viscon_app_error(simulate_physics_too_wide 2 "camera.pixels: 16777216; rendered images are at most 16384 pixels wide"
+                 simulate ${data}/scene_wide_camera.yaml --plan ${sim_data}/fig3_vision.json
+                 --trials 1 --seed 1 --world physics)
