@@ -247,6 +247,106 @@ std::vector<SegmentPlacement> PolygonSet::classifySegments(
   return out;
 }
 
+namespace {
+
+struct RingEdge {
+  cg::Point a, b;
+  CGAL::Bbox_2 box;
+};
+
+std::vector<RingEdge> ringEdges(const cg::Set& set) {
+  std::vector<RingEdge> out;
+  const auto add = [&](const cg::Polygon& ring) {
+    for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e)
+      out.push_back({e->source(), e->target(), e->bbox()});
+  };
+  for (const cg::PolygonWithHoles& p : pieces(set)) {
+    add(p.outer_boundary());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add(*h);
+  }
+  return out;
+}
+
+// Does the closed segment [a, b] meet the interior of the counter-clockwise convex polygon
+// w? They are disjoint exactly when a separating axis exists among w's edge normals (both
+// end points on the closed outer side of one edge's line) and the segment's normal (w on
+// one closed side of its line): the edges of the Minkowski difference of w and the segment.
+bool meetsInterior(const std::vector<cg::Point>& w, const RingEdge& e) {
+  const std::size_t n = w.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const cg::Point& p = w[j];
+    const cg::Point& q = w[(j + 1) % n];
+    if (CGAL::orientation(p, q, e.a) != CGAL::LEFT_TURN &&
+        CGAL::orientation(p, q, e.b) != CGAL::LEFT_TURN)
+      return false;
+  }
+  bool left = false, right = false;
+  for (const cg::Point& p : w) {
+    const CGAL::Orientation o = CGAL::orientation(e.a, e.b, p);
+    left = left || o == CGAL::LEFT_TURN;
+    right = right || o == CGAL::RIGHT_TURN;
+  }
+  return left && right;
+}
+
+// Even-odd rule over every ring of the set, for a point on no ring.
+bool insideByParity(const std::vector<RingEdge>& edges, const cg::Point& c) {
+  bool inside = false;
+  for (const RingEdge& e : edges) {
+    const bool a_below = CGAL::compare_y(e.a, c) != CGAL::LARGER;
+    const bool b_below = CGAL::compare_y(e.b, c) != CGAL::LARGER;
+    if (a_below == b_below) continue;
+    // The edge crosses the horizontal line through c: is the crossing to the right of c?
+    const CGAL::Orientation o = a_below ? CGAL::orientation(e.a, e.b, c)
+                                        : CGAL::orientation(e.b, e.a, c);
+    if (o == CGAL::LEFT_TURN) inside = !inside;
+  }
+  return inside;
+}
+
+// A point in the interior of a counter-clockwise convex polygon: the centroid of a
+// triangle of its vertices with positive area.
+cg::Point interiorPoint(const std::vector<cg::Point>& w) {
+  for (std::size_t i = 1; i + 1 < w.size(); ++i)
+    if (CGAL::orientation(w[0], w[i], w[i + 1]) == CGAL::LEFT_TURN)
+      return CGAL::centroid(w[0], w[i], w[i + 1]);
+  throw InputError("containsConvex: a polygon of zero area");
+}
+
+std::vector<cg::Point> convexRing(const Polygon& polygon) {
+  std::vector<cg::Point> w;
+  w.reserve(polygon.size());
+  for (const Vec2& v : polygon.vertices()) w.push_back(cg::toCgal(v));
+  const std::size_t n = w.size();
+  for (std::size_t j = 0; j < n; ++j)
+    if (CGAL::orientation(w[j], w[(j + 1) % n], w[(j + 2) % n]) == CGAL::RIGHT_TURN)
+      throw InputError("containsConvex: polygon is not convex at " +
+                       format(polygon.vertex(j + 1)));
+  return w;
+}
+
+}  // namespace
+
+std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> convex) const {
+  std::vector<char> out(convex.size(), 0);
+  if (convex.empty() || impl_->set.is_empty()) return out;
+  const std::vector<RingEdge> edges = ringEdges(impl_->set);
+  for (std::size_t i = 0; i < convex.size(); ++i) {
+    const std::vector<cg::Point> w = convexRing(*convex[i]);
+    CGAL::Bbox_2 box = w.front().bbox();
+    for (const cg::Point& p : w) box += p.bbox();
+    bool met = false;
+    for (const RingEdge& e : edges) {
+      if (!CGAL::do_overlap(box, e.box) || !meetsInterior(w, e)) continue;
+      met = true;
+      break;
+    }
+    // No boundary meets the interior: it lies wholly inside or wholly outside the set.
+    out[i] = !met && insideByParity(edges, interiorPoint(w));
+  }
+  return out;
+}
+
 bool PolygonSet::overlaps(const PolygonSet& other) const {
   return !intersection(other).empty();
 }

@@ -103,13 +103,33 @@ struct CellGraph {
 
 struct VertexStar;
 
+}  // namespace
+
+// The direction-independent first pass and what it was built from.
+struct BackprojectionSetup::Impl {
+  const CSpace* cspace = nullptr;
+  Termination term;
+  Goal goal;
+  BackprojectionOptions options;
+  std::optional<std::size_t> watched_region, goal_region;
+  std::vector<std::pair<std::size_t, std::size_t>> zones;  // (zone, allowed)
+  std::optional<Subdivision> base;
+};
+
+namespace {
+
 class Builder {
  public:
   Builder(const CSpace& cspace, const MotionModel& motion, const Termination& termination,
           const Goal& goal, const BackprojectionOptions& options)
-      : cspace_(cspace), motion_(motion), term_(termination), goal_(goal), options_(options) {}
+      : cspace_(cspace), motion_(motion), term_(termination), goal_(goal), options_(options) {
+    scale_ = (cspace_.bounds().hi() - cspace_.bounds().lo()).norm();
+    tol_ = 1e-9 * scale_;
+  }
 
-  Backprojection run();
+  // The first pass (validates the goal), into `setup`.
+  void prepare(BackprojectionSetup::Impl& setup);
+  Backprojection run(const BackprojectionSetup::Impl& setup);
 
  private:
   // Region indices in the subdivision.
@@ -117,6 +137,10 @@ class Builder {
   std::optional<std::size_t> watched_region_, goal_region_;
   std::vector<std::pair<std::size_t, std::size_t>> zones_;  // (zone, allowed)
 
+  void checkDeadline() const {
+    if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
+      throw BackprojectionCancelled();
+  }
   void validateGoal();
   std::vector<LabeledSegment> baseSegments() const;
   std::vector<VertexRay> rays(const Subdivision& base) const;
@@ -732,36 +756,34 @@ void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
       out.good_vertices.push_back(full.point(v));
 }
 
-Backprojection Builder::run() {
-  const auto t0 = std::chrono::steady_clock::now();
-  cone_ = coneDirections(motion_);  // validates the motion
-  scale_ = (cspace_.bounds().hi() - cspace_.bounds().lo()).norm();
-  tol_ = 1e-9 * scale_;
+void Builder::prepare(BackprojectionSetup::Impl& setup) {
   validateGoal();
-
   std::vector<PolygonSet> regions{cspace_.free()};
   if (term_.on == StopOn::kRegion) {
-    watched_region_ = regions.size();
+    setup.watched_region = regions.size();
     regions.push_back(term_.region.unionWith(goal_.region));
-    goal_region_ = regions.size();
+    setup.goal_region = regions.size();
     regions.push_back(goal_.region);
   }
   for (const EarlyFiringZone& z : options_.early_firing) {
-    zones_.emplace_back(regions.size(), regions.size() + 1);
+    setup.zones.emplace_back(regions.size(), regions.size() + 1);
     regions.push_back(z.zone);
     regions.push_back(z.allowed);
   }
   if (regions.size() > 32) throw InputError("backprojection: at most 15 early-firing zones");
-
-  const std::vector<LabeledSegment> segments = baseSegments();
-  const Subdivision base(regions, segments,
-                         options_.reference_arrangement ? SubdivisionMode::kReference
-                                                        : SubdivisionMode::kFiltered);
-  const auto checkDeadline = [&] {
-    if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
-      throw BackprojectionCancelled();
-  };
+  setup.base.emplace(regions, baseSegments(),
+                     options_.reference_arrangement ? SubdivisionMode::kReference
+                                                    : SubdivisionMode::kFiltered);
   checkDeadline();
+}
+
+Backprojection Builder::run(const BackprojectionSetup::Impl& setup) {
+  const auto t0 = std::chrono::steady_clock::now();
+  cone_ = coneDirections(motion_);  // validates the motion
+  watched_region_ = setup.watched_region;
+  goal_region_ = setup.goal_region;
+  zones_ = setup.zones;
+  const Subdivision& base = *setup.base;
   const std::vector<VertexRay> ray_list = rays(base);
   checkDeadline();
   const Subdivision full = base.withRays(ray_list);
@@ -810,10 +832,26 @@ Backprojection Builder::run() {
 
 }  // namespace
 
+BackprojectionSetup::BackprojectionSetup(const CSpace& cspace, const Termination& termination,
+                                         const Goal& goal, const BackprojectionOptions& options) {
+  auto impl = std::make_shared<Impl>();
+  impl->cspace = &cspace;
+  impl->term = termination;
+  impl->goal = goal;
+  impl->options = options;
+  Builder(cspace, MotionModel{}, impl->term, impl->goal, impl->options).prepare(*impl);
+  impl_ = std::move(impl);
+}
+
+Backprojection BackprojectionSetup::backproject(const MotionModel& motion) const {
+  return Builder(*impl_->cspace, motion, impl_->term, impl_->goal, impl_->options).run(*impl_);
+}
+
 Backprojection backproject(const CSpace& cspace, const MotionModel& motion,
                            const Termination& termination, const Goal& goal,
                            const BackprojectionOptions& options) {
-  return Builder(cspace, motion, termination, goal, options).run();
+  coneDirections(motion);  // the motion is checked first
+  return BackprojectionSetup(cspace, termination, goal, options).backproject(motion);
 }
 
 }  // namespace viscon

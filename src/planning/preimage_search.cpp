@@ -36,56 +36,41 @@ struct Node {
   std::optional<Box> box;  // of the 2-D preimage (kMove)
 };
 
-// A region prepared for convexInsideAll: `firsts` holds one vertex of every ring of its
-// boundary, `box` its bounding box grown a little (the set's rounded box may lie inside
-// its exact one).
+// A region prepared for convexInsideAll: its bounding box grown a little (the set's
+// rounded box may lie inside its exact one).
 Box grownBox(const PolygonSet& r) {
   const Box b = r.boundingBox();
   return b.expanded(1e-9 * (1.0 + b.hi().norm() + b.lo().norm()));
 }
 
 struct RegionProbe {
-  explicit RegionProbe(const PolygonSet& r) : region(r), box(grownBox(r)) {
-    for (const PolygonWithHoles& p : r.polygons()) {
-      firsts.push_back(p.outer().vertex(0));
-      for (const Polygon& h : p.holes()) firsts.push_back(h.vertex(0));
-    }
-  }
+  explicit RegionProbe(const PolygonSet& r) : region(r), box(grownBox(r)) {}
   const PolygonSet& region;
   Box box;
-  std::vector<Vec2> firsts;
 };
 
-// For each closed convex polygon: does it lie in the closed region? Its edges lie in the
-// region (exact, one walk of the region's boundary for all) and no ring of the region's
-// boundary reaches into its interior.
+// For each closed convex polygon: does it lie in the closed region? A quick box test, then
+// the exact one (PolygonSet::containsConvex).
 std::vector<char> convexInsideAll(const std::vector<const Polygon*>& ws, const RegionProbe& r) {
   std::vector<char> out(ws.size(), 0);
-  std::vector<std::pair<Vec2, Vec2>> edges;
+  std::vector<const Polygon*> boxed;
   std::vector<std::size_t> owner;
   for (std::size_t i = 0; i < ws.size(); ++i) {
-    const Polygon& w = *ws[i];
-    bool boxed = true;
-    for (const Vec2& v : w.vertices()) boxed = boxed && r.box.locate(v) != Containment::kOutside;
-    if (!boxed) continue;
-    bool hole = false;
-    for (const Vec2& q : r.firsts) hole = hole || w.locate(q) == Containment::kInside;
-    if (hole) continue;
-    out[i] = 1;
-    for (std::size_t j = 0; j < w.size(); ++j) {
-      edges.emplace_back(w.vertex(j), w.vertex(j + 1));
-      owner.push_back(i);
-    }
+    bool in = true;
+    for (const Vec2& v : ws[i]->vertices()) in = in && r.box.locate(v) != Containment::kOutside;
+    if (!in) continue;
+    boxed.push_back(ws[i]);
+    owner.push_back(i);
   }
-  const std::vector<SegmentPlacement> placed = r.region.classifySegments(edges);
-  for (std::size_t j = 0; j < placed.size(); ++j)
-    if (placed[j] != SegmentPlacement::kInside) out[owner[j]] = 0;
+  const std::vector<char> inside = r.region.containsConvex(boxed);
+  for (std::size_t j = 0; j < boxed.size(); ++j) out[owner[j]] = inside[j];
   return out;
 }
 
 class Search {
  public:
-  Search(const PlanningProblem& p, const PlannerOptions& o) : p_(p), o_(o) {
+  Search(const PlanningProblem& p, const PlannerOptions& o)
+      : p_(p), o_(o), start_polygon_(p.start_ball.polygons().front().outer()) {
     sensing_ = o.sensing ? *o.sensing : p.sensing;
     max_steps_ = o.max_steps ? *o.max_steps : p.max_steps;
     const auto uses = [&](Sensing s) {
@@ -109,7 +94,9 @@ class Search {
   Vec2 centre(const Goal& goal) const;
   void backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
                       const BackprojectionOptions& bo, PlanStep proto, std::vector<Node>& out);
-  void backprojectOne(int parent, int depth, const Termination& term, const Goal& goal,
+  std::optional<BackprojectionSetup> setup(const Termination& term, const Goal& goal,
+                                           const BackprojectionOptions& bo) const;
+  void backprojectOne(int parent, int depth, const BackprojectionSetup& prepared,
                       const BackprojectionOptions& bo, const PlanStep& proto, const Vec2& d,
                       std::vector<Node>& out);
   void goodCells(const Backprojection& b, const std::vector<EarlyFiringZone>& bands, Node& n) const;
@@ -122,7 +109,8 @@ class Search {
   void alongSurfaceNodes(int parent, int depth, const std::vector<Segment>& contacts,
                          std::vector<Node>& out);
   bool containsStart(const PolygonSet& pre) const {
-    return !pre.empty() && p_.start_ball.difference(pre).empty();
+    const Polygon* ball = &start_polygon_;
+    return !pre.empty() && pre.containsConvex({&ball, 1}).front();
   }
   bool fresh(const std::string& key) { return seen_.insert(key).second; }
   // Boundary subgoals already backprojected, per kind: a new goal that one of them contains
@@ -162,6 +150,7 @@ class Search {
   int max_steps_ = 8;
   bool vision_ = false, position_ = false, force_ = false;
   double scale_ = 1.0;
+  Polygon start_polygon_;  // the start ball (convex, counter-clockwise)
   Clock::time_point t0_;
   std::vector<Node> nodes_;
   std::set<std::string> seen_;
@@ -204,27 +193,40 @@ Vec2 Search::centre(const Goal& goal) const {
   return n > 0 ? Vec2(sum / n) : p_.start;
 }
 
-void Search::backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
-                            const BackprojectionOptions& bo, PlanStep proto,
-                            std::vector<Node>& out) {
-  for (const Vec2& d : directions(goal.segments, centre(goal))) {
-    if (timedOut() || found_) return;
-    backprojectOne(parent, depth, term, goal, bo, proto, d, out);
-  }
-}
-
-void Search::backprojectOne(int parent, int depth, const Termination& term, const Goal& goal,
-                            const BackprojectionOptions& bo, const PlanStep& proto,
-                            const Vec2& d, std::vector<Node>& out) {
+// The goal's first arrangement, built once for all the directions tried
+// (BackprojectionSetup); nullopt when the time budget ran out while building it.
+std::optional<BackprojectionSetup> Search::setup(const Termination& term, const Goal& goal,
+                                                 const BackprojectionOptions& bo) const {
   BackprojectionOptions opts = bo;
   opts.weak = false;
   opts.deadline = t0_ + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(o_.timeout_s));
+  try {
+    return BackprojectionSetup(p_.cspace, term, goal, opts);
+  } catch (const BackprojectionCancelled&) {
+    return std::nullopt;  // timedOut() says so from here on
+  }
+}
+
+void Search::backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
+                            const BackprojectionOptions& bo, PlanStep proto,
+                            std::vector<Node>& out) {
+  std::optional<BackprojectionSetup> prepared;
+  for (const Vec2& d : directions(goal.segments, centre(goal))) {
+    if (timedOut() || found_) return;
+    if (!prepared && !(prepared = setup(term, goal, bo))) return;
+    backprojectOne(parent, depth, *prepared, bo, proto, d, out);
+  }
+}
+
+void Search::backprojectOne(int parent, int depth, const BackprojectionSetup& prepared,
+                            const BackprojectionOptions& bo, const PlanStep& proto,
+                            const Vec2& d, std::vector<Node>& out) {
   MotionModel m = p_.motion;
   m.velocity = d;
   Backprojection b;
   try {
-    b = backproject(p_.cspace, m, term, goal, opts);
+    b = prepared.backproject(m);
   } catch (const BackprojectionCancelled&) {
     return;  // the time budget ran out inside it: timedOut() says so from here on
   }
@@ -548,7 +550,8 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
     proto.stop = StopOn::kRelease;
     proto.stop_travel = kReleaseTravelFraction * scale_;
     proto.expected_region = PolygonSet::unionOf(widened);
-    backprojectOne(index, parent.depth + 1, term, goal, {}, proto, dirs[k], out);
+    if (const std::optional<BackprojectionSetup> prepared = setup(term, goal, {}))
+      backprojectOne(index, parent.depth + 1, *prepared, {}, proto, dirs[k], out);
   }
 }
 
@@ -693,7 +696,8 @@ bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
 
 std::optional<std::pair<PlanStatus, std::string>> Search::invalidStartOrGoal() const {
   using R = std::pair<PlanStatus, std::string>;
-  if (p_.start_ball.difference(p_.cspace.free()).area() > 0.0)
+  const Polygon* ball = &start_polygon_;
+  if (!p_.cspace.free().containsConvex({&ball, 1}).front())
     return R{PlanStatus::kInvalidStart, "the start ball (centre " + format(p_.start) + ", radius " +
                                             format(p_.start_radius) + ") is not wholly in free space"};
   if (p_.goal_is_region && p_.goal.region.difference(p_.cspace.free()).area() > 0.0)

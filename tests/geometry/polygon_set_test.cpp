@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -223,6 +224,66 @@ TEST(PolygonSet, ClassifySegment) {
   EXPECT_EQ(s.classifySegment({1, 3}, {3, 3.0000001}), SegmentPlacement::kCrosses);
   EXPECT_EQ(s.classifySegment({0.5, 3.5}, {3.5, 3.5}), SegmentPlacement::kCrosses);
   EXPECT_EQ(s.classifySegment({0.5, 0.5}, {3.5, 3.5}), SegmentPlacement::kInside);  // to the tip
+}
+
+// containsConvex against the Boolean operations (W ⊂ S exactly when W − S is empty), on
+// convex polygons with vertices on a coarse grid, so that many of them share edges,
+// vertices and collinear pieces with a set that has a hole and a concave notch.
+TEST(PolygonSet, ContainsConvexMatchesDifference) {
+  const PolygonSet set =
+      PolygonSet(Polygon({{0, 0}, {4, 0}, {4, 4}, {2, 4}, {2, 2}, {1, 2}, {1, 4}, {0, 4}}))
+          .difference(PolygonSet(Box(Vec2(2.5, 0.5), Vec2(3.5, 1.5))))
+          .unionWith(PolygonSet(Polygon::regular(Vec2(6, 2), 1.0, 5)));
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> grid(-2, 28), step(0, 4);
+  std::vector<Polygon> polygons;
+  while (polygons.size() < 400) {
+    // The hull of 3 to 5 grid points (quarter units) within one unit of a base point,
+    // when it has positive area.
+    std::vector<Vec2> pts;
+    const int k = 3 + static_cast<int>(polygons.size() % 3);
+    const Vec2 base(0.25 * grid(rng), 0.25 * grid(rng));
+    for (int i = 0; i < k; ++i) pts.push_back(base + 0.25 * Vec2(step(rng), step(rng)));
+    std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+      return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    std::vector<Vec2> hull;
+    for (int pass = 0; pass < 2; ++pass) {
+      const std::size_t floor = hull.size();
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Vec2& q = pass == 0 ? pts[i] : pts[pts.size() - 1 - i];
+        while (hull.size() >= floor + 2 &&
+               cross2(hull.back() - hull[hull.size() - 2], q - hull[hull.size() - 2]) <= 0.0)
+          hull.pop_back();
+        hull.push_back(q);
+      }
+      hull.pop_back();
+    }
+    if (hull.size() < 3) continue;
+    polygons.emplace_back(hull);
+  }
+  // Rectangles along the set's own edges and around its hole, touching from inside.
+  polygons.push_back(Polygon::rectangle(Box(Vec2(0, 0), Vec2(1, 4))));
+  polygons.push_back(Polygon::rectangle(Box(Vec2(2, 1.5), Vec2(4, 4))));
+  polygons.push_back(Polygon::rectangle(Box(Vec2(2, 0), Vec2(4, 0.5))));
+  polygons.push_back(Polygon::rectangle(Box(Vec2(2.5, 0.5), Vec2(3.5, 1.5))));
+  std::vector<const Polygon*> ptrs;
+  for (const Polygon& w : polygons) ptrs.push_back(&w);
+  const std::vector<char> got = set.containsConvex(ptrs);
+  int inside = 0;
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const bool want = PolygonSet(polygons[i]).difference(set).empty();
+    inside += want;
+    EXPECT_EQ(got[i] != 0, want) << "polygon " << i << " starting at " << format(polygons[i].vertex(0));
+  }
+  EXPECT_GT(inside, 20);  // both answers are exercised
+  EXPECT_LT(inside, 380);
+  EXPECT_EQ(set.containsConvex({ptrs.data() + polygons.size() - 4, 4}),
+            (std::vector<char>{1, 1, 1, 0}));
+  const Polygon notch({{0, 0}, {2, 0}, {1, 0.5}, {2, 1}, {0, 1}});
+  const Polygon* bad = &notch;
+  EXPECT_THROW(set.containsConvex({&bad, 1}), InputError);
 }
 
 TEST(PolygonWithHoles, AreaContainmentAndValidation) {

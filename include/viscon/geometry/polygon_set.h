@@ -72,6 +72,12 @@ class PolygonSet {
   SegmentPlacement classifySegment(const Vec2& a, const Vec2& b) const;
   /// classifySegment for many segments at once (the set's boundary is walked once).
   std::vector<SegmentPlacement> classifySegments(std::span<const std::pair<Vec2, Vec2>> segments) const;
+  /// Exact: for each closed convex polygon, does it lie in this closed set? With
+  /// predicates only (no constructed intersections): a polygon lies in the set when no
+  /// edge of the set's boundary meets its interior (a separating-axis test per edge near
+  /// it) and an interior point of it lies in the set. InputError if a polygon is not
+  /// convex.
+  std::vector<char> containsConvex(std::span<const Polygon* const> convex) const;
   /// Exact: does this set share interior points with `other`?
   bool overlaps(const PolygonSet& other) const;
 

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -68,6 +69,24 @@ struct Backprojection {
   /// motion reaches G: where a previous step may end in contact at a single point.
   std::vector<Vec2> good_vertices;
   BackprojectionStats stats;
+};
+
+/// The part of a backprojection that does not depend on the commanded direction: the goal
+/// validated, and the first arrangement (the free-space boundary, the goal and watched
+/// sets, the early-firing zones). Built once per subgoal, it backprojects every candidate
+/// direction with the same result as backproject() and without redoing that work. Keeps a
+/// reference to `cspace`, which must outlive it; copies the rest. Throws as backproject().
+class BackprojectionSetup {
+ public:
+  BackprojectionSetup(const CSpace& cspace, const Termination& termination, const Goal& goal,
+                      const BackprojectionOptions& options = {});
+  /// backproject(cspace, motion, termination, goal, options).
+  Backprojection backproject(const MotionModel& motion) const;
+
+  struct Impl;
+
+ private:
+  std::shared_ptr<const Impl> impl_;
 };
 
 /// The strong (and weak) backprojection of `goal` under `motion`, terminated by
