@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <utility>
 
 #include "viscon/common/error.h"
+#include "viscon/common/output_files.h"
 
 namespace viscon::physics {
 
@@ -49,6 +52,16 @@ std::mutex& compileMutex() {
   return m;
 }
 
+// MuJoCo's own fatal errors (e.g. an offscreen buffer it cannot make) would print "Press
+// Enter to exit" and wait for a key; say what failed and end instead (no output files
+// left), with the status of an internal error.
+[[noreturn]] void fatalError(const char* message) {
+  std::fprintf(stderr, "viscon: internal error: MuJoCo: %s\n", message);
+  std::fflush(stderr);
+  OutputFiles::discardAll();
+  std::_Exit(1);
+}
+
 std::size_t stateSize(const mjModel* m) {
   return 1 + static_cast<std::size_t>(m->nq + m->nv + m->na) + static_cast<std::size_t>(m->nv);
 }
@@ -58,6 +71,7 @@ std::size_t stateSize(const mjModel* m) {
 Simulation::Simulation(const std::string& mjcf, const std::string& what) {
   std::lock_guard<std::mutex> lock(compileMutex());
   mju_user_warning = quietWarning;
+  mju_user_error = fatalError;
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   const char* file = "model.xml";
