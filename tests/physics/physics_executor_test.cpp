@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
-#include <cstdlib>
 
+#include "common/test_trials.h"
 #include "viscon/common/error.h"
 #include "viscon/io/plan_reader.h"
 #include "viscon/io/scene_reader.h"
@@ -21,11 +21,10 @@ std::string data(const std::string& f) {
   return std::string(VISCON_SIM_TEST_DATA) + "/" + f;
 }
 
-// Trials per plan: 200 (the figure); VISCON_PHYSICS_TRIALS overrides it for slow
+// Trials per plan: 200 (the figure); VISCON_PHYSICS_TRIALS lowers it for slow
 // (sanitizer) builds.
 std::size_t trials() {
-  if (const char* t = std::getenv("VISCON_PHYSICS_TRIALS")) return std::strtoul(t, nullptr, 10);
-  return 200;
+  return test::physicsTrials(200);
 }
 
 MonteCarloResults run(const std::string& scene_file, const std::string& plan_file, bool rendered,

@@ -157,10 +157,91 @@ TEST(ServoTaskReader, MalformedTasksNameTheKey) {
   EXPECT_THROW(readServoTask("/nonexistent/task.yaml"), InputError);
 }
 
-TEST(ServoTaskReader, ExamplesAreValid) {
-  for (const char* name : {"servo_type1.yaml", "servo_type2.yaml", "servo_guarded_stop.yaml",
-                           "servo_vision_force.yaml"})
-    EXPECT_NO_THROW(readServoTask(example(name))) << name;
+// What each example file says (read from the files by hand), against what the reader made of
+// it; and the camera built from center / look_at / up: look_at projects onto the principal
+// point, a point above it (+z, the "up" given) onto a smaller row, and d_f is the file's.
+TEST(ServoTaskReader, ExamplesReadAsWritten) {
+  struct Expected {
+    const char* file;
+    ServoLawKind law;
+    double tau, standoff, duration, gain;
+    std::uint64_t model_seed;
+  };
+  const Expected examples[] = {
+      {"servo_type1.yaml", ServoLawKind::kTypeOne, 0.1, 0.25, 6, 10, 5},
+      {"servo_type2.yaml", ServoLawKind::kTypeTwo, 0.5, 0.2, 4, 10, 2},
+      {"servo_guarded_stop.yaml", ServoLawKind::kGuardedStop, 0.5, 0.25, 3, 10, 3},
+      {"servo_vision_force.yaml", ServoLawKind::kVisionForce, 0.5, 0.25, 4, 10, 1}};
+  for (const Expected& e : examples) {
+    const ServoTask t = readServoTask(example(e.file));
+    SCOPED_TRACE(e.file);
+    EXPECT_NO_THROW(t.validate());
+    EXPECT_EQ(t.name + ".yaml", e.file);
+    EXPECT_EQ(t.law, e.law);
+    EXPECT_DOUBLE_EQ(t.duration, e.duration);
+    EXPECT_DOUBLE_EQ(t.gain, e.gain);
+    EXPECT_DOUBLE_EQ(t.servo_rate, 1000);
+    EXPECT_DOUBLE_EQ(t.camera_rate, 30);
+    EXPECT_EQ(t.latency_frames, 1);
+    EXPECT_EQ(t.model_seed, e.model_seed);
+    if (e.law != ServoLawKind::kVisionForce) {
+      EXPECT_TRUE(t.start.on_surface);
+      EXPECT_DOUBLE_EQ(t.start.tau, e.tau);
+      EXPECT_DOUBLE_EQ(t.start.standoff, e.standoff);
+      EXPECT_EQ(t.feature, "block_px");
+    }
+    const Camera& cam = t.camera;
+    EXPECT_LT((cam.centre() - Vec3(1.3, -0.7, 0.45)).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(cam.focalLength(), 0.008);
+    EXPECT_EQ(cam.sensor().pixels_u, 640);
+    EXPECT_EQ(cam.sensor().pixels_v, 480);
+    EXPECT_NEAR(cam.sensor().pixel_width, 0.0064 / 640, 1e-15);
+    const auto look = cam.projectToPixel(Vec3(0.65, -0.15, -0.05));
+    ASSERT_TRUE(look.has_value());
+    EXPECT_LT((*look - Vec2(cam.sensor().cx, cam.sensor().cy)).norm(), 1e-6);
+    const auto above = cam.projectToPixel(Vec3(0.65, -0.15, 0.05));
+    ASSERT_TRUE(above.has_value());
+    EXPECT_LT(above->y(), look->y() - 10);
+    EXPECT_NEAR(above->x(), look->x(), 0.5 * std::abs(above->y() - look->y()));
+  }
+  const ServoTask type1 = readServoTask(example("servo_type1.yaml"));
+  EXPECT_DOUBLE_EQ(type1.speed, 0.05);
+  EXPECT_DOUBLE_EQ(type1.tau_end, 0.9);
+  EXPECT_DOUBLE_EQ(type1.marker_radius, 0.008);
+  const ServoTask stop = readServoTask(example("servo_guarded_stop.yaml"));
+  EXPECT_LT((stop.velocity - Vec3(0, 0, -0.04)).norm(), 1e-15);
+  EXPECT_LT((stop.start.shift - Vec3(0, 0, 0.03)).norm(), 1e-15);
+  const ServoTask vf = readServoTask(example("servo_vision_force.yaml"));
+  EXPECT_EQ(vf.starts, 50);
+  EXPECT_DOUBLE_EQ(vf.start_radius_min, 0.03);
+  EXPECT_DOUBLE_EQ(vf.start_radius_max, 0.12);
+  EXPECT_DOUBLE_EQ(vf.desired_force, 2.0);
+  EXPECT_DOUBLE_EQ(vf.tolerance, 0.0015);
+}
+
+// Every key of the servo and motion sections reaches its field: a task that changes one
+// value reads back with that value and every other one as before.
+TEST(ServoTaskReader, EachKeyReachesItsField) {
+  const std::string head = "version: 1\nlaw: type1\nstart: {on_surface: {tau: 0.2}}\n";
+  const ServoTask base = parseServoTask(head, "base.yaml");
+  struct Key {
+    const char* yaml;
+    double ServoTask::*field;
+    double value;
+  };
+  const Key keys[] = {{"servo: {rate: 500}", &ServoTask::servo_rate, 500},
+                      {"servo: {camera_rate: 25}", &ServoTask::camera_rate, 25},
+                      {"servo: {gain: 7.5}", &ServoTask::gain, 7.5},
+                      {"servo: {duration: 2.5}", &ServoTask::duration, 2.5},
+                      {"motion: {speed: 0.02}", &ServoTask::speed, 0.02},
+                      {"motion: {tau_end: 0.7}", &ServoTask::tau_end, 0.7}};
+  for (const Key& k : keys) {
+    const ServoTask t = parseServoTask(head + k.yaml + "\n", "task.yaml");
+    EXPECT_DOUBLE_EQ(t.*k.field, k.value) << k.yaml;
+    for (const Key& other : keys)
+      if (other.field != k.field) EXPECT_DOUBLE_EQ(t.*other.field, base.*other.field) << k.yaml;
+  }
+  EXPECT_DOUBLE_EQ(base.start.tau, 0.2);
 }
 
 }  // namespace

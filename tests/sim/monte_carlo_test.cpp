@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "common/test_trials.h"
 #include "viscon/common/error.h"
 #include "viscon/io/plan_reader.h"
 #include "viscon/io/scene_reader.h"
@@ -18,6 +19,12 @@ namespace viscon {
 namespace {
 
 using ::testing::HasSubstr;
+
+// Trials of the "every trial succeeds" runs: 10,000, fewer under VISCON_MODEL_TRIALS (the
+// sanitizer build).
+std::size_t every() {
+  return test::modelTrials(10000);
+}
 
 // The scenes and plans of tests/sim/data (README.md there): the plans were made on these
 // copies of the scenes, so the tests stay valid when the example scenes change.
@@ -50,28 +57,28 @@ void expectAllSucceed(const MonteCarloResults& r) {
 }
 
 TEST(MonteCarlo, Fig3VisionPlanSucceedsInEveryTrial) {
-  const MonteCarloResults r = monteCarlo(fig3(), simPlan("fig3_vision"), 10000);
-  EXPECT_EQ(r.trials, 10000u);
+  const MonteCarloResults r = monteCarlo(fig3(), simPlan("fig3_vision"), every());
+  EXPECT_EQ(r.trials, every());
   expectAllSucceed(r);
   EXPECT_EQ(r.world, "model");
   EXPECT_GT(r.ms_per_trial, 0.0);
 }
 
 TEST(MonteCarlo, Fig4VisionForcePlanSucceedsInEveryTrial) {
-  expectAllSucceed(monteCarlo(simScene("fig4"), simPlan("fig4_vision"), 10000));
+  expectAllSucceed(monteCarlo(simScene("fig4"), simPlan("fig4_vision"), every()));
 }
 
 TEST(MonteCarlo, TypeTwoPlanSucceedsInEveryTrial) {
-  expectAllSucceed(monteCarlo(simScene("friction"), simPlan("friction_vision"), 10000));
+  expectAllSucceed(monteCarlo(simScene("friction"), simPlan("friction_vision"), every()));
 }
 
 TEST(MonteCarlo, ForceOnlyPlansSucceedInEveryTrial) {
-  expectAllSucceed(monteCarlo(simScene("wide_hole"), simPlan("wide_hole_force"), 10000));
+  expectAllSucceed(monteCarlo(simScene("wide_hole"), simPlan("wide_hole_force"), every()));
   expectAllSucceed(
-      monteCarlo(simScene("start_above_hole"), simPlan("start_above_hole_force"), 10000));
+      monteCarlo(simScene("start_above_hole"), simPlan("start_above_hole_force"), every()));
   // Contact lost at a corner, then a contact and a stick (the planner's release plan).
   expectAllSucceed(
-      monteCarlo(simScene("ledge_friction"), simPlan("ledge_friction_release"), 10000));
+      monteCarlo(simScene("ledge_friction"), simPlan("ledge_friction_release"), every()));
 }
 
 // The planner as it is now: its plans for the example fig3, vision + force and (when it
@@ -80,7 +87,7 @@ TEST(MonteCarlo, PlansTheSearchFindsOnFig3Succeed) {
   const Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene;
   const Plan vision = plan(scene);
   ASSERT_EQ(vision.status, PlanStatus::kFound) << vision.message;
-  expectAllSucceed(monteCarlo(scene, vision, 10000));
+  expectAllSucceed(monteCarlo(scene, vision, every()));
   PlannerOptions force;  // a quick search (the planner's tests search more widely)
   force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
   force.uniform_directions = 16;
@@ -88,7 +95,7 @@ TEST(MonteCarlo, PlansTheSearchFindsOnFig3Succeed) {
   force.max_steps = 5;
   const Plan f = plan(scene, force);
   if (f.status == PlanStatus::kFound)
-    expectAllSucceed(monteCarlo(scene, f, 10000));
+    expectAllSucceed(monteCarlo(scene, f, every()));
   else
     EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
 }
