@@ -4,6 +4,7 @@
 #include <signal.h>
 
 #include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -26,7 +27,12 @@ sigset_t signalsWatched() {
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
   return set;
+}
+
+const char* signalName(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP";
 }
 
 [[noreturn]] void stopNow(int sig) {
@@ -34,7 +40,7 @@ sigset_t signalsWatched() {
   {
     const std::lock_guard lock(g_mutex);
     std::fprintf(stderr, "\nviscon: interrupted (%s) while %s; no output written\n",
-                 sig == SIGINT ? "SIGINT" : "SIGTERM", g_activity.c_str());
+                 signalName(sig), g_activity.c_str());
   }
   std::fflush(stderr);
   std::_Exit(kExitInterrupted);
@@ -50,7 +56,7 @@ void receive() {
     std::fprintf(stderr,
                  "\nviscon: interrupted (%s): stopping at the next check (again to stop at "
                  "once)\n",
-                 sig == SIGINT ? "SIGINT" : "SIGTERM");
+                 signalName(sig));
     std::fflush(stderr);
   }
 }
@@ -60,6 +66,9 @@ void receive() {
 void watchInterrupts() {
   const sigset_t set = signalsWatched();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  // A closed pipe on stdout (`viscon plan … | head -1`) makes writes fail instead of
+  // killing the process between writing its temporaries and committing them.
+  std::signal(SIGPIPE, SIG_IGN);
   std::thread(receive).detach();
 }
 

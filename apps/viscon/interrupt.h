@@ -1,4 +1,5 @@
-// SIGINT (Ctrl-C) and SIGTERM for every command (docs/CLI.md, exit status 130).
+// SIGINT (Ctrl-C), SIGTERM and SIGHUP for every command (docs/CLI.md, exit status 130);
+// SIGPIPE is ignored (a write to a closed pipe fails instead).
 //
 // A signal never kills viscon mid-write: a thread of its own receives it. By default it
 // ends the process at once: the pending output files are removed (OutputFiles), a line
@@ -12,11 +13,11 @@
 
 namespace viscon::app {
 
-/// Blocks SIGINT and SIGTERM in the calling thread and every thread started after it, and
-/// starts the thread that receives them. Call first in main, before any other thread.
+/// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread and every thread started after
+/// it, and starts the thread that receives them. Call first in main, before any other thread.
 void watchInterrupts();
 
-/// Whether SIGINT or SIGTERM has arrived.
+/// Whether SIGINT, SIGTERM or SIGHUP has arrived.
 bool interruptRequested();
 
 /// What the command is doing, for the line printed when a signal ends it at once
