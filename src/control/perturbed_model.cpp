@@ -27,7 +27,13 @@ namespace {
 Vec3 randomUnit(std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   for (;;) {
-    const Vec3 v(n(rng), n(rng), n(rng));
+    // One draw per statement: the order in which a call's arguments are evaluated is
+    // unspecified (GCC and clang differ), and the model must not depend on the compiler.
+    // z, y, x is the order GCC used, which the recorded figures were made with.
+    const double z = n(rng);
+    const double y = n(rng);
+    const double x = n(rng);
+    const Vec3 v(x, y, z);
     if (v.norm() > 1e-6) return v.normalized();
   }
 }
