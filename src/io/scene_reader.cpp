@@ -222,7 +222,10 @@ void Reader::readCamera(const YAML::Node& node, Scene& scene) {
   if (!(cam.look.norm() > 0)) fail(node["look"], "camera.look", "expected a non-zero direction");
   const YAML::Node f = required(node, "camera", "focal_length");
   cam.focal_length = coordinate(f, "camera.focal_length");
-  if (!(cam.focal_length > 0)) fail(f, "camera.focal_length", "expected a number > 0 (metres)");
+  // A focal length below a micrometre makes the resolution bands (DESIGN §3) wider than
+  // any scene, up to overflow.
+  if (!(cam.focal_length >= 1e-6))
+    fail(f, "camera.focal_length", "expected a number >= 1e-6 (metres), got " + f.Scalar());
   cam.pixels = integer(required(node, "camera", "pixels"), "camera.pixels", 1, 1 << 24);
   const YAML::Node w = required(node, "camera", "width");
   cam.width = coordinate(w, "camera.width");

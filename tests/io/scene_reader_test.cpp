@@ -106,7 +106,7 @@ TEST(SceneReader, BadInputNamesFileKeyAndExpectedForm) {
       {"control_cone_deg: 10", "control_cone_deg: ten", {"uncertainty.control_cone_deg", "expected a number", "ten"}},
       {"radius: 0.05", "radius: -1", {"uncertainty.start.radius", "in [0, 1e6]", ""}},
       {"friction: 0.0", "friction: -0.1", {"uncertainty.friction", "in [0, 1e9]", ""}},
-      {"focal_length: 0.05", "focal_length: 0", {"camera.focal_length", "> 0", ""}},
+      {"focal_length: 0.05", "focal_length: 0", {"camera.focal_length", ">= 1e-6", ""}},
       {"pixels: 1024", "pixels: 0", {"camera.pixels", "integer in [1,", ""}},
       {"width: 0.04", "width: -0.04", {"camera.width", "> 0", ""}},
       {"look: \\[-0.6, -1.0\\]", "look: [0, 0]", {"camera.look", "non-zero", ""}},
@@ -214,6 +214,8 @@ TEST(SceneReader, CoordinatesWhoseDifferencesCouldOverflowAreRejectedByKey) {
               HasSubstr("uncertainty.start.radius"));
   EXPECT_THAT(errorOf(mutate("focal_length: 0.05", "focal_length: 1e300")),
               HasSubstr("camera.focal_length"));
+  EXPECT_THAT(errorOf(mutate("focal_length: 0.05", "focal_length: 1e-100")),
+              HasSubstr("camera.focal_length: expected a number >= 1e-6 (metres), got 1e-100"));
   // Large but representable scenes stay valid.
   EXPECT_NO_THROW(parseScene(mutate("bounds: \\[-1.0, -0.2, 1.0, 1.5\\]",
                                     "bounds: [-1e6, -0.2, 1e6, 1.5]"), "s.yaml"));
