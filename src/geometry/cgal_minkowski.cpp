@@ -2,6 +2,7 @@
 // CGAL translation unit of the module (minkowski_sum_2 is the heaviest header).
 #include <CGAL/minkowski_sum_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -80,6 +81,11 @@ PolygonSet PolygonSet::dilated(double r, int sides) const {
 PolygonSet PolygonSet::eroded(double r, int sides) const {
   // S ⊖ D = S \ ((B \ S) ⊕ (−D)) for any box B reaching more than the disc's size beyond S.
   if (empty()) return *this;
+  // Every point of the result is at least r from the complement, so a set narrower than 2r
+  // (its exact box lies within 1e-9 relative of the rounded one) erodes to nothing.
+  const Box box = boundingBox();
+  const double slack = 1e-9 * (1.0 + box.lo().norm() + box.hi().norm());
+  if (std::min(box.width(), box.height()) + 2.0 * slack < 2.0 * r) return PolygonSet();
   const cg::Polygon reflected = circumscribedDisc(r, sides, true);
   const double reach = 2.0 * r / std::cos(std::numbers::pi / sides);
   const PolygonSet outside = complement(boundingBox().expanded(reach));

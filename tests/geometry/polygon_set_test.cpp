@@ -212,6 +212,20 @@ TEST(PolygonSet, ErosionIsConservative) {
   EXPECT_TRUE(PolygonSet(shape).eroded(0.6).empty());  // the arms are 1 wide
 }
 
+// A strip narrower than 2r erodes to nothing (the box test, before any Minkowski sum); one
+// just wider keeps the points at least r from its sides, as the disc's erosion would.
+TEST(PolygonSet, ErosionOfANarrowStrip) {
+  const PolygonSet strip(Box(Vec2(0, 0), Vec2(5, 0.1)));
+  EXPECT_TRUE(strip.eroded(0.05).empty());
+  EXPECT_TRUE(strip.eroded(0.0500001).empty());
+  const PolygonSet kept = strip.eroded(0.049);
+  ASSERT_FALSE(kept.empty());
+  const Box b = kept.boundingBox();
+  EXPECT_GE(b.lo().y(), 0.049 - 1e-12);
+  EXPECT_LE(b.hi().y(), 0.051 + 1e-12);
+  EXPECT_TRUE(kept.contains(Vec2(2.5, 0.05)));
+}
+
 TEST(PolygonSet, ClassifySegment) {
   const PolygonSet s(Polygon({{0, 0}, {4, 0}, {4, 4}, {2, 2}, {0, 4}}));  // notched square
   EXPECT_EQ(s.classifySegment({1, 1}, {3, 1}), SegmentPlacement::kInside);
