@@ -136,8 +136,13 @@ std::optional<RayHit> RayShooter::shoot(const Vec2& p, const Vec2& d) const {
   }
   if (t0 > t1) return std::nullopt;
   const Vec2 start = p + t0 * d;
-  int cx = std::clamp(static_cast<int>(std::floor((start.x() - lo_.x()) / cell_.x())), 0, nx_ - 1);
-  int cy = std::clamp(static_cast<int>(std::floor((start.y() - lo_.y()) / cell_.y())), 0, ny_ - 1);
+  // Clamped before the conversion: far from the grid the cell index overflows an int
+  // (undefined behaviour), e.g. a ray starting 1e30 away from a tiny grid.
+  const auto cell = [](double offset, double size, int count) {
+    return static_cast<int>(std::clamp(std::floor(offset / size), 0.0, double(count - 1)));
+  };
+  int cx = cell(start.x() - lo_.x(), cell_.x(), nx_);
+  int cy = cell(start.y() - lo_.y(), cell_.y(), ny_);
   const double inf = std::numeric_limits<double>::infinity();
   const int stepX = d.x() > 0 ? 1 : -1, stepY = d.y() > 0 ? 1 : -1;
   const double dtx = d.x() != 0 ? cell_.x() / std::abs(d.x()) : inf;
