@@ -5,8 +5,19 @@ JOBS      ?= 2
 BUILD_TYPE ?= Release
 DEMO_OUT  ?= out/demo
 CMAKE_ARGS ?=
+ASAN_BUILD ?= build-asan
+FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build test demo images bench clean asan
+# ccache (installed by scripts/install-deps.sh) when it is there: its cache lives in the
+# home folder (~/.cache/ccache) and survives between builds and CI runs on one machine.
+# Paths under the source tree are hashed relative to it, so that another clone of the
+# repository (CI's) hits the same entries. Recursive (=): evaluated when a recipe runs,
+# after `deps` has installed it.
+CCACHE = $(shell command -v ccache 2>/dev/null)
+LAUNCHER = $(if $(CCACHE),"-DCMAKE_CXX_COMPILER_LAUNCHER=env;CCACHE_BASEDIR=$(CURDIR);CCACHE_NOHASHDIR=true;$(CCACHE)")
+
+.PHONY: all deps configure build test demo images bench clean asan asan-configure \
+        asan-build fuzz
 
 all: build
 
@@ -14,7 +25,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_ARGS)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(LAUNCHER) $(CMAKE_ARGS)
 
 configure: deps $(BUILD)/CMakeCache.txt
 
@@ -36,19 +47,32 @@ bench: build
 	  echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true || exit 1; \
 	done
 
-# Sanitizer build of all tests (AddressSanitizer + UndefinedBehaviorSanitizer), at -O1 with
-# line tables only: fast to build, readable stack traces. The physics world's Monte Carlo
-# tests run 8 trials per plan there instead of 200 (its MuJoCo stepping is ~10x slower),
-# and the end-to-end demo and its browser check (minutes of the same code paths the library
-# tests cover) run in the normal build only.
-asan: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
-	      -DVISCON_SANITIZE=ON -DVISCON_BUILD_BENCH=OFF $(CMAKE_ARGS)
-	cmake --build build-asan -j$(JOBS)
-	VISCON_PHYSICS_TRIALS=8 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+# Sanitizer build of all tests and the fuzz targets (AddressSanitizer +
+# UndefinedBehaviorSanitizer, clang so that libFuzzer links in the same build), at -O1 with
+# line tables only: fast to build, readable stack traces. Each fuzz target replays its
+# corpus (fuzz/corpus/) as a test. The heavy Monte Carlo tests run fewer trials there
+# (ASan makes them 5-10x slower; what they cover is the same code paths): the physics
+# world 8 trials per plan instead of 200 (VISCON_PHYSICS_TRIALS), the model world 1,000
+# instead of 10,000 (VISCON_MODEL_TRIALS). The end-to-end demo and its browser check
+# (minutes of the same code paths the library tests cover) run in the normal build only.
+asan-configure: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
+	      "-DCMAKE_CXX_FLAGS=-O1 -g1" -DVISCON_SANITIZE=ON -DVISCON_FUZZ=ON \
+	      -DVISCON_BUILD_BENCH=OFF $(LAUNCHER) $(CMAKE_ARGS)
+
+asan-build: asan-configure
+	cmake --build $(ASAN_BUILD) -j$(JOBS)
+
+asan: asan-build
+	VISCON_PHYSICS_TRIALS=8 VISCON_MODEL_TRIALS=1000 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir build-asan --output-on-failure -j$(JOBS) --timeout 900 \
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --timeout 900 \
 	        -E '^app_(demo|report_browser)$$'
 
+# Fuzzes each reader FUZZ_SECONDS (the fuzz targets of the sanitizer build).
+fuzz: asan-configure
+	FUZZ_BUILD=$(ASAN_BUILD) bash scripts/fuzz.sh $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD) build-asan out
+	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz out
