@@ -54,7 +54,13 @@ bench: build
 # (ASan makes them 5-10x slower; what they cover is the same code paths): the physics
 # world 8 trials per plan instead of 200 (VISCON_PHYSICS_TRIALS), the model world 1,000
 # instead of 10,000 (VISCON_MODEL_TRIALS). The end-to-end demo and its browser check
-# (minutes of the same code paths the library tests cover) run in the normal build only.
+# (minutes of the same code paths the library tests cover) run in the normal build only,
+# and so do the exhaustive planner suites on the larger scenes (PreimageExact, PlannerScenes:
+# 1-6 min each under ASan, 2,200 s of the 3,900 s the sanitizer tests took, measured
+# 2026-12-18); their fig3, fig4, small-cone, start-above-hole, wide-hole and random-scene
+# cases (and PlannerScenes on the narrow-hole and camera scenes) still run here.
+ASAN_SKIP = ^app_(demo|report_browser)$$|PreimageExact\..*/(large_uncertainty|friction|second_hole|camera_blind|fig3_two_features|camera_right|fig3_force_only|narrow_hole)_|PlannerScenes\..*/(large_uncertainty|second_hole|fig3_two_features|friction)$$
+
 asan-configure: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
 	      "-DCMAKE_CXX_FLAGS=-O1 -g1" -DVISCON_SANITIZE=ON -DVISCON_FUZZ=ON \
@@ -67,8 +73,7 @@ asan: asan-build
 	VISCON_PHYSICS_TRIALS=8 VISCON_MODEL_TRIALS=1000 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --timeout 900 \
-	        -E '^app_(demo|report_browser)$$'
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --timeout 900 -E '$(ASAN_SKIP)'
 
 # Fuzzes each reader FUZZ_SECONDS (the fuzz targets of the sanitizer build).
 fuzz: asan-configure
