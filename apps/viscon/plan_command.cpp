@@ -38,6 +38,55 @@ std::vector<Sensing> parseSensingList(const std::string& text) {
   return out;
 }
 
+// The planner's options from the command line; InputError naming the flag when one is out
+// of range.
+PlannerOptions plannerOptions(const PlanArgs& args) {
+  PlannerOptions options;
+  if (!args.sensing.empty()) options.sensing = parseSensingList(args.sensing);
+  options.timeout_s = args.timeout_s;
+  options.beam = args.beam;
+  options.max_level_nodes = args.max_level_nodes;
+  options.uniform_directions = args.directions;
+  options.robust_margin_deg = args.margin_deg;
+  if (const std::string why = options.invalidReason(); !why.empty()) {
+    // Name the command-line option, not the library's.
+    static const std::pair<const char*, const char*> kNames[] = {
+        {"uniform_directions", "--directions"}, {"beam", "--beam"},
+        {"max_level_nodes", "--max-level-nodes"}, {"timeout_s", "--timeout"},
+        {"robust_margin_deg", "--margin"}, {"sensing", "--sensing"}};
+    std::string text = why;
+    for (const auto& [lib, cli] : kNames)
+      if (text.rfind(lib, 0) == 0) text = cli + text.substr(std::string(lib).size());
+    throw InputError(text);
+  }
+  return options;
+}
+
+void printPlan(const Scene& scene, const Plan& plan) {
+  const std::string sensing = sensingList(plan.sensing);
+  std::printf("%s: %s with sensing [%s] in %.1f ms (%zu backprojections, %d level(s))\n",
+              scene.name.c_str(), std::string(toString(plan.status)).c_str(), sensing.c_str(),
+              plan.planning_ms, plan.backprojections, plan.levels);
+  if (plan.status == PlanStatus::kFound) {
+    std::printf("%zu step(s):\n", plan.steps.size());
+    for (std::size_t i = 0; i < plan.steps.size(); ++i)
+      std::printf("  %zu. %s\n", i + 1, describeStep(plan.steps[i]).c_str());
+  } else {
+    std::printf("no plan: %s\n", plan.message.c_str());
+  }
+}
+
+// Paper Fig. 4: the one-step preimage of the goal with and without vision + force.
+void printVisionForce(const PlanningProblem& problem, const PlannerOptions& options) {
+  const VisionForcePreimage vf = visionForcePreimage(problem, options);
+  const double a0 = vf.area_without.area(), a1 = vf.area_with.area();
+  std::printf("one-step preimage of the goal, commanded v* = %s:\n", format(vf.velocity).c_str());
+  std::printf("  without vision + force: area %.4g m^2, contact edges %.4g m\n", a0, vf.length_without);
+  std::printf("  with vision + force:    area %.4g m^2, contact edges %.4g m\n", a1, vf.length_with);
+  std::printf("  ratio (with / without): area %.3g, contact edges %.3g\n", a0 > 0 ? a1 / a0 : 0.0,
+              vf.length_without > 0 ? vf.length_with / vf.length_without : 0.0);
+}
+
 void writeOutputs(const PlanArgs& args, const Scene& scene, const Plan& plan,
                   OutputFiles& outputs) {
   if (!args.json.empty()) outputs.write(args.json, planToJson(plan) + "\n");
@@ -64,24 +113,7 @@ int runPlan(const PlanArgs& args) {
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
   const Scene& scene = read.scene;
-  PlannerOptions options;
-  if (!args.sensing.empty()) options.sensing = parseSensingList(args.sensing);
-  options.timeout_s = args.timeout_s;
-  options.beam = args.beam;
-  options.max_level_nodes = args.max_level_nodes;
-  options.uniform_directions = args.directions;
-  options.robust_margin_deg = args.margin_deg;
-  if (const std::string why = options.invalidReason(); !why.empty()) {
-    // Name the command-line option, not the library's.
-    static const std::pair<const char*, const char*> kNames[] = {
-        {"uniform_directions", "--directions"}, {"beam", "--beam"},
-        {"max_level_nodes", "--max-level-nodes"}, {"timeout_s", "--timeout"},
-        {"robust_margin_deg", "--margin"}, {"sensing", "--sensing"}};
-    std::string text = why;
-    for (const auto& [lib, cli] : kNames)
-      if (text.rfind(lib, 0) == 0) text = cli + text.substr(std::string(lib).size());
-    throw InputError(text);
-  }
+  PlannerOptions options = plannerOptions(args);
   // Planning has no stopping point of its own: a signal ends it at once, saying how far
   // it got (interrupt.h).
   setActivity("building the configuration space of " + scene.name);
@@ -97,27 +129,8 @@ int runPlan(const PlanArgs& args) {
   setActivity("planning " + scene.name + " (the first level)");
   const Plan plan = viscon::plan(problem, scene.name, options);
   setActivity("reporting the plan of " + scene.name);
-
-  const std::string sensing = sensingList(plan.sensing);
-  std::printf("%s: %s with sensing [%s] in %.1f ms (%zu backprojections, %d level(s))\n",
-              scene.name.c_str(), std::string(toString(plan.status)).c_str(), sensing.c_str(),
-              plan.planning_ms, plan.backprojections, plan.levels);
-  if (plan.status == PlanStatus::kFound) {
-    std::printf("%zu step(s):\n", plan.steps.size());
-    for (std::size_t i = 0; i < plan.steps.size(); ++i)
-      std::printf("  %zu. %s\n", i + 1, describeStep(plan.steps[i]).c_str());
-  } else {
-    std::printf("no plan: %s\n", plan.message.c_str());
-  }
-  if (args.vision_force) {
-    const VisionForcePreimage vf = visionForcePreimage(problem, options);
-    const double a0 = vf.area_without.area(), a1 = vf.area_with.area();
-    std::printf("one-step preimage of the goal, commanded v* = %s:\n", format(vf.velocity).c_str());
-    std::printf("  without vision + force: area %.4g m^2, contact edges %.4g m\n", a0, vf.length_without);
-    std::printf("  with vision + force:    area %.4g m^2, contact edges %.4g m\n", a1, vf.length_with);
-    std::printf("  ratio (with / without): area %.3g, contact edges %.3g\n", a0 > 0 ? a1 / a0 : 0.0,
-                vf.length_without > 0 ? vf.length_with / vf.length_without : 0.0);
-  }
+  printPlan(scene, plan);
+  if (args.vision_force) printVisionForce(problem, options);
   // An invalid start or goal is bad input (exit 2, no output written, as for any other
   // bad input); every other status is a result, written with its reason.
   if (plan.status == PlanStatus::kInvalidStart || plan.status == PlanStatus::kInvalidGoal) {
