@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <utility>
 
 namespace viscon {
 
@@ -33,6 +34,13 @@ std::string lower(std::string_view s) {
   return out;
 }
 
+// One name begins the other and has at least 4 characters ("control_cone" for
+// "control_cone_deg"): as near as one edit.
+bool prefixOf(std::string_view a, std::string_view b) {
+  if (a.size() > b.size()) std::swap(a, b);
+  return a.size() >= 4 && b.substr(0, a.size()) == a;
+}
+
 }  // namespace
 
 std::string nearestName(std::string_view name, const std::vector<std::string>& candidates) {
@@ -42,7 +50,7 @@ std::string nearestName(std::string_view name, const std::vector<std::string>& c
   bool tie = false;
   for (const std::string& c : candidates) {
     if (c == name) continue;
-    const int d = lower(c) == lower(name) ? 0 : editDistance(name, c);
+    const int d = lower(c) == lower(name) ? 0 : prefixOf(name, c) ? 1 : editDistance(name, c);
     if (d < best) {
       best = d;
       found = c;

@@ -31,6 +31,13 @@ TEST(Spelling, NearestNameSuggestsOnlyNearMisses) {
   // Short names allow one edit only; ties give no suggestion.
   EXPECT_EQ(nearestName("xy", {"ab"}), "");
   EXPECT_EQ(nearestName("cat", {"bat", "hat"}), "");
+  // A name that begins a key, or a key it begins, is a near miss too.
+  const std::vector<std::string> uncertainty{"start", "control_cone_deg", "position_sensing",
+                                             "force_normal_deg", "friction", "visual_px"};
+  EXPECT_EQ(nearestName("control_cone", uncertainty), "control_cone_deg");
+  EXPECT_EQ(nearestName("position", uncertainty), "position_sensing");
+  EXPECT_EQ(nearestName("frictions", uncertainty), "friction");
+  EXPECT_EQ(nearestName("pos", uncertainty), "");  // too short to tell
   EXPECT_EQ(didYouMean("camra", top), "; did you mean 'camera'?");
   EXPECT_EQ(didYouMean("colour", top), "");
 }

@@ -12,8 +12,9 @@ namespace viscon {
 int editDistance(std::string_view a, std::string_view b);
 
 /// The candidate nearest to `name` when it is a near miss (distance at most 1 for names
-/// of up to 4 characters, 2 for longer ones, or equal ignoring case); empty otherwise or
-/// when two candidates are equally near.
+/// of up to 4 characters, 2 for longer ones; equal ignoring case; or one beginning the
+/// other, at least 4 characters long); empty otherwise or when two candidates are equally
+/// near.
 std::string nearestName(std::string_view name, const std::vector<std::string>& candidates);
 
 /// "; did you mean 'NEAREST'?" when there is a near miss, else "".
