@@ -132,9 +132,11 @@ int main(int argc, char** argv) {
       ->required();
   addIntegerOption(simulate, "--trials", sim_args.trials, 1, SimulateArgs::kMaxTrials,
                    "Number of trials N (at most 1000000 in the physics world)")
+      ->default_str("")
       ->required();
   addIntegerOption(simulate, "--seed", sim_args.seed, 0, kMaxSeed,
                    "Seed S; trial i draws its errors from hash(S, i)")
+      ->default_str("")
       ->required();
   simulate->add_option("--world", sim_args.world,
                        "model (exact generalized-damper kinematics) or physics (MuJoCo: the "
@@ -155,7 +157,7 @@ int main(int argc, char** argv) {
   simulate->add_option("--svg", sim_args.svg,
                        "Write the scene with the preimages and up to 100 trajectories "
                        "(successes green, failures red) as SVG");
-  simulate->add_flag("-q,--quiet", sim_args.quiet, "No progress bar");
+  simulate->add_flag("-q,--quiet", sim_args.quiet, "No progress on stderr");
 
   ServoArgs servo_args;
   CLI::App* servo = app.add_subcommand(
