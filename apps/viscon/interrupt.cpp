@@ -36,11 +36,13 @@ const char* signalName(int sig) {
 }
 
 [[noreturn]] void stopNow(int sig) {
-  OutputFiles::discardAll();
+  // A commit in progress finishes first: then the outputs are complete, and we say so.
+  const bool written = OutputFiles::discardAll() > 0;
   {
     const std::lock_guard lock(g_mutex);
-    std::fprintf(stderr, "\nviscon: interrupted (%s) while %s; no output written\n",
-                 signalName(sig), g_activity.c_str());
+    std::fprintf(stderr, "\nviscon: interrupted (%s) while %s; %s\n", signalName(sig),
+                 g_activity.c_str(),
+                 written ? "the outputs had been written" : "no output written");
   }
   std::fflush(stderr);
   std::_Exit(kExitInterrupted);

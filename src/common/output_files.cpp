@@ -30,6 +30,11 @@ std::set<OutputFiles*>& registry() {
   static std::set<OutputFiles*> r;
   return r;
 }
+// Outputs renamed into place so far, in the whole process.
+std::size_t& committedCount() {
+  static std::size_t n = 0;
+  return n;
+}
 
 // The permissions a plain new file gets (0666 less the umask), read once: mkstemp makes
 // its files private (0600), which the renamed output should not be.
@@ -199,6 +204,7 @@ void OutputFiles::commit() {
       throw InputError(e.path + ": cannot write (" + ec.message() + ")");
     }
     entries_.erase(entries_.begin());
+    ++committedCount();
   }
 }
 
@@ -232,9 +238,10 @@ void OutputFiles::commitFolder(const Entry& e, std::error_code& ec) {
   if (!ec) fs::remove_all(e.temporary, ec);
 }
 
-void OutputFiles::discardAll() noexcept {
+std::size_t OutputFiles::discardAll() noexcept {
   const std::lock_guard lock(registryMutex());
   for (OutputFiles* o : registry()) o->discardLocked();
+  return committedCount();
 }
 
 }  // namespace viscon

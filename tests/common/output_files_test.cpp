@@ -59,6 +59,7 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 TEST_F(OutputFilesTest, CommitRenamesEveryFileIntoPlace) {
+  const std::size_t committed = OutputFiles::discardAll();
   {
     OutputFiles out;
     out.add(path("a.json"), "--json");
@@ -69,6 +70,7 @@ TEST_F(OutputFilesTest, CommitRenamesEveryFileIntoPlace) {
     for (const std::string& n : listing()) EXPECT_EQ(n[0], '.') << n;
     out.commit();
   }
+  EXPECT_EQ(OutputFiles::discardAll(), committed + 2);  // what a signal handler reports
   EXPECT_EQ(listing(), (std::vector<std::string>{"a.json", "b.svg"}));
   EXPECT_EQ(contents(path("a.json")), "{}\n");
   EXPECT_EQ(contents(path("b.svg")), "<svg/>");

@@ -51,8 +51,10 @@ class OutputFiles {
 
   std::size_t size() const { return entries_.size(); }
   /// Removes the temporaries of every uncommitted OutputFiles in the process: for a
-  /// command that a signal ends at once. Safe to call from any thread.
-  static void discardAll() noexcept;
+  /// command that a signal ends at once. Safe to call from any thread; waits for a commit
+  /// in progress to finish. Returns how many outputs had been committed in the process
+  /// (so the caller can say whether any were written).
+  static std::size_t discardAll() noexcept;
 
  private:
   struct Entry {
