@@ -1,5 +1,7 @@
 #include "plan_command.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -104,6 +106,7 @@ void writeOutputs(const PlanArgs& args, const Scene& scene, const Plan& plan,
 }  // namespace
 
 int runPlan(const PlanArgs& args) {
+  const auto start = std::chrono::steady_clock::now();  // --timeout counts from here
   OutputFiles outputs;  // checked now, written all or nothing at the end
   if (!args.json.empty()) outputs.add(args.json, "--json");
   if (!args.svg.empty()) outputs.add(args.svg, "--svg");
@@ -127,6 +130,9 @@ int runPlan(const PlanArgs& args) {
   const PlanningProblem problem =
       checkedProblem(scene, args.scene, options.sensing.value_or(scene.planner.sensing));
   setActivity("planning " + scene.name + " (the first level)");
+  // The budget covers reading the scene and building the configuration space as well.
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  options.timeout_s = std::max(1e-3, options.timeout_s - spent);
   const Plan plan = viscon::plan(problem, scene.name, options);
   setActivity("reporting the plan of " + scene.name);
   printPlan(scene, plan);

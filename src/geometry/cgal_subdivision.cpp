@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cfenv>
+#include <chrono>
+#include <list>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -162,6 +164,7 @@ struct Subdivision::Impl {
   std::vector<CurveInfo> curves;
   std::size_t regions = 0;
   SubdivisionMode mode = SubdivisionMode::kFiltered;
+  std::optional<std::chrono::steady_clock::time_point> deadline;  // of build()
 
   std::vector<cg::Point> points;                 // per vertex
   std::vector<Vec2> rounded;                     // per vertex, nearest doubles
@@ -210,6 +213,56 @@ void addRegion(Subdivision::Impl& impl, const PolygonSet& region, int r) {
 
 }  // namespace
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// CGAL's insertion of curves into an empty arrangement (CGAL::insert: the x-monotone
+// pieces, then one surface sweep with the construction visitor), with a visitor that stops
+// the sweep once `deadline` has passed (checked every 256 events). A stopped sweep still
+// completes CGAL's bookkeeping, so nothing leaks; the partial arrangement is discarded and
+// SubdivisionCancelled thrown.
+template <class Arr, class Curve>
+void sweepInto(Arr& arr, const std::vector<Curve>& input,
+               const std::optional<Clock::time_point>& deadline) {
+  using Gt2 = typename Arr::Geometry_traits_2;
+  using Event = CGAL::Arr_construction_event<Gt2, Arr, typename Arr::Allocator>;
+  using Subcurve = CGAL::Arr_construction_subcurve<Gt2, Event, typename Arr::Allocator>;
+  using Helper = typename Arr::Topology_traits::template Construction_helper<Event, Subcurve>;
+  class Visitor : public CGAL::Arr_construction_ss_visitor<Helper, Visitor> {
+   public:
+    using Base = CGAL::Arr_construction_ss_visitor<Helper, Visitor>;
+    Visitor(Arr* a, const std::optional<Clock::time_point>& d) : Base(a), deadline_(d) {}
+    bool after_handle_event(typename Base::Event* e, typename Base::Status_line_iterator it,
+                            bool flag) {
+      const bool done = Base::after_handle_event(e, it, flag);
+      if (deadline_ && !stopped && (++events_ & 255u) == 0 && Clock::now() > *deadline_) {
+        stopped = true;
+        this->stop_sweep();
+      }
+      return done;
+    }
+    bool stopped = false;
+
+   private:
+    const std::optional<Clock::time_point>& deadline_;
+    unsigned events_ = 0;
+  };
+  std::list<typename Gt2::X_monotone_curve_2> xcurves;
+  std::list<typename Gt2::Point_2> points;
+  CGAL::Surface_sweep_2::make_x_monotone(input.begin(), input.end(), std::back_inserter(xcurves),
+                                         std::back_inserter(points), arr.geometry_traits());
+  CGAL::Arr_accessor<Arr> access(arr);
+  access.notify_before_global_change();
+  Visitor visitor(&arr, deadline);
+  CGAL::Surface_sweep_2::Surface_sweep_2<Visitor> sweep(arr.geometry_traits(), &visitor);
+  sweep.sweep(xcurves.begin(), xcurves.end(), points.begin(), points.end());
+  access.notify_after_global_change();
+  if (visitor.stopped) throw SubdivisionCancelled();
+}
+
+}  // namespace
+
 void Subdivision::Impl::build() {
   std::vector<Traits::Curve_2> input;
   input.reserve(curves.size());
@@ -217,12 +270,12 @@ void Subdivision::Impl::build() {
     input.emplace_back(cg::SegmentTraits::Curve_2(curves[i].a, curves[i].b), static_cast<int>(i));
   if (mode == SubdivisionMode::kReference) {
     Arrangement arr;
-    CGAL::insert(arr, input.begin(), input.end());
+    sweepInto(arr, input, deadline);
     flatten(arr);
   } else {
     const cg::SweepTraits traits;
     FilteredArrangement arr(&traits);
-    CGAL::insert(arr, input.begin(), input.end());
+    sweepInto(arr, input, deadline);
     flatten(arr);
   }
 }
@@ -445,11 +498,13 @@ void Subdivision::Impl::flatten(Arr& arr) {
 }
 
 Subdivision::Subdivision(std::span<const PolygonSet> regions,
-                         std::span<const LabeledSegment> segments, SubdivisionMode mode) {
+                         std::span<const LabeledSegment> segments, SubdivisionMode mode,
+                         std::optional<std::chrono::steady_clock::time_point> deadline) {
   if (regions.size() > 32) throw InputError("subdivision: at most 32 regions");
   auto impl = std::make_shared<Impl>();
   impl->regions = regions.size();
   impl->mode = mode;
+  impl->deadline = deadline;
   for (std::size_t r = 0; r < regions.size(); ++r) addRegion(*impl, regions[r], static_cast<int>(r));
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const Segment& s = segments[i].segment;
@@ -465,10 +520,13 @@ Subdivision::Subdivision(std::span<const PolygonSet> regions,
   impl_ = std::move(impl);
 }
 
-Subdivision Subdivision::withRays(std::span<const VertexRay> rays) const {
+Subdivision Subdivision::withRays(
+    std::span<const VertexRay> rays,
+    std::optional<std::chrono::steady_clock::time_point> deadline) const {
   auto impl = std::make_shared<Impl>();
   impl->regions = impl_->regions;
   impl->mode = impl_->mode;
+  impl->deadline = deadline;
   impl->curves = impl_->curves;
   impl->curves.reserve(impl->curves.size() + rays.size());
   for (const VertexRay& ray : rays) {

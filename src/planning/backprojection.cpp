@@ -771,9 +771,14 @@ void Builder::prepare(BackprojectionSetup::Impl& setup) {
     regions.push_back(z.allowed);
   }
   if (regions.size() > 32) throw InputError("backprojection: at most 15 early-firing zones");
-  setup.base.emplace(regions, baseSegments(),
-                     options_.reference_arrangement ? SubdivisionMode::kReference
-                                                    : SubdivisionMode::kFiltered);
+  try {
+    setup.base.emplace(regions, baseSegments(),
+                       options_.reference_arrangement ? SubdivisionMode::kReference
+                                                      : SubdivisionMode::kFiltered,
+                       options_.deadline);
+  } catch (const SubdivisionCancelled&) {
+    throw BackprojectionCancelled();
+  }
   checkDeadline();
 }
 
@@ -786,7 +791,13 @@ Backprojection Builder::run(const BackprojectionSetup::Impl& setup) {
   const Subdivision& base = *setup.base;
   const std::vector<VertexRay> ray_list = rays(base);
   checkDeadline();
-  const Subdivision full = base.withRays(ray_list);
+  const Subdivision full = [&] {
+    try {
+      return base.withRays(ray_list, options_.deadline);
+    } catch (const SubdivisionCancelled&) {
+      throw BackprojectionCancelled();
+    }
+  }();
   checkDeadline();
 
   goal_edge_cache_.assign(full.edgeCount(), 0);

@@ -7,6 +7,7 @@
 // crossing and region predicates with early-firing zones.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "viscon/geometry/subdivision.h"
 #include "viscon/planning/backprojection.h"
 #include "viscon/planning/random_scene.h"
 
@@ -154,6 +156,30 @@ TEST(BackprojectionFiltered, MatchesTheReferenceSweepForCrossingsRegionsAndZones
     region.goal.region = rotated.intersection(left);
     if (!region.goal.region.empty()) expectSame(region);
   }
+}
+
+}  // namespace
+}  // namespace viscon
+
+namespace viscon {
+namespace {
+
+// A deadline stops the arrangement's sweep part way (CGAL's sweep is ended by its visitor,
+// so nothing leaks: the sanitizer build checks that) with SubdivisionCancelled; without one
+// the same input gives the full grid of 150 × 150 crossings.
+TEST(SubdivisionDeadline, StopsTheSweepPartWay) {
+  std::vector<LabeledSegment> grid;
+  for (int i = 0; i < 150; ++i) {
+    const double t = -1.0 + 2.0 * (i + 0.5) / 150.0;
+    grid.push_back({Segment{Vec2(-1.0, t), Vec2(1.0, t + 1e-3)}, 0});
+    grid.push_back({Segment{Vec2(t, -1.0), Vec2(t - 1e-3, 1.0)}, 1});
+  }
+  const auto soon = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+  EXPECT_THROW(Subdivision({}, grid, SubdivisionMode::kFiltered, soon), SubdivisionCancelled);
+  const Subdivision whole({}, grid);
+  EXPECT_EQ(whole.vertexCount(), 4u * 150u + 150u * 150u);
+  const auto past = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  EXPECT_THROW(whole.withRays({}, past), SubdivisionCancelled);
 }
 
 }  // namespace

@@ -2,10 +2,13 @@
 // with index-based access for the classification algorithms that run over its cells.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "viscon/geometry/polygon_set.h"
@@ -29,6 +32,11 @@ struct VertexRay {
   int label = 0;
 };
 
+/// Thrown by Subdivision's construction when its deadline has passed.
+struct SubdivisionCancelled : std::runtime_error {
+  SubdivisionCancelled() : std::runtime_error("subdivision: the deadline passed") {}
+};
+
 /// How a Subdivision computes its arrangement; both give the same exact arrangement.
 /// kFiltered (the default) settles the sweep's exact identities (a point shared by two
 /// curves, a point constructed on a curve) combinatorially and rounds vertices to doubles
@@ -48,12 +56,17 @@ enum class SubdivisionMode { kFiltered, kReference };
 /// numbers are evaluated lazily, without synchronisation).
 class Subdivision {
  public:
-  /// At most 32 regions. Segments must have distinct end points (InputError).
+  /// At most 32 regions. Segments must have distinct end points (InputError). With a
+  /// deadline, the sweep checks the clock every 256 events and throws SubdivisionCancelled
+  /// once it has passed.
   Subdivision(std::span<const PolygonSet> regions, std::span<const LabeledSegment> segments,
-              SubdivisionMode mode = SubdivisionMode::kFiltered);
+              SubdivisionMode mode = SubdivisionMode::kFiltered,
+              std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
   /// The same input plus rays from this subdivision's vertices (a new arrangement, in the
-  /// same mode).
-  Subdivision withRays(std::span<const VertexRay> rays) const;
+  /// same mode; the deadline as for the constructor).
+  Subdivision withRays(std::span<const VertexRay> rays,
+                       std::optional<std::chrono::steady_clock::time_point> deadline =
+                           std::nullopt) const;
 
   std::size_t vertexCount() const;
   std::size_t edgeCount() const;

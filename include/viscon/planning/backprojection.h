@@ -30,8 +30,8 @@ struct BackprojectionOptions {
   /// Build the arrangement with the plain exact sweep (SubdivisionMode::kReference)
   /// instead of the filtered one: the same result, slower; for cross-checks and benchmarks.
   bool reference_arrangement = false;
-  /// Stop with BackprojectionCancelled once this time has passed (checked between the
-  /// construction's phases: the arrangement, the rays, the second arrangement, the cells).
+  /// Stop with BackprojectionCancelled once this time has passed (checked inside both
+  /// arrangements' sweeps, every 256 events, and between the construction's phases).
   std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
