@@ -28,7 +28,7 @@ function(viscon_add_fuzzer name)
   add_test(NAME fuzz_${corpus}_corpus
            COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
                    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-                   sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" -seed=1 -runs=2000 -max_len=8192 -artifact_prefix='${scratch}/' '${scratch}' '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus}'"
+                   sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" -seed=1 -runs=2000 -max_len=8192 -malloc_limit_mb=512 -artifact_prefix='${scratch}/' '${scratch}' '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus}'"
                    $<TARGET_FILE:${name}>)
 endfunction()
 

@@ -5,7 +5,10 @@
 # clang, AddressSanitizer + UBSan, coverage on the readers) in FUZZ_BUILD (default
 # build-asan), configured and built here when missing. New interesting inputs stay in the
 # scratch folders; copy them into fuzz/corpus/ by hand when they are worth keeping. A crash
-# leaves its input in FUZZ_BUILD/fuzz/ and makes the exit status non-zero.
+# leaves its input in FUZZ_BUILD/fuzz/ and makes the exit status non-zero. A single
+# allocation over 512 MB (memory sized by an untrusted number) or 2 GB in all is a crash,
+# and a fuzzer still running two minutes past its time (e.g. symbolizing a huge report) is
+# stopped and fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -21,7 +24,8 @@ trap 'rm -rf "$scratch"' EXIT
 run() {  # run NAME: fuzz one reader, its log in the scratch folder
   mkdir -p "$scratch/$1"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    "$build/fuzz/$1_fuzzer" -max_total_time="$seconds" -max_len=8192 -print_final_stats=1 \
+    timeout $((seconds + 120)) "$build/fuzz/$1_fuzzer" -max_total_time="$seconds" -max_len=8192 \
+    -malloc_limit_mb=512 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/fuzz/$1-" "$scratch/$1" "fuzz/corpus/$1" >"$scratch/$1.log" 2>&1
 }
 report() {  # report NAME STATUS
