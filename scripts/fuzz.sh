@@ -24,7 +24,7 @@ trap 'rm -rf "$scratch"' EXIT
 run() {  # run NAME: fuzz one reader, its log in the scratch folder
   mkdir -p "$scratch/$1"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    timeout $((seconds + 120)) "$build/fuzz/$1_fuzzer" -max_total_time="$seconds" -max_len=8192 \
+    timeout -k 10 $((seconds + 120)) "$build/fuzz/$1_fuzzer" -max_total_time="$seconds" -max_len=8192 \
     -malloc_limit_mb=512 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/fuzz/$1-" "$scratch/$1" "fuzz/corpus/$1" >"$scratch/$1.log" 2>&1
 }
