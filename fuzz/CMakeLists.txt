@@ -11,7 +11,10 @@ endif()
 target_compile_options(viscon_common PRIVATE -fsanitize=fuzzer-no-link)
 target_compile_options(viscon_scene PRIVATE -fsanitize=fuzzer-no-link)
 target_compile_options(viscon_io PRIVATE -fsanitize=fuzzer-no-link)
-set_property(SOURCE task_reader.cpp servo_task.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/src/servo
+# (Absolute paths: relative ones would name files of this folder.)
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/servo/task_reader.cpp
+                    ${PROJECT_SOURCE_DIR}/src/servo/servo_task.cpp
+             DIRECTORY ${PROJECT_SOURCE_DIR}/src/servo
              APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 
 # viscon_add_fuzzer(NAME LIBS t...): fuzz/NAME.cpp, its corpus fuzz/corpus/<NAME less
