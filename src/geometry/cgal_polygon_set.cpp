@@ -347,6 +347,33 @@ std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> con
   return out;
 }
 
+namespace {
+
+// Is c strictly outside the set bounded by `edges`: off every edge and outside by the
+// even-odd rule? (A point on the boundary is not.)
+bool strictlyOutside(const std::vector<RingEdge>& edges, const cg::Point& c) {
+  const CGAL::Bbox_2 box = c.bbox();
+  for (const RingEdge& e : edges)
+    if (CGAL::do_overlap(box, e.box) && CGAL::orientation(e.a, e.b, c) == CGAL::COLLINEAR &&
+        CGAL::collinear_are_ordered_along_line(e.a, c, e.b))
+      return false;
+  return !insideByParity(edges, c);
+}
+
+}  // namespace
+
+bool PolygonSet::containsSet(const PolygonSet& other) const {
+  if (other.impl_->set.is_empty()) return true;
+  if (impl_->set.is_empty()) return false;
+  const std::vector<RingEdge> edges = ringEdges(impl_->set);
+  for (const cg::PolygonWithHoles& p : pieces(other.impl_->set))
+    for (auto v = p.outer_boundary().vertices_begin(); v != p.outer_boundary().vertices_end(); ++v)
+      if (strictlyOutside(edges, *v)) return false;
+  cg::Set rest = other.impl_->set;
+  rest.difference(impl_->set);
+  return rest.is_empty();
+}
+
 bool PolygonSet::overlaps(const PolygonSet& other) const {
   return !intersection(other).empty();
 }

@@ -685,7 +685,7 @@ bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
       if (std::none_of(o.good_vertices.begin(), o.good_vertices.end(),
                        [&](const Vec2& w) { return (v - w).norm() <= tol; }))
         return false;
-    return n.step.preimage.difference(o.step.preimage).empty();
+    return o.step.preimage.containsSet(n.step.preimage);
   };
   for (const Node& o : nodes_)
     if (covers(o)) return true;

@@ -295,6 +295,20 @@ TEST(PolygonSet, ContainsConvexMatchesDifference) {
   EXPECT_LT(inside, 380);
   EXPECT_EQ(set.containsConvex({ptrs.data() + polygons.size() - 4, 4}),
             (std::vector<char>{1, 1, 1, 0}));
+  // containsSet on unions of two of them (not convex, some with pieces apart), and on the
+  // set's own pieces, against the difference.
+  int contained = 0;
+  for (std::size_t i = 0; i + 1 < polygons.size(); i += 2) {
+    const PolygonSet u = PolygonSet(polygons[i]).unionWith(PolygonSet(polygons[i + 1]));
+    const bool want = u.difference(set).empty();
+    contained += want;
+    EXPECT_EQ(set.containsSet(u), want) << "union " << i;
+    EXPECT_EQ(u.containsSet(set), set.difference(u).empty()) << "union " << i;
+  }
+  EXPECT_GT(contained, 5);
+  EXPECT_TRUE(set.containsSet(set));
+  EXPECT_TRUE(set.containsSet(PolygonSet()));
+  EXPECT_FALSE(PolygonSet().containsSet(set));
   const Polygon notch({{0, 0}, {2, 0}, {1, 0.5}, {2, 1}, {0, 1}});
   const Polygon* bad = &notch;
   EXPECT_THROW(set.containsConvex({&bad, 1}), InputError);

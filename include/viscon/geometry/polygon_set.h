@@ -78,6 +78,10 @@ class PolygonSet {
   /// it) and an interior point of it lies in the set. InputError if a polygon is not
   /// convex.
   std::vector<char> containsConvex(std::span<const Polygon* const> convex) const;
+  /// Exact: does this closed set contain the closed set `other` (other − this is empty)?
+  /// A vertex of `other` strictly outside this set answers no at once (exact predicates,
+  /// no constructions); otherwise the Boolean difference decides.
+  bool containsSet(const PolygonSet& other) const;
   /// Exact: does this set share interior points with `other`?
   bool overlaps(const PolygonSet& other) const;
 
