@@ -156,7 +156,12 @@ SimulationResult ServoSimulation::run(ServoLaw& law, const JointVector& q0) cons
       const Vec2 xy(image.image.xi, image.image.xj);
       if (image.ok() && camera_.onSensor(xy)) {
         Vec2 uv = camera_.toPixel(xy);
-        if (options_.noise_px > 0) uv += options_.noise_px * Vec2(noise(rng), noise(rng));
+        if (options_.noise_px > 0) {
+          // One draw per statement (argument order is unspecified; GCC's v, u kept).
+          const double dv = noise(rng);
+          const double du = noise(rng);
+          uv += options_.noise_px * Vec2(du, dv);
+        }
         if (options_.quantisation_px > 0)
           uv = (uv / options_.quantisation_px).array().round() * options_.quantisation_px;
         m.valid = true;
