@@ -13,38 +13,44 @@
 
 namespace viscon::app {
 
+namespace {
+
+// The world `name` asks for (auto: physics when offscreen rendering works, else kinematic
+// with a note saying why).
+ServoWorld chooseWorld(const std::string& name) {
+  std::string why;
+  if (name == "physics") {
+    if (!physics::offscreenAvailable(&why))
+      throw InputError("--world physics: offscreen rendering is unavailable: " + why);
+    return ServoWorld::kPhysics;
+  }
+  if (name == "kinematic") return ServoWorld::kKinematic;
+  if (name != "auto")
+    throw InputError("--world: unknown world '" + name + "' (expected auto, physics or kinematic)");
+  if (physics::offscreenAvailable(&why)) return ServoWorld::kPhysics;
+  std::fprintf(stderr,
+               "viscon: note: offscreen rendering is unavailable (%s); running the kinematic "
+               "world instead\n",
+               why.c_str());
+  return ServoWorld::kKinematic;
+}
+
+}  // namespace
+
 int runServo(const ServoArgs& args) {
   if (args.frame_every < 1) throw InputError("--frame-every: expected a positive number");
+  ServoRunOptions options;
+  options.world = chooseWorld(args.world);
+  const bool frames = !args.frames.empty() && options.world == ServoWorld::kPhysics;
+  if (!args.frames.empty() && !frames)
+    std::fprintf(stderr, "viscon: note: --frames needs the physics world; no frames written\n");
   OutputFiles outputs;  // checked now, written all or nothing at the end
   if (!args.json.empty()) outputs.add(args.json, "--json");
-  if (!args.frames.empty()) outputs.addFolder(args.frames, "--frames");
+  if (frames) outputs.addFolder(args.frames, "--frames");
   outputs.refuseInput(args.task, "the task");
   setActivity("reading " + args.task);
   const ServoTask task = readServoTask(args.task);
-
-  ServoRunOptions options;
-  std::string why;
-  if (args.world == "physics") {
-    options.world = ServoWorld::kPhysics;
-    if (!physics::offscreenAvailable(&why))
-      throw InputError("--world physics: offscreen rendering is unavailable: " + why);
-  } else if (args.world == "kinematic") {
-    options.world = ServoWorld::kKinematic;
-  } else if (args.world == "auto") {
-    options.world =
-        physics::offscreenAvailable(&why) ? ServoWorld::kPhysics : ServoWorld::kKinematic;
-    if (options.world == ServoWorld::kKinematic)
-      std::fprintf(stderr,
-                   "viscon: note: offscreen rendering is unavailable (%s); running the "
-                   "kinematic world instead\n",
-                   why.c_str());
-  } else {
-    throw InputError("--world: unknown world '" + args.world +
-                     "' (expected auto, physics or kinematic)");
-  }
-  if (!args.frames.empty()) {
-    if (options.world != ServoWorld::kPhysics)
-      std::fprintf(stderr, "viscon: note: --frames needs the physics world; no frames written\n");
+  if (frames) {
     const std::string staged = outputs.temporary(args.frames);
     options.on_frame = [&, staged](const ServoFrameOut& f) {
       if (f.index % args.frame_every != 0) return;
