@@ -4,9 +4,12 @@
 // once, and every yaml-cpp exception becomes an InputError naming the file and line.
 #pragma once
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <map>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -71,23 +74,76 @@ class KeyCheck {
 
 }  // namespace detail
 
+namespace detail {
+
+// Notes where the first content (a scalar, alias, sequence or map) of the documents it is
+// handed begins; empty documents leave it unset.
+class ContentMark : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    note(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnMapEnd() override {}
+  std::optional<YAML::Mark> content;
+
+ private:
+  void note(const YAML::Mark& m) {
+    if (!content) content = m;
+  }
+};
+
+// Throws when the text holds a document with content after the first. Walks the events
+// only (no nodes), and at most kMaxDocuments documents: yaml-cpp 0.7 reports documents
+// without end after a top-level flow collection followed by a comma ("[1],"), which
+// YAML::LoadAll collects until memory runs out.
+inline void refuseSecondDocument(const std::string& text, const std::string& source) {
+  constexpr int kMaxDocuments = 1000;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  ContentMark first;
+  if (!parser.HandleNextDocument(first)) return;
+  for (int k = 1;; ++k) {
+    ContentMark later;
+    if (!parser.HandleNextDocument(later)) return;
+    if (later.content)
+      throw InputError(where(source, *later.content) +
+                       ": a second YAML document (after '---'); expected one document per file");
+    if (k >= kMaxDocuments)
+      throw InputError(source + ": YAML syntax error: text after the document's top-level "
+                       "value (a flow collection followed by ','?); expected one document");
+  }
+}
+
+}  // namespace detail
+
 /// Parses `text` as exactly one YAML document (a null node when the text holds none) and
 /// checks its keys. Throws InputError "SOURCE:LINE:COL: problem" for a syntax error, a
 /// second document, a key that is not a plain name, or a key given twice in one mapping.
 inline YAML::Node loadDocument(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    detail::refuseSecondDocument(text, source);
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(where(source, e.mark) + ": YAML syntax error: " + e.msg);
   }
-  for (std::size_t i = 1; i < docs.size(); ++i)
-    if (docs[i] && !docs[i].IsNull())
-      throw InputError(where(source, docs[i].Mark()) +
-                       ": a second YAML document (after '---'); expected one document per file");
-  if (docs.empty()) return YAML::Node();
-  detail::KeyCheck(source).walk(docs[0], "", 0);
-  return docs[0];
+  if (!doc) return YAML::Node();
+  detail::KeyCheck(source).walk(doc, "", 0);
+  return doc;
 }
 
 }  // namespace viscon::yaml

@@ -202,6 +202,13 @@ TEST(SceneReader, OneDocumentPerFileAndPlainKeysOnly) {
   EXPECT_THAT(errorOf(t + "? [a, b]\n: 1\n"), HasSubstr("a key that is not a plain name"));
   EXPECT_THAT(errorOf(mutate("friction: 0.0", "{friction: 1}: 0.0")),
               HasSubstr("uncertainty: a key that is not a plain name"));
+  // A top-level flow collection followed by a comma: yaml-cpp reports empty documents
+  // without end after it (found by the fuzzer, fuzz/corpus/scene_reader/); a bounded
+  // syntax error, never an allocation without bound.
+  for (const char* text : {"[1],", "{a: 1}, [2]", "[0.05, 0.4], [0.05, 0.2],\n robot: 1\n)a"})
+    EXPECT_THAT(errorOf(text), HasSubstr("YAML syntax error: text after the document's "
+                                         "top-level value"))
+        << text;
 }
 
 TEST(SceneReader, CoordinatesWhoseDifferencesCouldOverflowAreRejectedByKey) {
