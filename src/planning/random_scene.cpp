@@ -204,14 +204,19 @@ RandomScene generateScene(std::size_t edges, std::uint64_t seed,
   for (std::size_t i = 0; i < m; ++i) {
     const double r = cell * draw.uniform(options.min_radius, options.max_radius);
     const double keep = r + kCellMargin * cell;  // centre to cell side (or bounds), at least
+    // The draws in sequence, y before x (the order GCC gave the unsequenced arguments these
+    // scenes were first generated with), so that every compiler makes the same scene.
     Vec2 centre;
     if (options.overlapping) {
-      centre = Vec2(draw.uniform(keep, bounds.width() - keep),
-                    draw.uniform(keep, bounds.height() - keep));
+      const double y = draw.uniform(keep, bounds.height() - keep);
+      const double x = draw.uniform(keep, bounds.width() - keep);
+      centre = Vec2(x, y);
     } else {
       const double slack = 0.5 * cell - keep;
       const Vec2 middle((slots[i] % nx + 0.5) * cell, (slots[i] / nx + 0.5) * cell);
-      centre = middle + Vec2(draw.uniform(-slack, slack), draw.uniform(-slack, slack));
+      const double dy = draw.uniform(-slack, slack);
+      const double dx = draw.uniform(-slack, slack);
+      centre = middle + Vec2(dx, dy);
     }
     const bool convex = counts[i] == 3 || draw.chance(options.convex_fraction);
     obstacles.push_back(randomObstacle(centre, r, counts[i], convex, draw, snap));

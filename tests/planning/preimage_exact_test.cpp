@@ -198,7 +198,8 @@ std::vector<StartPoint> sampleRegion(const PolygonSet& region, double diagonal, 
   for (const StartPoint& p : points) near += std::string(p.where) == "near boundary";
   const int area_points = std::max(1500, kMinPoints - near);
   for (int got = 0, tries = 0; got < area_points && tries < 200 * area_points; ++tries) {
-    const Vec2 p(ux(rng), uy(rng));
+    const double y = uy(rng);  // in sequence (y first, as GCC ordered the arguments)
+    const Vec2 p(ux(rng), y);
     const Containment at = region.locate(p);
     if (at == Containment::kOutside) continue;
     points.push_back({p, std::nullopt, at == Containment::kBoundary ? "boundary" : "area"});
