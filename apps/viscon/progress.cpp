@@ -24,15 +24,19 @@ std::string duration(double s) {
     std::snprintf(buf, sizeof buf, "%.0f s", s);
   else if (s < 3600)
     std::snprintf(buf, sizeof buf, "%d min %02d s", int(s / 60), int(s) % 60);
-  else
+  else if (s < 360000)
     std::snprintf(buf, sizeof buf, "%d h %02d min", int(s / 3600), int(s / 60) % 60);
+  else
+    return "more than 100 h";
   return buf;
 }
 
 }  // namespace
 
 std::string etaText(double elapsed_s, double fraction) {
-  if (!(fraction > 0.001) || !(elapsed_s > 0.5) || fraction >= 1.0) return "";
+  // Any work done after half a second gives an estimate, however early (a run of 10^8
+  // trials may be at 0.02 % after its first 5 s).
+  if (!(fraction > 0.0) || !(elapsed_s > 0.5) || fraction >= 1.0) return "";
   return "about " + duration(elapsed_s * (1.0 - fraction) / fraction) + " left";
 }
 
