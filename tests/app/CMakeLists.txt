@@ -263,9 +263,10 @@ viscon_app_error(simulate_physics_too_wide 2 "camera.pixels: 16777216; rendered 
                  --trials 1 --seed 1 --world physics)
 # --timeout T ends `plan` within T + 1 s of wall clock on a scene whose backprojections each
 # take longer than T (the deadline is checked inside the arrangements' sweeps). A
-# sanitizer build is several times slower in every phase, so it gets a wider margin.
+# sanitizer build is several times slower in every phase (reading the scene and building its
+# C-space alone take seconds there), so it only checks that the run ends, with a wide margin.
 if(VISCON_SANITIZE)
-  set(timeout_slack 6)
+  set(timeout_slack 20)
 else()
   set(timeout_slack 1)
 endif()
