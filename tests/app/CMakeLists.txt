@@ -262,16 +262,10 @@ viscon_app_error(simulate_physics_too_wide 2 "camera.pixels: 16777216; rendered 
                  simulate ${data}/scene_wide_camera.yaml --plan ${sim_data}/fig3_vision.json
                  --trials 1 --seed 1 --world physics)
 # --timeout T ends `plan` within T + 1 s of wall clock on a scene whose backprojections each
-# take longer than T (the deadline is checked inside the arrangements' sweeps). A
-# sanitizer build is several times slower in every phase (reading the scene and building its
-# C-space alone take seconds there), so it only checks that the run ends, with a wide margin.
-if(VISCON_SANITIZE)
-  set(timeout_slack 20)
-else()
-  set(timeout_slack 1)
-endif()
+# take longer than T (the deadline is checked inside the arrangements' sweeps). A wall-clock
+# check: `make asan` skips it (the sanitizers stretch reading that scene to minutes).
 add_test(NAME app_plan_timeout_large_scene
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_timeout.sh ${viscon_exe}
-         ${CMAKE_CURRENT_BINARY_DIR}/timeout 3 ${timeout_slack})
+         ${CMAKE_CURRENT_BINARY_DIR}/timeout 3 1)
 set_tests_properties(app_plan_timeout_large_scene PROPERTIES TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "within the budget")
