@@ -88,7 +88,7 @@ PolygonSet PolygonSet::eroded(double r, int sides) const {
   if (std::min(box.width(), box.height()) + 2.0 * slack < 2.0 * r) return PolygonSet();
   const cg::Polygon reflected = circumscribedDisc(r, sides, true);
   const double reach = 2.0 * r / std::cos(std::numbers::pi / sides);
-  const PolygonSet outside = complement(boundingBox().expanded(reach));
+  const PolygonSet outside = complement(box.expanded(reach));
   cg::Set grown = sumSet(outside.impl().set, reflected);
   cg::Set set = impl_->set;
   set.difference(grown);

@@ -103,6 +103,16 @@ struct CellGraph {
 
 struct VertexStar;
 
+// An arrangement built under the options' deadline: its cancellation is the backprojection's.
+template <class Build>
+Subdivision underDeadline(Build build) {
+  try {
+    return build();
+  } catch (const SubdivisionCancelled&) {
+    throw BackprojectionCancelled();
+  }
+}
+
 }  // namespace
 
 // The direction-independent first pass and what it was built from.
@@ -771,14 +781,12 @@ void Builder::prepare(BackprojectionSetup::Impl& setup) {
     regions.push_back(z.allowed);
   }
   if (regions.size() > 32) throw InputError("backprojection: at most 15 early-firing zones");
-  try {
-    setup.base.emplace(regions, baseSegments(),
+  setup.base = underDeadline([&] {
+    return Subdivision(regions, baseSegments(),
                        options_.reference_arrangement ? SubdivisionMode::kReference
                                                       : SubdivisionMode::kFiltered,
                        options_.deadline);
-  } catch (const SubdivisionCancelled&) {
-    throw BackprojectionCancelled();
-  }
+  });
   checkDeadline();
 }
 
@@ -791,13 +799,8 @@ Backprojection Builder::run(const BackprojectionSetup::Impl& setup) {
   const Subdivision& base = *setup.base;
   const std::vector<VertexRay> ray_list = rays(base);
   checkDeadline();
-  const Subdivision full = [&] {
-    try {
-      return base.withRays(ray_list, options_.deadline);
-    } catch (const SubdivisionCancelled&) {
-      throw BackprojectionCancelled();
-    }
-  }();
+  const Subdivision full =
+      underDeadline([&] { return base.withRays(ray_list, options_.deadline); });
   checkDeadline();
 
   goal_edge_cache_.assign(full.edgeCount(), 0);
