@@ -16,6 +16,10 @@ option(VISCON_BUILD_APPS "Build the viscon command-line tool" ON)
 option(VISCON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VISCON_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 option(VISCON_TCMALLOC "Link viscon's executables with tcmalloc (gperftools) when found" ON)
+# The Python module (python/, docs/python.md), built when Python 3 and pybind11 are found.
+# Not in sanitizer builds: an instrumented extension cannot load into an uninstrumented
+# interpreter.
+option(VISCON_PYTHON "Build the Python module viscon when Python 3 and pybind11 are found" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VisconModule)
@@ -70,6 +74,10 @@ endif()
 
 if(VISCON_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(VISCON_PYTHON AND NOT VISCON_SANITIZE)
+  add_subdirectory(python)
 endif()
 
 if(VISCON_FUZZ)

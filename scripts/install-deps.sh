@@ -18,6 +18,8 @@ packages=(
   libmujoco-dev libqhull-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev googletest libgmock-dev libbenchmark-dev
   chromium
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
+  python3-distributed slurm-wlm munge
 )
 
 missing=()
