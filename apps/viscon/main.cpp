@@ -15,6 +15,7 @@
 #include "render_command.h"
 #include "servo_command.h"
 #include "simulate_command.h"
+#include "sweep_command.h"
 #include "validate_command.h"
 #include "viscon/common/error.h"
 #include "viscon/io/scene_reader.h"
@@ -180,6 +181,28 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   servo->add_flag("-q,--quiet", servo_args.quiet, "Print only the outcome line");
 
+  SweepArgs sweep_args;
+  SweepMergeArgs merge_args;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a parameter sweep (docs/SWEEP_FORMAT.md): every case (scene x grid of "
+               "overrides x sensing) planned, and found plans simulated in seeded model-world "
+               "trials; one shard of the cases per run, written to DIR/shard-I-of-N.jsonl after "
+               "each case, so that a run that stops resumes where it was. Exit 0 when the "
+               "shard is done, 2 on bad input, 130 when interrupted (finished cases kept).");
+  sweep->add_option("SPEC", sweep_args.spec, "Sweep file (YAML)");
+  sweep->add_option("--shard", sweep_args.shard,
+                    "i/N: run the cases c with c mod N = i (0 <= i < N <= 100000)")
+      ->capture_default_str();
+  sweep->add_option("--out", sweep_args.out, "Folder of the shard files (created if missing)");
+  addIntegerOption(sweep, "--threads", sweep_args.threads, 0, SimulateArgs::kMaxThreads,
+                   "Monte Carlo worker threads (0: one per core)");
+  sweep->add_flag("-q,--quiet", sweep_args.quiet, "No progress on stderr");
+  sweep->require_subcommand(0, 1);
+  CLI::App* merge = sweep->add_subcommand(
+      "merge", "Join the shard files in DIR into DIR/table.csv and DIR/table.json, one row per "
+               "case. Exit 0 when written, 2 when a case is missing or the files are bad.");
+  merge->add_option("DIR", merge_args.dir, "The --out folder of the sweep")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -214,6 +237,12 @@ int main(int argc, char** argv) {
       return runSimulate(sim_args);
     }
     if (*servo) return runServo(servo_args);
+    if (*merge) return runSweepMerge(merge_args);
+    if (*sweep) {
+      if (sweep_args.spec.empty() || sweep_args.out.empty())
+        throw viscon::InputError("sweep: expected SPEC and --out DIR (or `sweep merge DIR`)");
+      return runSweep(sweep_args);
+    }
     if (*validate) return runValidate(validate_args);
     std::fputs(app.help().c_str(), stdout);
     return kExitOk;

@@ -269,3 +269,8 @@ add_test(NAME app_plan_timeout_large_scene
          ${CMAKE_CURRENT_BINARY_DIR}/timeout 3 1)
 set_tests_properties(app_plan_timeout_large_scene PROPERTIES TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "within the budget")
+# `viscon sweep` and `viscon sweep merge`: shards against the unsharded run, resume, SIGINT,
+# a record against `viscon plan` + `viscon simulate`, and bad input.
+add_test(NAME app_sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh ${viscon_exe}
+         ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+set_tests_properties(app_sweep PROPERTIES TIMEOUT 300)
