@@ -28,7 +28,7 @@ set_target_properties(viscon_python PROPERTIES OUTPUT_NAME _viscon
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(viscon_python PRIVATE src ${PROJECT_SOURCE_DIR}/apps/viscon)
 target_link_libraries(viscon_python PRIVATE viscon::viscon viscon_build_flags)
-set(package_files __init__.py)
+set(package_files __init__.py sweep_dask.py)
 foreach(f ${package_files})
   configure_file(viscon/${f} ${package_dir}/${f} COPYONLY)
 endforeach()

@@ -12,7 +12,7 @@ set(python_test_env
     PYTHONDONTWRITEBYTECODE=1
     VISCON_EXE=$<TARGET_FILE:viscon_app>
     VISCON_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-foreach(name scene plan simulate errors threads)
+foreach(name scene plan simulate errors threads sweep_dask)
   add_test(NAME python_${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
