@@ -7,13 +7,13 @@ viscon_add_module(geometry
   SOURCES geometry/predicates.cpp geometry/box.cpp geometry/polygon.cpp
           geometry/polygon_with_holes.cpp geometry/ray_shooting.cpp geometry/cspace.cpp
           geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
-          geometry/cgal_subdivision.cpp
+          geometry/cgal_subdivision.cpp geometry/ray_insertion.cpp
   PUBLIC_DEPS viscon::common PRIVATE_DEPS CGAL::CGAL)
 # GCC 12 reports a false -Wmaybe-uninitialized inside CGAL's Epic_converter once inlined
 # (clang has no such option).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
-                              geometry/cgal_subdivision.cpp
+                              geometry/cgal_subdivision.cpp geometry/ray_insertion.cpp
                               PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 # CGAL single-threaded: its lazy-exact numbers then skip the std::call_once (and the
@@ -21,13 +21,13 @@ endif()
 # planning time. viscon's exact geometry therefore runs on one thread at a time
 # (include/viscon/geometry/polygon_set.h); the parallel Monte Carlo trials use doubles only.
 set_property(SOURCE geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
-                    geometry/cgal_subdivision.cpp
+                    geometry/cgal_subdivision.cpp geometry/ray_insertion.cpp
              APPEND PROPERTY COMPILE_DEFINITIONS CGAL_HAS_NO_THREADS)
 if(VISCON_SANITIZE)
   # CGAL's arrangement iterators static_cast DCEL records to their derived types, which
   # UBSan's vptr check flags inside CGAL's headers; every other check stays on.
   set_property(SOURCE geometry/cgal_polygon_set.cpp geometry/cgal_minkowski.cpp
-                      geometry/cgal_subdivision.cpp
+                      geometry/cgal_subdivision.cpp geometry/ray_insertion.cpp
                APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 viscon_add_module(camera SOURCES camera/sensor.cpp camera/camera.cpp camera/camera2d.cpp

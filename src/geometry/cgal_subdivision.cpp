@@ -18,14 +18,22 @@
 
 #include "cgal_bridge.h"
 #include "cgal_sweep_traits.h"
+#include "subdivision_impl.h"
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/geometry/subdivision.h"
 
 namespace viscon {
 
+using subdivision_detail::CurveInfo;
+
+bool subdivision_detail::isDoublePoint(const cg::Point& p) {
+  return cg::SweepTraits::isDoublePoint(p);
+}
+
 namespace {
 
+using subdivision_detail::isDoublePoint;
 using Traits = cg::CurveTraits;
 // The reference sweep (plain exact kernel) and the filtered one (cgal_sweep_traits.h).
 using Arrangement = CGAL::Arrangement_2<Traits, CGAL::Arr_extended_dcel<Traits, int, int, int>>;
@@ -34,21 +42,6 @@ using FilteredArrangement =
 using Vector = cg::Kernel::Vector_2;
 constexpr double kUnit = 1.1102230246251565e-16;  // 2^-53
 
-// One input curve: a region boundary piece (region on the left of a → b) or a labelled
-// segment. Curves are identified in the arrangement by their index here.
-struct CurveInfo {
-  bool region = false;
-  int id = 0;  // region index or label
-  cg::Point a, b;
-  // The supporting line in doubles, when it has such a description: through the double
-  // points from and to (kSegment), or through from along the double direction to (kRay,
-  // exact: a ray's end is from + length · to). For the intersections' intervals.
-  enum Line : char { kNone, kSegment, kRay } line = kNone;
-  Vec2 from = Vec2::Zero(), to = Vec2::Zero();
-  double length = 0.0;  // kRay: b = from + length · to
-};
-
-bool isDoublePoint(const cg::Point& p) { return cg::SweepTraits::isDoublePoint(p); }
 Vec2 doublesOf(const cg::Point& p) {
   const auto& a = CGAL::approx(p);
   return Vec2(a.x().inf(), a.y().inf());
@@ -131,14 +124,10 @@ double towardZero(long double v) {
   return d + 0.0;  // no −0
 }
 
-// The exact intersection of two curves' supporting lines rounded toward zero, when the
-// extended-precision enclosure decides it: the rounding is monotone, so if both ends of an
-// enclosure round to the same double, so does the exact value. False when the lines may be
-// parallel or a coordinate lies too close to a double.
-// c2 null: the end of the ray c1. Each coordinate is decided on its own (x_known, y_known
-// are set, x and y written, for the ones that are).
-bool roundedMeet(const CurveInfo& c1, const CurveInfo* c2, double& out_x, double& out_y,
-                 bool& x_known, bool& y_known) {
+}  // namespace
+
+bool subdivision_detail::roundedMeet(const CurveInfo& c1, const CurveInfo* c2, double& out_x,
+                                     double& out_y, bool& x_known, bool& y_known) {
   if (c1.line == CurveInfo::kNone || (c2 && c2->line == CurveInfo::kNone)) return false;
   Wide x, y;
   const int mode = std::fegetround();
@@ -158,42 +147,17 @@ bool roundedMeet(const CurveInfo& c1, const CurveInfo* c2, double& out_x, double
   return true;
 }
 
-}  // namespace
-
-struct Subdivision::Impl {
-  std::vector<CurveInfo> curves;
-  std::size_t regions = 0;
-  SubdivisionMode mode = SubdivisionMode::kFiltered;
-  std::optional<std::chrono::steady_clock::time_point> deadline;  // of build()
-
-  std::vector<cg::Point> points;                 // per vertex
-  std::vector<Vec2> rounded;                     // per vertex, nearest doubles
-  std::vector<std::uint32_t> vertex_start, vertex_out;  // CSR: outgoing, CCW
-  std::vector<std::uint32_t> vertex_regions;     // bit r: in closed region r
-
-  std::vector<std::uint32_t> he_source, he_target, he_face, he_next;  // per half-edge
-  std::vector<std::uint32_t> edge_curve;  // per edge: one input curve that contains it
-  std::vector<std::int8_t> edge_along;     // +1: half-edge 2e runs along that curve, −1 against
-
-  // The exact direction of half-edge h up to a positive factor, from the double
-  // description of its curve (see CurveInfo::line); false when it has none.
-  bool exactDirection(std::size_t h, mpq_class& x, mpq_class& y) const;
-  std::vector<std::uint32_t> edge_label_start;  // CSR over edges
-  std::vector<int> edge_labels;
-  std::vector<std::int8_t> region_side;  // edges × regions
-  std::vector<std::uint32_t> edge_regions;  // bit r: edge in closed region r
-
-  std::vector<std::uint32_t> face_regions;
-  std::vector<char> face_unbounded;
-  std::vector<std::uint32_t> face_start, face_he;  // CSR
-
-  void build();
-  template <class Arr>
-  void flatten(Arr& arr);
-  template <class Vertex>
-  Vec2 filteredDoubles(const Vertex& v, const std::vector<double>& vertical_x,
-                       const std::vector<double>& horizontal_y) const;
-};
+CurveInfo subdivision_detail::rayCurve(const cg::Point& p, const VertexRay& ray) {
+  const Vector d(ray.direction.x(), ray.direction.y());
+  CurveInfo c{false, ray.label, p, p + d * cg::Kernel::FT(ray.length)};
+  if (isDoublePoint(p)) {
+    c.line = CurveInfo::kRay;
+    c.from = doublesOf(p);
+    c.to = ray.direction;
+    c.length = ray.length;
+  }
+  return c;
+}
 
 namespace {
 
@@ -341,6 +305,8 @@ void Subdivision::Impl::flatten(Arr& arr) {
   // Number the cells.
   int index = 0;
   points.clear();
+  deferred.clear();
+  meets.clear();
   points.reserve(arr.number_of_vertices());
   rounded.clear();
   rounded.reserve(arr.number_of_vertices());
@@ -432,6 +398,20 @@ void Subdivision::Impl::flatten(Arr& arr) {
   }
   for (std::size_t e = 0; e < edges; ++e) edge_label_start[e + 1] += edge_label_start[e];
 
+  face_unbounded.assign(faces, 0);
+  std::size_t outer = faces;
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    if (f->is_unbounded()) {
+      face_unbounded[static_cast<std::size_t>(f->data())] = 1;
+      outer = static_cast<std::size_t>(f->data());
+    }
+  }
+  VISCON_CHECK(outer < faces, "subdivision without an unbounded face");
+  finishCells(faces, outer);
+}
+
+void Subdivision::Impl::finishCells(std::size_t faces, std::size_t outer) {
+  const std::size_t edges = he_source.size() / 2;
   // Faces: their half-edges.
   face_start.assign(faces + 1, 0);
   for (std::size_t h = 0; h < 2 * edges; ++h) ++face_start[he_face[h] + 1];
@@ -442,15 +422,6 @@ void Subdivision::Impl::flatten(Arr& arr) {
     for (std::size_t h = 0; h < 2 * edges; ++h)
       face_he[fill[he_face[h]]++] = static_cast<std::uint32_t>(h);
   }
-  face_unbounded.assign(faces, 0);
-  std::size_t outer = faces;
-  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
-    if (f->is_unbounded()) {
-      face_unbounded[static_cast<std::size_t>(f->data())] = 1;
-      outer = static_cast<std::size_t>(f->data());
-    }
-  }
-  VISCON_CHECK(outer < faces, "subdivision without an unbounded face");
 
   // Region membership of faces: breadth-first from the unbounded face (outside every
   // bounded region); crossing a boundary edge of region r enters or leaves r.
@@ -491,8 +462,8 @@ void Subdivision::Impl::flatten(Arr& arr) {
       if (region_side[e * regions + r] != 0) mask |= (1u << r);
     edge_regions[e] = mask;
   }
-  vertex_regions.assign(points.size(), 0);
-  for (std::size_t v = 0; v < points.size(); ++v)
+  vertex_regions.assign(vertexCount(), 0);
+  for (std::size_t v = 0; v < vertexCount(); ++v)
     for (std::uint32_t k = vertex_start[v]; k < vertex_start[v + 1]; ++k)
       vertex_regions[v] |= edge_regions[vertex_out[k] / 2];
 }
@@ -530,27 +501,20 @@ Subdivision Subdivision::withRays(
   impl->curves = impl_->curves;
   impl->curves.reserve(impl->curves.size() + rays.size());
   for (const VertexRay& ray : rays) {
-    if (ray.vertex >= impl_->points.size()) throw InputError("subdivision ray: no such vertex");
+    if (ray.vertex >= impl_->vertexCount()) throw InputError("subdivision ray: no such vertex");
     requireFinite(ray.direction, "subdivision ray direction");
     if (!(ray.length > 0.0) || !std::isfinite(ray.length) || ray.direction.norm() == 0.0)
       throw InputError("subdivision ray: needs a positive length and a non-zero direction");
     if (ray.label < 0) throw InputError("subdivision: ray labels must be >= 0");
-    const cg::Point& p = impl_->points[ray.vertex];
-    const Vector d(ray.direction.x(), ray.direction.y());
-    CurveInfo c{false, ray.label, p, p + d * cg::Kernel::FT(ray.length)};
-    if (isDoublePoint(p)) {
-      c.line = CurveInfo::kRay;
-      c.from = doublesOf(p);
-      c.to = ray.direction;
-      c.length = ray.length;
-    }
-    impl->curves.push_back(std::move(c));
+    impl->curves.push_back(subdivision_detail::rayCurve(impl_->exactPoint(ray.vertex), ray));
   }
-  impl->build();
+  impl->inserted = impl->mode == SubdivisionMode::kFiltered && impl->insertRays(*impl_, rays);
+  if (!impl->inserted) impl->build();
   return Subdivision(std::shared_ptr<const Impl>(std::move(impl)));
 }
 
-std::size_t Subdivision::vertexCount() const { return impl_->points.size(); }
+bool Subdivision::raysInserted() const { return impl_->inserted; }
+std::size_t Subdivision::vertexCount() const { return impl_->vertexCount(); }
 std::size_t Subdivision::edgeCount() const { return impl_->he_source.size() / 2; }
 std::size_t Subdivision::faceCount() const { return impl_->face_unbounded.size(); }
 std::size_t Subdivision::regionCount() const { return impl_->regions; }
@@ -627,41 +591,51 @@ bool Subdivision::Impl::exactDirection(std::size_t h, mpq_class& x, mpq_class& y
 // Where the filters cannot decide (nearly parallel directions, exact zeros), the signs come
 // from the curves' double descriptions in rational arithmetic on the input doubles, which
 // is much cheaper than evaluating the lazily constructed vertices.
-int Subdivision::side(std::size_t h, const Vec2& d) const {
-  const std::size_t s = impl_->he_source[h], t = impl_->he_target[h];
-  if (auto f = filteredSign(impl_->rounded[s], impl_->rounded[t], d, true)) return *f;
-  if (mpq_class x, y; impl_->exactDirection(h, x, y))
-    return sgn(mpq_class(x * d.y() - y * d.x()));
-  const cg::Point& a = impl_->points[s];
-  const cg::Point& b = impl_->points[t];
-  return static_cast<int>(CGAL::sign(CGAL::determinant(b - a, Vector(d.x(), d.y()))));
+int Subdivision::Impl::side(std::size_t h, const Vec2& d) const {
+  const std::size_t s = he_source[h], t = he_target[h];
+  if (auto f = filteredSign(rounded[s], rounded[t], d, true)) return *f;
+  if (mpq_class x, y; exactDirection(h, x, y)) return sgn(mpq_class(x * d.y() - y * d.x()));
+  const Vector e = exactPoint(t) - exactPoint(s);
+  return static_cast<int>(CGAL::sign(CGAL::determinant(e, Vector(d.x(), d.y()))));
 }
-int Subdivision::along(std::size_t h, const Vec2& d) const {
-  const std::size_t s = impl_->he_source[h], t = impl_->he_target[h];
-  if (auto f = filteredSign(impl_->rounded[s], impl_->rounded[t], d, false)) return *f;
-  if (mpq_class x, y; impl_->exactDirection(h, x, y))
-    return sgn(mpq_class(x * d.x() + y * d.y()));
-  const cg::Point& a = impl_->points[s];
-  const cg::Point& b = impl_->points[t];
-  return static_cast<int>(CGAL::sign((b - a) * Vector(d.x(), d.y())));
+int Subdivision::Impl::along(std::size_t h, const Vec2& d) const {
+  const std::size_t s = he_source[h], t = he_target[h];
+  if (auto f = filteredSign(rounded[s], rounded[t], d, false)) return *f;
+  if (mpq_class x, y; exactDirection(h, x, y)) return sgn(mpq_class(x * d.x() + y * d.y()));
+  const Vector e = exactPoint(t) - exactPoint(s);
+  return static_cast<int>(CGAL::sign(e * Vector(d.x(), d.y())));
 }
-int Subdivision::turn(std::size_t h1, std::size_t h2) const {
+int Subdivision::Impl::turn(std::size_t h1, std::size_t h2) const {
   // Two pieces of one input curve are collinear: an exact zero that no filter can certify
   // (a straight corner where a ray meets an edge, met at every such vertex).
-  if (impl_->mode == SubdivisionMode::kFiltered &&
-      impl_->edge_curve[h1 / 2] == impl_->edge_curve[h2 / 2])
-    return 0;
-  const auto& R = impl_->rounded;
-  if (auto f = filteredTurn(R[impl_->he_source[h1]], R[impl_->he_target[h1]],
-                            R[impl_->he_source[h2]], R[impl_->he_target[h2]]))
+  if (mode == SubdivisionMode::kFiltered && edge_curve[h1 / 2] == edge_curve[h2 / 2]) return 0;
+  const auto& R = rounded;
+  if (auto f = filteredTurn(R[he_source[h1]], R[he_target[h1]], R[he_source[h2]], R[he_target[h2]]))
     return *f;
-  if (mpq_class x1, y1, x2, y2; impl_->exactDirection(h1, x1, y1) && impl_->exactDirection(h2, x2, y2))
+  if (mpq_class x1, y1, x2, y2; exactDirection(h1, x1, y1) && exactDirection(h2, x2, y2))
     return sgn(mpq_class(x1 * y2 - y1 * x2));
-  const auto& P = impl_->points;
-  const Vector d1 = P[impl_->he_target[h1]] - P[impl_->he_source[h1]];
-  const Vector d2 = P[impl_->he_target[h2]] - P[impl_->he_source[h2]];
+  const Vector d1 = exactPoint(he_target[h1]) - exactPoint(he_source[h1]);
+  const Vector d2 = exactPoint(he_target[h2]) - exactPoint(he_source[h2]);
   return static_cast<int>(CGAL::sign(CGAL::determinant(d1, d2)));
 }
+
+const cg::Point& Subdivision::Impl::exactPoint(std::size_t v) const {
+  if (!deferred.empty() && deferred[v]) {
+    // Where two input curves' supporting lines meet (they are not parallel there).
+    const CurveInfo& c1 = curves[meets[v].first];
+    const CurveInfo& c2 = curves[meets[v].second];
+    const auto hit = CGAL::intersection(cg::Kernel::Line_2(c1.a, c1.b), cg::Kernel::Line_2(c2.a, c2.b));
+    const cg::Point* p = hit ? boost::get<cg::Point>(&*hit) : nullptr;
+    VISCON_CHECK(p != nullptr, "subdivision: a deferred vertex's curves do not meet in a point");
+    points[v] = *p;
+    deferred[v] = 0;
+  }
+  return points[v];
+}
+
+int Subdivision::side(std::size_t h, const Vec2& d) const { return impl_->side(h, d); }
+int Subdivision::along(std::size_t h, const Vec2& d) const { return impl_->along(h, d); }
+int Subdivision::turn(std::size_t h1, std::size_t h2) const { return impl_->turn(h1, h2); }
 
 std::span<const int> Subdivision::labels(std::size_t e) const {
   return {impl_->edge_labels.data() + impl_->edge_label_start[e],
@@ -704,7 +678,7 @@ PolygonSet Subdivision::unionOfFaces(std::span<const char> selected) const {
     const auto emit = [&](std::size_t from) {
       // Vertices walk[from..] form a simple loop.
       cg::Polygon ring;
-      for (std::size_t k = from; k < walk.size(); ++k) ring.push_back(s.points[walk[k]]);
+      for (std::size_t k = from; k < walk.size(); ++k) ring.push_back(s.exactPoint(walk[k]));
       if (ring.size() >= 3) {
         if (ring.is_clockwise_oriented()) ring.reverse_orientation();
         loops.push_back(std::move(ring));

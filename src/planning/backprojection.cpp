@@ -764,6 +764,16 @@ void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
   for (std::size_t v = 0; v < full.vertexCount(); ++v)
     if (full.vertexInRegion(v, kFree) && contactVertex(full, v) && !to_bad[graph.vertex(v)])
       out.good_vertices.push_back(full.point(v));
+  // In an order of their own, not the arrangement's numbering (which depends on how it
+  // was built).
+  const auto lexLess = [](const Vec2& p, const Vec2& q) {
+    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+  };
+  std::sort(out.boundary.begin(), out.boundary.end(), [&](const BoundaryPiece& p, const BoundaryPiece& q) {
+    if (p.segment.a != q.segment.a) return lexLess(p.segment.a, q.segment.a);
+    return lexLess(p.segment.b, q.segment.b);
+  });
+  std::sort(out.good_vertices.begin(), out.good_vertices.end(), lexLess);
 }
 
 void Builder::prepare(BackprojectionSetup::Impl& setup) {
@@ -839,6 +849,7 @@ Backprojection Builder::run(const BackprojectionSetup::Impl& setup) {
   out.stats.faces = free_faces;
   out.stats.edges = full.edgeCount();
   out.stats.vertices = full.vertexCount();
+  out.stats.rays_inserted = full.raysInserted();
   out.stats.milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

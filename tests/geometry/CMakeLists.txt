@@ -5,3 +5,4 @@ viscon_add_test(geometry_polygon_set_test SOURCES polygon_set_test.cpp
 viscon_add_test(geometry_minkowski_test SOURCES minkowski_test.cpp LIBS viscon::geometry)
 viscon_add_test(geometry_ray_shooting_test SOURCES ray_shooting_test.cpp LIBS viscon::geometry)
 viscon_add_test(geometry_cspace_test SOURCES cspace_test.cpp LIBS viscon::geometry)
+viscon_add_test(geometry_subdivision_rays_test SOURCES subdivision_rays_test.cpp LIBS viscon::geometry)

@@ -4,7 +4,8 @@
 // zero area), the same boundary pieces (the same doubles) and classification. Scenes cover
 // double input (point robot), rational input (a triangle robot's Minkowski sums,
 // overlapping C-obstacles, regions cut by rotated polygons) and the contact, stick,
-// crossing and region predicates with early-firing zones.
+// crossing and region predicates with early-firing zones. Most cases take the insertion
+// of rays into the first arrangement (Subdivision::raysInserted), the rest a second sweep.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -31,12 +32,22 @@ struct Case {
   std::string name;
 };
 
-void expectSame(const Case& c) {
+// Cases whose rays the filtered arrangement inserted without a second sweep, of all
+// compared: the comparison must cover the insertion, not only two sweeps.
+struct Coverage {
+  int inserted = 0, cases = 0;
+  ~Coverage() { EXPECT_GE(2 * inserted, cases) << inserted << " of " << cases << " inserted"; }
+};
+
+void expectSame(const Case& c, Coverage& coverage) {
   SCOPED_TRACE(c.name);
   BackprojectionOptions ref = c.options;
   ref.reference_arrangement = true;
   const Backprojection fast = backproject(*c.cspace, c.motion, c.term, c.goal, c.options);
   const Backprojection slow = backproject(*c.cspace, c.motion, c.term, c.goal, ref);
+  EXPECT_FALSE(slow.stats.rays_inserted);
+  coverage.inserted += fast.stats.rays_inserted;
+  ++coverage.cases;
   EXPECT_EQ(fast.stats.rays, slow.stats.rays);
   EXPECT_EQ(fast.stats.faces, slow.stats.faces);
   EXPECT_EQ(fast.stats.edges, slow.stats.edges);
@@ -81,6 +92,7 @@ std::optional<Segment> facingGoal(const CSpace& cspace, const Vec2& v) {
 }
 
 TEST(BackprojectionFiltered, MatchesTheReferenceSweepOnPointRobotScenes) {
+  Coverage coverage;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     RandomSceneOptions o;
     o.velocity = direction(-std::numbers::pi / 2 + 0.3 * static_cast<double>(seed % 5) - 0.6);
@@ -94,12 +106,13 @@ TEST(BackprojectionFiltered, MatchesTheReferenceSweepOnPointRobotScenes) {
       c.motion.friction = on == StopOn::kStick ? 0.8 : seed % 2 == 0 ? 0.0 : 0.3;
       c.term.on = on;
       c.name = "seed " + std::to_string(seed) + (on == StopOn::kContact ? " contact" : " stick");
-      expectSame(c);
+      expectSame(c, coverage);
     }
   }
 }
 
 TEST(BackprojectionFiltered, MatchesTheReferenceSweepWithRationalVertices) {
+  Coverage coverage;
   // A triangle robot with decimal coordinates: its C-obstacles' vertices are sums of
   // doubles, and overlapping ones meet at rational points.
   const Polygon robot({Vec2(-0.1, -0.07), Vec2(0.13, -0.05), Vec2(0.01, 0.11)});
@@ -117,11 +130,12 @@ TEST(BackprojectionFiltered, MatchesTheReferenceSweepWithRationalVertices) {
     c.motion.friction = 0.2;
     c.term.on = StopOn::kContact;
     c.goal.segments.push_back(*goal);
-    expectSame(c);
+    expectSame(c, coverage);
   }
 }
 
 TEST(BackprojectionFiltered, MatchesTheReferenceSweepForCrossingsRegionsAndZones) {
+  Coverage coverage;
   for (std::uint64_t seed = 31; seed <= 36; ++seed) {
     const RandomScene scene = generateScene(60, seed);
     const Box& b = scene.bounds;
@@ -143,7 +157,7 @@ TEST(BackprojectionFiltered, MatchesTheReferenceSweepForCrossingsRegionsAndZones
     crossing.goal.segments.push_back({at(0.2, 0.31), at(0.8, 0.29)});
     const PolygonSet left(Box(lo, at(0.5, 1.0)));
     crossing.options.early_firing.push_back({rotated, rotated.intersection(left)});
-    expectSame(crossing);
+    expectSame(crossing, coverage);
 
     // Entering a region (sensed position): watched region = the rotated one, goal = its part
     // left of the middle.
@@ -154,7 +168,7 @@ TEST(BackprojectionFiltered, MatchesTheReferenceSweepForCrossingsRegionsAndZones
     region.term.on = StopOn::kRegion;
     region.term.region = rotated;
     region.goal.region = rotated.intersection(left);
-    if (!region.goal.region.empty()) expectSame(region);
+    if (!region.goal.region.empty()) expectSame(region, coverage);
   }
 }
 

@@ -51,7 +51,8 @@ enum class SubdivisionMode { kFiltered, kReference };
 /// labels. Cells are numbered: vertices 0..V−1, edges 0..E−1, faces 0..F−1; edge e has the
 /// two half-edges 2e and 2e + 1 (twins), each with the face on its LEFT.
 ///
-/// Construction by one sweep (O((n + k) log n) for n segments and k intersections).
+/// Construction by one sweep (O((n + k) log n) for n segments and k intersections); rays
+/// are added by a new sweep or, in the filtered mode, inserted into the built arrangement.
 /// Immutable after construction; like PolygonSet, used by one thread at a time (the exact
 /// numbers are evaluated lazily, without synchronisation).
 class Subdivision {
@@ -67,6 +68,12 @@ class Subdivision {
   Subdivision withRays(std::span<const VertexRay> rays,
                        std::optional<std::chrono::steady_clock::time_point> deadline =
                            std::nullopt) const;
+
+  /// True when withRays made this subdivision by inserting the rays into its base's
+  /// arrangement (filtered mode, every crossing certified in interval arithmetic); false
+  /// when it ran a new sweep (the reference mode, the constructor, or an input the filters
+  /// could not decide). Both give the same arrangement.
+  bool raysInserted() const;
 
   std::size_t vertexCount() const;
   std::size_t edgeCount() const;

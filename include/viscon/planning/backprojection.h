@@ -54,6 +54,7 @@ struct BackprojectionStats {
   std::size_t faces = 0;     ///< free faces of the arrangement
   std::size_t edges = 0;     ///< arrangement edges
   std::size_t vertices = 0;  ///< arrangement vertices
+  bool rays_inserted = false;  ///< rays inserted into the first arrangement (no second sweep)
   double milliseconds = 0.0;
 };
 
@@ -63,10 +64,11 @@ struct Backprojection {
   /// Weak: some trajectory does (empty unless options.weak).
   PolygonSet weak;
   /// Free-space boundary pieces (edges of C-obstacles and bounds, cut at arrangement
-  /// vertices) with their modes.
+  /// vertices) with their modes, in lexicographic order of their end points.
   std::vector<BoundaryPiece> boundary;
   /// Vertices of the arrangement on C-obstacle edges (not the bounds) from which every
-  /// motion reaches G: where a previous step may end in contact at a single point.
+  /// motion reaches G: where a previous step may end in contact at a single point
+  /// (lexicographic order).
   std::vector<Vec2> good_vertices;
   BackprojectionStats stats;
 };
