@@ -274,3 +274,9 @@ set_tests_properties(app_plan_timeout_large_scene PROPERTIES TIMEOUT 120
 add_test(NAME app_sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh ${viscon_exe}
          ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep)
 set_tests_properties(app_sweep PROPERTIES TIMEOUT 300)
+# scripts/slurm/sweep.sbatch on a single-node Slurm the test starts itself (munged, slurmctld,
+# slurmd on localhost): the array's shards and the dependent merge give the unsharded run.
+add_test(NAME app_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.sh ${viscon_exe}
+         ${PROJECT_SOURCE_DIR}/scripts/slurm/sweep.sbatch
+         ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(app_slurm PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
