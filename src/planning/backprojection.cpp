@@ -590,17 +590,19 @@ VertexStar Builder::vertexStar(const Subdivision& s, std::size_t v) const {
   const auto out = s.outgoing(v);
   st.out.assign(out.begin(), out.end());
   const std::size_t k = st.out.size();
-  st.dir.resize(k);
-  st.ang.resize(k);
   st.free_sector.resize(k);
   for (std::size_t i = 0; i < k; ++i) {
-    st.dir[i] = (s.point(s.target(st.out[i])) - p).normalized();
-    st.ang[i] = angleOf(st.dir[i]);
     const std::size_t f = s.face(st.out[i]);
     st.free_sector[i] = s.faceInRegion(f, kFree) && !s.faceUnbounded(f);
     st.any_free = st.any_free || st.free_sector[i];
   }
   if (!st.any_free) return st;
+  st.dir.resize(k);
+  st.ang.resize(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    st.dir[i] = (s.point(s.target(st.out[i])) - p).normalized();
+    st.ang[i] = angleOf(st.dir[i]);
+  }
   for (std::size_t i = 0; i < k; ++i) {
     if (st.free_sector[i] || !st.free_sector[(i + k - 1) % k]) continue;  // run starts at i
     std::size_t j = i;
@@ -657,6 +659,20 @@ void Builder::sweepVertex(const Subdivision& s, std::size_t v, std::uint32_t sti
   const std::size_t k = st.out.size();
   const double mu = motion_.friction;
   const double sl = kAngleSlack;
+  if (st.wedges.empty()) {
+    // Every sector free (a vertex off the C-obstacles, such as two rays' crossing): a motion
+    // enters each sector and runs along each edge that the cone meets, as the probes below
+    // would find (the cone's extremes and every direction of the star inside it are probes).
+    const double lo = angleOf(cone_.centre) - motion_.cone_half_angle;
+    const double width = 2.0 * motion_.cone_half_angle;
+    for (std::size_t i = 0; i < k; ++i) {
+      const double w = k == 1 ? 2.0 * kPi : ccwAngle(st.ang[i], st.ang[(i + 1) % k]);
+      const bool edge_in_cone = inArc(st.ang[i], lo, width, sl);
+      if (edge_in_cone || inArc(lo, st.ang[i], w, sl)) g.arc(node, g.face(s.face(st.out[i])));
+      if (edge_in_cone && s.edgeInRegion(st.out[i] / 2, kFree)) g.arc(node, g.edge(st.out[i] / 2));
+    }
+    return;
+  }
   for (const double r : vertexProbes(st)) {
     const Vec2 d = rotated(cone_.centre, r);
     const double a = angleOf(d);
