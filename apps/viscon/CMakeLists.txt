@@ -3,8 +3,8 @@ add_executable(viscon_app main.cpp demo_command.cpp demo_report.cpp demo_physics
                demo_servo.cpp progress.cpp plan_text.cpp render_command.cpp
                integer_option.cpp interrupt.cpp scene_checks.cpp validate_command.cpp
                plan_command.cpp simulate_command.cpp servo_command.cpp
-               sweep_command.cpp sweep_merge.cpp sweep_records.cpp sweep_scene.cpp
-               sweep_spec.cpp)
+               sweep_command.cpp sweep_generate.cpp sweep_merge.cpp sweep_records.cpp
+               sweep_scene.cpp sweep_spec.cpp)
 target_compile_definitions(viscon_app PRIVATE
                            VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 set_target_properties(viscon_app PROPERTIES OUTPUT_NAME viscon)

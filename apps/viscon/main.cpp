@@ -196,6 +196,9 @@ int main(int argc, char** argv) {
   sweep->add_option("--out", sweep_args.out, "Folder of the shard files (created if missing)");
   addIntegerOption(sweep, "--threads", sweep_args.threads, 0, SimulateArgs::kMaxThreads,
                    "Monte Carlo worker threads (0: one per core)");
+  addIntegerOption(sweep, "--print-scene", sweep_args.print_scene, 0, 9999999,
+                   "Print case N's scene file (its overrides put in) to stdout and run nothing")
+      ->default_str("");
   sweep->add_flag("-q,--quiet", sweep_args.quiet, "No progress on stderr");
   sweep->require_subcommand(0, 1);
   CLI::App* merge = sweep->add_subcommand(
@@ -239,7 +242,7 @@ int main(int argc, char** argv) {
     if (*servo) return runServo(servo_args);
     if (*merge) return runSweepMerge(merge_args);
     if (*sweep) {
-      if (sweep_args.spec.empty() || sweep_args.out.empty())
+      if (sweep_args.spec.empty() || (sweep_args.out.empty() && sweep_args.print_scene < 0))
         throw viscon::InputError("sweep: expected SPEC and --out DIR (or `sweep merge DIR`)");
       return runSweep(sweep_args);
     }

@@ -136,6 +136,19 @@ std::string describe(const Json& r) {
   return s;
 }
 
+// --print-scene: the case's scene as a file, to plan or simulate on its own.
+int printScene(const SweepSpec& spec, long long index) {
+  if (index >= static_cast<long long>(spec.caseCount()))
+    throw InputError("--print-scene: got case " + std::to_string(index) + "; the sweep has " +
+                     std::to_string(spec.caseCount()) + " cases (0 to " +
+                     std::to_string(spec.caseCount() - 1) + ")");
+  std::string source;
+  const SweepCase c = spec.caseAt(static_cast<std::size_t>(index));
+  std::printf("# case %lld of sweep %s: %s\n%s\n", index, spec.name.c_str(),
+              caseLabel(spec, c).c_str(), caseSceneText(spec, c, &source).c_str());
+  return 0;
+}
+
 }  // namespace
 
 int runSweep(const SweepArgs& args) {
@@ -144,6 +157,7 @@ int runSweep(const SweepArgs& args) {
   if (args.threads < 0) throw InputError("--threads: expected an integer >= 0");
   setActivity("reading " + args.spec);
   const SweepSpec spec = readSweepSpec(args.spec);
+  if (args.print_scene >= 0) return printScene(spec, args.print_scene);
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
   if (ec || !std::filesystem::is_directory(args.out))

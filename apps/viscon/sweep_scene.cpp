@@ -1,6 +1,7 @@
 // The scene of one sweep case: the base scene's YAML with the case's grid values put in,
 // read again by the scene reader, so that an override is checked exactly as the same value
 // written in a scene file.
+#include <algorithm>
 #include <sstream>
 
 #include "common/yaml_document.h"
@@ -59,6 +60,23 @@ void setCameraDistance(YAML::Node root, const Scene& base, const YAML::Node& val
   root["camera"]["center"] = centre;
 }
 
+// uncertainty.position_sensing_goal_fraction f: epsilon = f times the goal's length (its edge,
+// or its region's width), e.g. the width of a hole whose floor the goal spans.
+void setSensingFraction(YAML::Node root, const Scene& base, const YAML::Node& value,
+                        const std::string& where) {
+  double f = 0.0;
+  if (!value.IsScalar() || !YAML::convert<double>::decode(value, f) || !(f >= 0.0 && f <= 10.0))
+    throw InputError(where + ": uncertainty.position_sensing_goal_fraction: expected a "
+                             "fraction in [0, 10] of the goal's length");
+  double length = (base.goal.to - base.goal.from).norm();
+  if (base.goal.kind == SceneGoal::Kind::kRegion) {
+    double lo = base.goal.region.front().x(), hi = lo;
+    for (const Vec2& p : base.goal.region) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+    length = hi - lo;
+  }
+  root["uncertainty"]["position_sensing"] = f * length;
+}
+
 // Refuses a grid key that the scene reader ignored (it warns about unknown keys).
 void refuseIgnoredKeys(const SweepSpec& spec, const SceneReadResult& read) {
   for (const SweepAxis& axis : spec.grid)
@@ -71,9 +89,18 @@ void refuseIgnoredKeys(const SweepSpec& spec, const SceneReadResult& read) {
 }  // namespace
 
 SceneReadResult caseScene(const SweepSpec& spec, const SweepCase& c) {
+  std::string source;
+  const std::string text = caseSceneText(spec, c, &source);
+  SceneReadResult read = parseScene(text, source);
+  refuseIgnoredKeys(spec, read);
+  return read;
+}
+
+std::string caseSceneText(const SweepSpec& spec, const SweepCase& c, std::string* source) {
   const std::string& file = spec.scene_paths[c.scene];
   const std::string& text = spec.scene_texts[c.scene];
-  if (spec.grid.empty()) return parseScene(text, file);
+  *source = file;
+  if (spec.grid.empty()) return text;
   YAML::Node root = yaml::loadDocument(text, file);
   std::string label;
   for (std::size_t k = 0; k < spec.grid.size(); ++k) {
@@ -84,14 +111,15 @@ SceneReadResult caseScene(const SweepSpec& spec, const SweepCase& c) {
     const std::string where = spec.path + ": grid." + axis.key + " = " + v;
     if (axis.key == "camera.distance")
       setCameraDistance(root, parseScene(text, file).scene, YAML::Load(v), where);
+    else if (axis.key == "uncertainty.position_sensing_goal_fraction")
+      setSensingFraction(root, parseScene(text, file).scene, YAML::Load(v), where);
     else
       setKey(root, axis.key, YAML::Load(v), where);
   }
   YAML::Emitter out;
   out << root;
-  SceneReadResult read = parseScene(out.c_str(), file + " [" + label + "]");
-  refuseIgnoredKeys(spec, read);
-  return read;
+  *source = file + " [" + label + "]";
+  return out.c_str();
 }
 
 }  // namespace viscon::app

@@ -16,8 +16,10 @@ namespace viscon::app {
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"version", "name",     "seed",    "scenes", "grid",
-                                           "sensing", "trials",   "inflate", "planner"};
+const std::vector<std::string> kTopKeys = {"version", "name",   "seed",    "scenes",
+                                           "generate", "grid",  "sensing", "trials",
+                                           "inflate", "planner"};
+const std::vector<std::string> kGenerateKeys = {"count", "seed", "edges", "camera"};
 const std::vector<std::string> kPlannerKeys = {"timeout", "directions", "beam",
                                                "max_level_nodes", "margin", "max_steps"};
 
@@ -101,6 +103,26 @@ void readScenes(const SpecReader& r, const YAML::Node& n, SweepSpec& spec) {
     spec.scenes.push_back(file);
     spec.scene_paths.push_back((p.is_absolute() ? p : folder / p).lexically_normal().string());
     spec.scene_texts.push_back(readTextFile(spec.scene_paths.back(), "scene file"));
+  }
+}
+
+void readGenerate(const SpecReader& r, const YAML::Node& n, SweepSpec& spec) {
+  r.checkKeys(n, "generate", kGenerateKeys);
+  SweepGenerator& g = spec.generate;
+  if (!n["count"]) r.fail(n, "generate.count", "missing; expected the number of scenes");
+  g.count = std::size_t(r.integer(n["count"], "generate.count", 1, 10000));
+  if (n["seed"]) g.seed = std::uint64_t(r.integer(n["seed"], "generate.seed", 0, 1ll << 62));
+  if (n["edges"]) g.edges = std::size_t(r.integer(n["edges"], "generate.edges", 3, 1000));
+  if (n["camera"]) {
+    bool camera = true;
+    if (!YAML::convert<bool>::decode(n["camera"], camera))
+      r.fail(n["camera"], "generate.camera", "expected true or false");
+    g.camera = camera;
+  }
+  for (std::size_t k = 0; k < g.count; ++k) {
+    spec.scenes.push_back("generated:" + std::to_string(g.seed + k));
+    spec.scene_paths.push_back(spec.scenes.back());
+    spec.scene_texts.push_back(generatedSceneYaml(g, k));
   }
 }
 
@@ -210,11 +232,14 @@ SweepSpec readSweepSpec(const std::string& path) {
   const SpecReader r(path);
   if (!root) throw InputError(path + ": the file is empty; expected a sweep mapping");
   r.checkKeys(root, "", kTopKeys);
-  for (const char* key : {"version", "name", "scenes", "sensing", "trials"})
+  for (const char* key : {"version", "name", "sensing", "trials"})
     if (!root[key]) r.fail(root, key, "missing; expected it (docs/SWEEP_FORMAT.md)");
+  if (!root["scenes"] && !root["generate"])
+    r.fail(root, "scenes", "missing; expected scene files, generated scenes or both");
   r.integer(root["version"], "version", 1, 1);
   spec.name = r.text(root["name"], "name");
-  readScenes(r, root["scenes"], spec);
+  if (root["scenes"]) readScenes(r, root["scenes"], spec);
+  if (root["generate"]) readGenerate(r, root["generate"], spec);
   if (root["grid"]) readGrid(r, root["grid"], spec);
   readSensings(r, root["sensing"], spec);
   readRuns(r, root, spec);

@@ -30,6 +30,19 @@ struct SweepCase {
   std::size_t sensing = 0;
 };
 
+/// `generate:`: `count` random scenes (planning/random_scene.h) with `edges` obstacle edges,
+/// scene k from seed `seed + k`; with a camera above the goal and the goal's end points as
+/// features when `camera`.
+struct SweepGenerator {
+  std::size_t count = 0;
+  std::uint64_t seed = 1;
+  std::size_t edges = 12;
+  bool camera = true;
+};
+
+/// The scene file text of generated scene `k` (deterministic in the generator and k).
+std::string generatedSceneYaml(const SweepGenerator& g, std::size_t k);
+
 struct SweepSpec {
   static constexpr std::size_t kMaxCases = 10000000;
   static constexpr long long kMaxTrials = 100000000;
@@ -37,9 +50,11 @@ struct SweepSpec {
   std::string path;  ///< the sweep file
   std::string name;
   std::uint64_t seed = 1;  ///< case c's trials use Executor::trialSeed(caseSeed(c), i)
-  std::vector<std::string> scenes;        ///< as written in the file (for the records)
+  /// As written in the file (for the records); "generated:SEED" for a generated scene.
+  std::vector<std::string> scenes;
   std::vector<std::string> scene_paths;   ///< resolved against the sweep file's folder
   std::vector<std::string> scene_texts;   ///< their contents, read once
+  SweepGenerator generate;                 ///< after the listed scenes
   std::vector<SweepAxis> grid;
   std::vector<std::vector<Sensing>> sensings;
   long long trials = 0;           ///< model-world trials per found plan and inflation
@@ -62,5 +77,8 @@ SweepSpec readSweepSpec(const std::string& path);
 /// The scene of case `c`: its base scene with the case's overrides applied, validated by
 /// the scene reader. Its source reads "FILE [key=value, ...]".
 SceneReadResult caseScene(const SweepSpec& spec, const SweepCase& c);
+
+/// The scene file text of case `c` (what caseScene reads), and in *source its name.
+std::string caseSceneText(const SweepSpec& spec, const SweepCase& c, std::string* source);
 
 }  // namespace viscon::app

@@ -82,6 +82,29 @@ steps=$(grep -c '"action"' "$work/fig4.json")
 echo "$rec" | grep -q "\"steps\":$steps," || fail "record steps differ from viscon plan ($steps)"
 echo "a record equals viscon plan + viscon simulate --seed $seed: $got/300"
 
+# Generated scenes: --print-scene writes a scene file that `viscon validate` accepts, the same
+# every time, with epsilon the given fraction of the goal's length; a sweep of them runs.
+cat >"$work/gen.yaml" <<YAML
+version: 1
+name: gen
+generate: {count: 2, seed: 5, edges: 9}
+grid:
+  uncertainty.position_sensing_goal_fraction: [0.25]
+sensing: [[force, position, vision]]
+trials: 20
+planner: {timeout: 20}
+YAML
+"$exe" sweep "$work/gen.yaml" --print-scene 1 >"$work/g1.yaml" || fail "--print-scene"
+"$exe" sweep "$work/gen.yaml" --print-scene 1 | cmp - "$work/g1.yaml" || fail "--print-scene differs between runs"
+"$exe" validate "$work/g1.yaml" >/dev/null || fail "the generated scene is not valid"
+eps=$(sed -n 's/^  position_sensing: //p' "$work/g1.yaml")
+awk -v e="$eps" '/edge: \{from:/ { gsub(/[][{},]/, " "); n = split($0, f, " ");
+  dx = f[3] - f[6]; dy = f[4] - f[7]; l = sqrt(dx * dx + dy * dy);
+  exit !(e > 0 && (e - 0.25 * l) ^ 2 < 1e-20) }' "$work/g1.yaml" || fail "epsilon $eps is not 0.25 of the goal's length"
+[ "$(run sweep "$work/gen.yaml" --out "$work/gen" -q)" = 0 ] || { cat "$work/log.err"; fail "generated sweep"; }
+[ "$(wc -l <"$work/gen/shard-0-of-1.jsonl")" -eq 2 ] || fail "generated sweep: expected 2 records"
+grep -q '"file":"generated:6"' "$work/gen/shard-0-of-1.jsonl" || fail "generated scene 1 is not seed 6"
+
 # Bad input: exit 2 with a message naming the problem.
 expect2() {
   msg=$1; shift
@@ -89,6 +112,7 @@ expect2() {
   [ "$rc" = 2 ] || { cat "$work/log.err"; fail "$*: exit $rc, expected 2"; }
   grep -q -- "$msg" "$work/log.err" || { cat "$work/log.err"; fail "$*: stderr lacks '$msg'"; }
 }
+expect2 "the sweep has 2 cases" sweep "$work/gen.yaml" --print-scene 2
 expect2 "expected i < N" sweep "$spec" --shard 3/3 --out "$work/bad"
 expect2 "expected an integer" sweep "$spec" --shard a/2 --out "$work/bad"
 expect2 "expected an integer" sweep "$spec" --shard 0/0 --out "$work/bad"
