@@ -16,7 +16,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libtbb-dev libgoogle-perftools-dev
   libmujoco-dev libqhull-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
-  libgtest-dev googletest libgmock-dev libbenchmark-dev
+  libgtest-dev googletest libgmock-dev libbenchmark-dev python3-matplotlib
   chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
   python3-distributed slurm-wlm munge
