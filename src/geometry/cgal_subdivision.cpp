@@ -150,6 +150,10 @@ bool subdivision_detail::roundedMeet(const CurveInfo& c1, const CurveInfo* c2, d
 CurveInfo subdivision_detail::rayCurve(const cg::Point& p, const VertexRay& ray) {
   const Vector d(ray.direction.x(), ray.direction.y());
   CurveInfo c{false, ray.label, p, p + d * cg::Kernel::FT(ray.length)};
+  // A vertex constructed as an intersection may still be a pair of doubles (a goal's end
+  // point on an axis-parallel edge): its exact value, once evaluated, narrows its interval
+  // to a point, and the ray gets a double description.
+  if (!isDoublePoint(p)) CGAL::exact(p);
   if (isDoublePoint(p)) {
     c.line = CurveInfo::kRay;
     c.from = doublesOf(p);

@@ -211,27 +211,35 @@ void exactCoordinates(const subdivision_detail::CurveInfo& c, double& x, bool& x
   if (!y_known && horizontal) y = c.from.y() + 0.0, y_known = true;
 }
 
-// The meet of two curves' supporting lines from their double descriptions, in rational
-// arithmetic, rounded as the exact kernel rounds (CGAL::to_double of the exact value).
-// False when a curve has no double description or the lines are parallel.
+// A curve's supporting line exactly: a point and a direction, from its double description
+// or else from its exact end points.
+void exactLine(const subdivision_detail::CurveInfo& c, mpq_class& px, mpq_class& py,
+               mpq_class& dx, mpq_class& dy) {
+  using C = subdivision_detail::CurveInfo;
+  if (c.line == C::kNone) {
+    const auto& a = CGAL::exact(c.a);
+    const auto& b = CGAL::exact(c.b);
+    px = a.x(), py = a.y();
+    dx = b.x() - a.x(), dy = b.y() - a.y();
+    return;
+  }
+  px = c.from.x(), py = c.from.y();
+  dx = c.line == C::kRay ? mpq_class(c.to.x()) : mpq_class(c.to.x()) - px;
+  dy = c.line == C::kRay ? mpq_class(c.to.y()) : mpq_class(c.to.y()) - py;
+}
+
+// The meet of two curves' supporting lines in rational arithmetic, rounded as the exact
+// kernel rounds (CGAL::to_double of the exact value). False when the lines are parallel.
 bool exactMeet(const subdivision_detail::CurveInfo& c1, const subdivision_detail::CurveInfo& c2,
                double& x, double& y) {
-  using C = subdivision_detail::CurveInfo;
-  if (c1.line == C::kNone || c2.line == C::kNone) return false;
-  const auto direction = [](const C& c, mpq_class& dx, mpq_class& dy) {
-    dx = c.line == C::kRay ? mpq_class(c.to.x()) : mpq_class(c.to.x()) - mpq_class(c.from.x());
-    dy = c.line == C::kRay ? mpq_class(c.to.y()) : mpq_class(c.to.y()) - mpq_class(c.from.y());
-  };
-  mpq_class d1x, d1y, d2x, d2y;
-  direction(c1, d1x, d1y);
-  direction(c2, d2x, d2y);
+  mpq_class p1x, p1y, d1x, d1y, p2x, p2y, d2x, d2y;
+  exactLine(c1, p1x, p1y, d1x, d1y);
+  exactLine(c2, p2x, p2y, d2x, d2y);
   const mpq_class den = d1x * d2y - d1y * d2x;
   if (sgn(den) == 0) return false;
-  const mpq_class px(c1.from.x()), py(c1.from.y());
-  const mpq_class wx = mpq_class(c2.from.x()) - px, wy = mpq_class(c2.from.y()) - py;
-  const mpq_class t = (wx * d2y - wy * d2x) / den;
-  x = CGAL::to_double(mpq_class(px + t * d1x));
-  y = CGAL::to_double(mpq_class(py + t * d1y));
+  const mpq_class t = ((p2x - p1x) * d2y - (p2y - p1y) * d2x) / den;
+  x = CGAL::to_double(mpq_class(p1x + t * d1x));
+  y = CGAL::to_double(mpq_class(p1y + t * d1y));
   return true;
 }
 
