@@ -6,7 +6,8 @@ add_executable(viscon_app main.cpp demo_command.cpp demo_report.cpp demo_physics
                sweep_command.cpp sweep_generate.cpp sweep_merge.cpp sweep_records.cpp
                sweep_scene.cpp sweep_spec.cpp)
 target_compile_definitions(viscon_app PRIVATE
-                           VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+                           VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                           VISCON_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 set_target_properties(viscon_app PROPERTIES OUTPUT_NAME viscon)
 # The sweep file reader uses yaml-cpp through viscon's strict loader (src/common/yaml_document.h),
 # and the shard records nlohmann_json.

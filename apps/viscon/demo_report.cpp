@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 #include "plan_text.h"
@@ -12,6 +13,27 @@
 namespace viscon::app {
 
 namespace {
+
+// The vision-benefit study (docs/STUDY.md): links to its figures, from the run recorded in
+// the source tree (docs/images/study/), when they are there.
+void studySection(HtmlReport& page) {
+  namespace fs = std::filesystem;
+  const fs::path docs(VISCON_DOCS_DIR);
+  std::string links;
+  for (const char* name :
+       {"solved_vs_cone", "steps_vs_cone", "area_vs_visual_px", "success_vs_cone"}) {
+    const fs::path png = docs / "images" / "study" / (std::string(name) + ".png");
+    if (fs::exists(png))
+      links += "<li><a href=\"file://" + escapeHtml(png.string()) + "\">" + name + ".png</a></li>";
+  }
+  if (links.empty()) return;
+  page.heading("Parameter study: what vision buys as uncertainty grows", 2, "study");
+  page.rawHtml(
+      "<p>Vision + force against force only over the control cone, the camera's "
+      "resolution and the position sensing (<code>examples/sweeps/</code>, run with "
+      "<code>viscon sweep</code>); the recorded run and what it shows: <a href=\"file://" +
+      escapeHtml((docs / "STUDY.md").string()) + "\">docs/STUDY.md</a>.</p><ul>" + links + "</ul>");
+}
 
 std::string fmt(const char* format, double v) {
   char buf[64];
@@ -279,6 +301,8 @@ std::string reportHtml(const DemoResults& r) {
         "\u2014 " +
         escapeHtml(r.servo_note) + ".</p>");
   }
+
+  studySection(page);
 
   // Timings and files.
   page.heading("Timings", 2, "timings");

@@ -1,11 +1,10 @@
 #include "sweep_command.h"
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "integer_option.h"
@@ -67,6 +66,9 @@ Json simulateCase(const SweepSpec& spec, const Scene& scene, const Plan& plan, d
   } catch (const InputError& e) {
     j["error"] = e.what();  // e.g. an inflated cone of 90 degrees or more
     timing["ms_per_trial"].push_back(nullptr);
+  } catch (const std::exception& e) {
+    j["error"] = std::string("internal error: ") + e.what();  // a bug, kept as the result
+    timing["ms_per_trial"].push_back(nullptr);
   }
   return j;
 }
@@ -88,8 +90,13 @@ Json runCase(const SweepSpec& spec, const SweepCase& c, int threads) {
   } catch (const InputError& e) {
     status = "invalid";  // this case's scene cannot be planned (e.g. its start overlaps)
     plan.message = e.what();
+  } catch (const std::exception& e) {
+    // A bug in viscon on this case: recorded (and reported at the end), so that one case
+    // does not stop the sweep.
+    status = "internal_error";
+    plan.message = e.what();
   }
-  const bool found = plan.status == PlanStatus::kFound && status != "invalid";
+  const bool found = plan.status == PlanStatus::kFound && status == "found";
   record["status"] = status;
   record["steps"] = found ? Json(plan.steps.size()) : Json(nullptr);
   record["backprojections"] = plan.backprojections;
@@ -103,7 +110,8 @@ Json runCase(const SweepSpec& spec, const SweepCase& c, int threads) {
     // The plan as `viscon simulate` reads it from `viscon plan --json`.
     const Plan written = parsePlanJson(planToJson(plan), scene.name + " plan");
     for (double k : spec.inflate)
-      sims.push_back(simulateCase(spec, scene, written, k, spec.caseSeed(c.index), threads, timing));
+      sims.push_back(
+          simulateCase(spec, scene, written, k, spec.caseSeed(c.index), threads, timing));
   }
   record["simulations"] = sims;
   record["timing"] = timing;  // last: the only part that differs between runs
@@ -134,6 +142,25 @@ std::string describe(const Json& r) {
                                       std::to_string(sim["trials"].get<std::size_t>()));
   }
   return s;
+}
+
+// Cases whose planning or trials hit an internal error (a bug): a warning naming them.
+void reportInternalErrors(const std::map<std::size_t, std::string>& lines) {
+  std::string cases;
+  std::size_t n = 0;
+  for (const auto& [index, line] : lines) {
+    if (line.find("\"status\":\"internal_error\"") == std::string::npos &&
+        line.find("\"error\":\"internal error: ") == std::string::npos)
+      continue;
+    if (++n > 10) continue;
+    if (n > 1) cases += ", ";
+    cases += std::to_string(index);
+  }
+  if (n > 0)
+    std::fprintf(stderr,
+                 "viscon: warning: %zu case(s) of the shard hit an internal error (a bug in "
+                 "viscon; their records say which): case(s) %s%s\n",
+                 n, cases.c_str(), n > 10 ? ", ..." : "");
 }
 
 // --print-scene: the case's scene as a file, to plan or simulate on its own.
@@ -181,12 +208,15 @@ int runSweep(const SweepArgs& args) {
     lines[c.index] = record.dump();
     writeShardFile(path, lines);
     if (args.quiet) continue;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "  case %zu (%zu/%zu): %s: %s %s\n", c.index, k + 1, todo.size(),
                  caseLabel(spec, c).c_str(), describe(record).c_str(),
                  etaText(elapsed, double(k + 1) / double(todo.size())).c_str());
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  reportInternalErrors(lines);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("sweep %s, shard %zu/%zu: %zu case(s) run, %zu done before, in %.1f s; wrote %s\n",
               spec.name.c_str(), shard.index, shard.count, todo.size(), resumed, wall,
               path.c_str());

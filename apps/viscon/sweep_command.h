@@ -9,10 +9,10 @@ namespace viscon::app {
 struct SweepArgs {
   static constexpr int kMaxShards = 100000;
 
-  std::string spec;           ///< sweep file (YAML)
-  std::string shard = "0/1";  ///< "i/N": the cases c with c mod N = i
-  std::string out;            ///< folder of the shard files (created when missing)
-  int threads = 0;            ///< Monte Carlo worker threads; 0: one per core
+  std::string spec;            ///< sweep file (YAML)
+  std::string shard = "0/1";   ///< "i/N": the cases c with c mod N = i
+  std::string out;             ///< folder of the shard files (created when missing)
+  int threads = 0;             ///< Monte Carlo worker threads; 0: one per core
   long long print_scene = -1;  ///< >= 0: print this case's scene file and run nothing
   bool quiet = false;
 };

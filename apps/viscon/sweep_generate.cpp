@@ -52,8 +52,8 @@ void writeCamera(std::ostringstream& y, const RandomScene& rs, const Segment& go
   // The field of view spans the bounds' width at the goal's depth, and a fifth more.
   y << "camera:\n  center: " << xy(centre) << "\n  look: [0, -1]\n  focal_length: " << focal
     << "\n  pixels: 1024\n  width: " << 1.2 * focal * b.width() / depth << "\n";
-  y << "features:\n  - {name: A, point: " << xy(goal.a) << "}\n  - {name: B, point: "
-    << xy(goal.b) << "}\n";
+  y << "features:\n  - {name: A, point: " << xy(goal.a) << "}\n  - {name: B, point: " << xy(goal.b)
+    << "}\n";
 }
 
 }  // namespace

@@ -34,8 +34,9 @@ std::vector<std::string> shardFiles(const std::string& dir) {
     if (std::regex_match(e.path().filename().string(), kName)) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   if (files.empty())
-    throw InputError(dir + ": no shard files (shard-I-of-N.jsonl); expected the --out folder "
-                           "of `viscon sweep`");
+    throw InputError(dir +
+                     ": no shard files (shard-I-of-N.jsonl); expected the --out folder "
+                     "of `viscon sweep`");
   return files;
 }
 
@@ -54,10 +55,12 @@ std::map<std::size_t, Record> readAll(const std::vector<std::string>& files) {
     for (std::string line; std::getline(in, line);) {
       if (++line_no, line.empty()) continue;
       Record r{parseRecord(line, file, line_no), file + ":" + std::to_string(line_no)};
-      if (first && (r.json["spec"] != first->json["spec"] || r.json["cases"] != first->json["cases"]))
+      if (first &&
+          (r.json["spec"] != first->json["spec"] || r.json["cases"] != first->json["cases"]))
         throw InputError(r.where + ": a record of another sweep than " + first->where +
                          " (digest " + r.json["spec"].get<std::string>() + " vs " +
-                         first->json["spec"].get<std::string>() + "); expected one sweep per folder");
+                         first->json["spec"].get<std::string>() +
+                         "); expected one sweep per folder");
       const std::size_t c = r.json["case"].get<std::size_t>();
       const auto [it, fresh] = cases.emplace(c, r);
       if (!fresh && withoutTiming(it->second.json) != withoutTiming(r.json))
@@ -96,11 +99,14 @@ Json tableRows(const std::map<std::size_t, Record>& cases, std::vector<std::stri
   std::vector<std::string> inflates;
   for (const auto& [c, r] : cases)
     for (const Json& sim : r.json["simulations"])
-      if (std::find(inflates.begin(), inflates.end(), inflateName(sim["inflate"])) == inflates.end())
+      if (std::find(inflates.begin(), inflates.end(), inflateName(sim["inflate"])) ==
+          inflates.end())
         inflates.push_back(inflateName(sim["inflate"]));
   columns = {"case", "file"};
-  for (const auto& [key, v] : cases.begin()->second.json["overrides"].items()) columns.push_back(key);
-  for (const char* c : {"sensing", "status", "steps", "backprojections", "first_preimage_size", "seed"})
+  for (const auto& [key, v] : cases.begin()->second.json["overrides"].items())
+    columns.push_back(key);
+  for (const char* c :
+       {"sensing", "status", "steps", "backprojections", "first_preimage_size", "seed"})
     columns.push_back(c);
   for (const std::string& k : inflates)
     for (const char* c : {"success_rate_x", "successes_x", "trials_x"}) columns.push_back(c + k);

@@ -84,7 +84,8 @@ std::map<std::size_t, std::string> readShardFile(const std::string& path, const 
     if (j["spec"] != spec.digest || j["cases"] != spec.caseCount())
       throw InputError(where + ": a record of another sweep (digest " +
                        j["spec"].get<std::string>() + ", expected " + spec.digest + " of " +
-                       spec.path + "; was it or a scene edited?); expected another --out or "
+                       spec.path +
+                       "; was it or a scene edited?); expected another --out or "
                        "the file removed");
     const std::size_t c = j["case"].get<std::size_t>();
     if (c % count != index)

@@ -1,10 +1,9 @@
 // The shard files of `viscon sweep` (JSON Lines, one record per case; docs/SWEEP_FORMAT.md).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sweep_spec.h"

@@ -44,13 +44,12 @@ void setCameraDistance(YAML::Node root, const Scene& base, const YAML::Node& val
     throw InputError(where + ": camera.distance: expected a distance in (0, 1e6) metres");
   if (!base.camera)
     throw InputError(where + ": camera.distance: scene " + base.source + " has no camera");
-  const Vec2 mid = base.goal.kind == SceneGoal::Kind::kEdge
-                       ? Vec2(0.5 * (base.goal.from + base.goal.to))
-                       : [&] {
-                           Vec2 m = Vec2::Zero();
-                           for (const Vec2& p : base.goal.region) m += p;
-                           return Vec2(m / double(base.goal.region.size()));
-                         }();
+  const Vec2 mid =
+      base.goal.kind == SceneGoal::Kind::kEdge ? Vec2(0.5 * (base.goal.from + base.goal.to)) : [&] {
+        Vec2 m = Vec2::Zero();
+        for (const Vec2& p : base.goal.region) m += p;
+        return Vec2(m / double(base.goal.region.size()));
+      }();
   const Vec2 look = base.camera->look.normalized();
   const Vec2 c = base.camera->center + ((mid - base.camera->center).dot(look) - d) * look;
   YAML::Node centre(YAML::NodeType::Sequence);
@@ -66,8 +65,9 @@ void setSensingFraction(YAML::Node root, const Scene& base, const YAML::Node& va
                         const std::string& where) {
   double f = 0.0;
   if (!value.IsScalar() || !YAML::convert<double>::decode(value, f) || !(f >= 0.0 && f <= 10.0))
-    throw InputError(where + ": uncertainty.position_sensing_goal_fraction: expected a "
-                             "fraction in [0, 10] of the goal's length");
+    throw InputError(where +
+                     ": uncertainty.position_sensing_goal_fraction: expected a "
+                     "fraction in [0, 10] of the goal's length");
   double length = (base.goal.to - base.goal.from).norm();
   if (base.goal.kind == SceneGoal::Kind::kRegion) {
     double lo = base.goal.region.front().x(), hi = lo;

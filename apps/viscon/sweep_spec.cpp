@@ -16,12 +16,11 @@ namespace viscon::app {
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"version", "name",   "seed",    "scenes",
-                                           "generate", "grid",  "sensing", "trials",
-                                           "inflate", "planner"};
+const std::vector<std::string> kTopKeys = {"version", "name",    "seed",   "scenes",  "generate",
+                                           "grid",    "sensing", "trials", "inflate", "planner"};
 const std::vector<std::string> kGenerateKeys = {"count", "seed", "edges", "camera"};
-const std::vector<std::string> kPlannerKeys = {"timeout", "directions", "beam",
-                                               "max_level_nodes", "margin", "max_steps"};
+const std::vector<std::string> kPlannerKeys = {"timeout",         "directions", "beam",
+                                               "max_level_nodes", "margin",     "max_steps"};
 
 std::uint64_t fnv1a(const std::string& text, std::uint64_t h) {
   for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
@@ -33,7 +32,8 @@ class SpecReader {
  public:
   explicit SpecReader(std::string source) : source_(std::move(source)) {}
 
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                         const std::string& what) const {
     throw InputError(yaml::where(source_, n.Mark()) + ": " + key + ": " + what);
   }
   void checkKeys(const YAML::Node& map, const std::string& key,
@@ -55,8 +55,9 @@ class SpecReader {
   long long integer(const YAML::Node& n, const std::string& key, long long lo, long long hi) const {
     long long v = 0;
     if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v) || v < lo || v > hi)
-      fail(n, key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                       "], got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
+      fail(n, key,
+           "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+               "], got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
     return v;
   }
   std::string text(const YAML::Node& n, const std::string& key) const {
@@ -164,8 +165,8 @@ void readPlanner(const SpecReader& r, const YAML::Node& n, SweepSpec& spec) {
   if (n["timeout"]) o.timeout_s = r.number(n["timeout"], "planner.timeout");
   if (n["margin"]) o.robust_margin_deg = r.number(n["margin"], "planner.margin");
   if (n["directions"])
-    o.uniform_directions = int(r.integer(n["directions"], "planner.directions", 4,
-                                         PlannerOptions::kMaxDirections));
+    o.uniform_directions =
+        int(r.integer(n["directions"], "planner.directions", 4, PlannerOptions::kMaxDirections));
   if (n["beam"])
     o.beam = int(r.integer(n["beam"], "planner.beam", 0, PlannerOptions::kMaxLevelNodes));
   if (n["max_level_nodes"])
@@ -187,8 +188,7 @@ void readRuns(const SpecReader& r, const YAML::Node& root, SweepSpec& spec) {
       spec.inflate.push_back(x);
     }
   }
-  if (root["seed"])
-    spec.seed = std::uint64_t(r.integer(root["seed"], "seed", 0, (1ll << 62)));
+  if (root["seed"]) spec.seed = std::uint64_t(r.integer(root["seed"], "seed", 0, (1ll << 62)));
 }
 
 // Reads the base scenes and every case's scene once, so that a bad grid value fails
@@ -245,8 +245,8 @@ SweepSpec readSweepSpec(const std::string& path) {
   readRuns(r, root, spec);
   if (root["planner"]) readPlanner(r, root["planner"], spec);
   if (spec.caseCount() > SweepSpec::kMaxCases)
-    r.fail(root, "grid", "names " + std::to_string(spec.caseCount()) +
-                             " cases; expected at most 10000000");
+    r.fail(root, "grid",
+           "names " + std::to_string(spec.caseCount()) + " cases; expected at most 10000000");
   std::uint64_t h = fnv1a(text, 14695981039346656037ull);
   for (const std::string& t : spec.scene_texts) h = fnv1a(t, h ^ 0xff);
   char buf[20];

@@ -52,12 +52,12 @@ struct SweepSpec {
   std::uint64_t seed = 1;  ///< case c's trials use Executor::trialSeed(caseSeed(c), i)
   /// As written in the file (for the records); "generated:SEED" for a generated scene.
   std::vector<std::string> scenes;
-  std::vector<std::string> scene_paths;   ///< resolved against the sweep file's folder
-  std::vector<std::string> scene_texts;   ///< their contents, read once
-  SweepGenerator generate;                 ///< after the listed scenes
+  std::vector<std::string> scene_paths;  ///< resolved against the sweep file's folder
+  std::vector<std::string> scene_texts;  ///< their contents, read once
+  SweepGenerator generate;               ///< after the listed scenes
   std::vector<SweepAxis> grid;
   std::vector<std::vector<Sensing>> sensings;
-  long long trials = 0;           ///< model-world trials per found plan and inflation
+  long long trials = 0;  ///< model-world trials per found plan and inflation
   std::vector<double> inflate{1.0};
   PlannerOptions planner;
   /// FNV-1a of the sweep file and every scene file: shard files of another sweep (or of

@@ -60,7 +60,8 @@ PlannerOptions plannerOptions(const PlanRequest& r) {
   o.robust_margin_deg = r.margin_deg;
   if (const std::string why = o.invalidReason(); !why.empty()) {
     static const std::pair<const char*, const char*> kNames[] = {
-        {"uniform_directions", "directions"}, {"timeout_s", "timeout"},
+        {"uniform_directions", "directions"},
+        {"timeout_s", "timeout"},
         {"robust_margin_deg", "margin"}};
     std::string text = why;
     for (const auto& [lib, py] : kNames)
@@ -138,10 +139,11 @@ PlanOutput planScene(const SceneValue& value, const PlanRequest& request) {
   const Lock lock(libraryLock());
   PlannerOptions options = plannerOptions(request);
   const Scene& scene = value.scene;
-  const PlanningProblem problem = app::checkedProblem(
-      scene, scene.source, options.sensing.value_or(scene.planner.sensing));
+  const PlanningProblem problem =
+      app::checkedProblem(scene, scene.source, options.sensing.value_or(scene.planner.sensing));
   // The budget covers building the problem, as in `viscon plan`.
-  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double spent =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   options.timeout_s = std::max(1e-3, options.timeout_s - spent);
   const Plan plan = viscon::plan(problem, scene.name, options);
   if (plan.status == PlanStatus::kInvalidStart || plan.status == PlanStatus::kInvalidGoal)

@@ -26,7 +26,9 @@ py::array_t<double> points(const std::vector<viscon::Vec2>& pts) {
   return a;
 }
 
-py::tuple xy(const viscon::Vec2& p) { return py::make_tuple(p.x(), p.y()); }
+py::tuple xy(const viscon::Vec2& p) {
+  return py::make_tuple(p.x(), p.y());
+}
 
 py::dict uncertainty(const viscon::SceneUncertainty& u) {
   py::dict d;
@@ -56,7 +58,11 @@ void bindScene(py::module_& m) {
                          "A validated planar task (docs/SCENE_FORMAT.md). Immutable; build it "
                          "with Scene.load(path), Scene.from_yaml(text) or Scene.from_dict(d).")
       .def_static(
-          "load", [](const std::string& path) { py::gil_scoped_release r; return loadScene(path); },
+          "load",
+          [](const std::string& path) {
+            py::gil_scoped_release r;
+            return loadScene(path);
+          },
           py::arg("path"),
           "Read and validate the scene file at `path` (YAML). Raises InputError with the "
           "reader's message (FILE:LINE:COL: KEY: problem; expected FORM).")
@@ -69,36 +75,52 @@ void bindScene(py::module_& m) {
           py::arg("text"), py::arg("source") = "<string>",
           "Parse and validate scene YAML text; `source` names it in messages.")
       .def_property_readonly("name", [](const SceneValue& s) { return s.scene.name; })
-      .def_property_readonly("source", [](const SceneValue& s) { return s.scene.source; },
-                             "The file (or source name) the scene was read from.")
-      .def_property_readonly("warnings", [](const SceneValue& s) { return s.warnings; },
-                             "The reader's warnings (unknown keys, ignored values).")
-      .def_property_readonly("bounds", [](const SceneValue& s) {
-        const auto& b = s.scene.bounds;
-        return py::make_tuple(b.xmin, b.ymin, b.xmax, b.ymax);
-      }, "world.bounds as (xmin, ymin, xmax, ymax), metres.")
-      .def_property_readonly("obstacles", [](const SceneValue& s) {
-        py::dict d;
-        for (const auto& o : s.scene.obstacles) d[py::str(o.name)] = points(o.polygon);
-        return d;
-      }, "Obstacle name -> (k, 2) array of its counter-clockwise vertices (world frame).")
-      .def_property_readonly("features", [](const SceneValue& s) {
-        py::dict d;
-        for (const auto& f : s.scene.features) d[py::str(f.name)] = xy(f.point);
-        return d;
-      }, "Feature name -> (x, y).")
-      .def_property_readonly("camera", [](const SceneValue& s) { return camera(s.scene.camera); },
-                             "The camera as a dict (center, look, focal_length, pixels, width), "
-                             "or None.")
-      .def_property_readonly("uncertainty",
-                             [](const SceneValue& s) { return uncertainty(s.scene.uncertainty); },
-                             "The uncertainty bounds as a dict (degrees, metres, pixels).")
-      .def_property_readonly("sensing", [](const SceneValue& s) {
-        std::vector<std::string> out;
-        for (viscon::Sensing x : s.scene.planner.sensing) out.emplace_back(toString(x));
-        return out;
-      }, "planner.sensing: a list of force, position, vision.")
-      .def_property_readonly("max_steps", [](const SceneValue& s) { return s.scene.planner.max_steps; })
+      .def_property_readonly(
+          "source", [](const SceneValue& s) { return s.scene.source; },
+          "The file (or source name) the scene was read from.")
+      .def_property_readonly(
+          "warnings", [](const SceneValue& s) { return s.warnings; },
+          "The reader's warnings (unknown keys, ignored values).")
+      .def_property_readonly(
+          "bounds",
+          [](const SceneValue& s) {
+            const auto& b = s.scene.bounds;
+            return py::make_tuple(b.xmin, b.ymin, b.xmax, b.ymax);
+          },
+          "world.bounds as (xmin, ymin, xmax, ymax), metres.")
+      .def_property_readonly(
+          "obstacles",
+          [](const SceneValue& s) {
+            py::dict d;
+            for (const auto& o : s.scene.obstacles) d[py::str(o.name)] = points(o.polygon);
+            return d;
+          },
+          "Obstacle name -> (k, 2) array of its counter-clockwise vertices (world frame).")
+      .def_property_readonly(
+          "features",
+          [](const SceneValue& s) {
+            py::dict d;
+            for (const auto& f : s.scene.features) d[py::str(f.name)] = xy(f.point);
+            return d;
+          },
+          "Feature name -> (x, y).")
+      .def_property_readonly(
+          "camera", [](const SceneValue& s) { return camera(s.scene.camera); },
+          "The camera as a dict (center, look, focal_length, pixels, width), "
+          "or None.")
+      .def_property_readonly(
+          "uncertainty", [](const SceneValue& s) { return uncertainty(s.scene.uncertainty); },
+          "The uncertainty bounds as a dict (degrees, metres, pixels).")
+      .def_property_readonly(
+          "sensing",
+          [](const SceneValue& s) {
+            std::vector<std::string> out;
+            for (viscon::Sensing x : s.scene.planner.sensing) out.emplace_back(toString(x));
+            return out;
+          },
+          "planner.sensing: a list of force, position, vision.")
+      .def_property_readonly("max_steps",
+                             [](const SceneValue& s) { return s.scene.planner.max_steps; })
       .def("__repr__", [](const SceneValue& s) {
         return "<viscon.Scene '" + s.scene.name + "' from " + s.scene.source + ">";
       });
@@ -152,34 +174,37 @@ PYBIND11_MODULE(_viscon, m) {
   m.def("_plan", &plan, py::arg("scene"), py::arg("sensing"), py::arg("max_steps"),
         py::arg("timeout"), py::arg("beam"), py::arg("directions"), py::arg("max_level_nodes"),
         py::arg("margin"), "(plan JSON text, levels); see viscon.plan.");
-  m.def("_normalise_plan",
-        [](const std::string& text, const std::string& source) {
-          py::gil_scoped_release r;
-          return normalisePlanJson(text, source);
-        },
-        "Validate viscon-plan/1 text; return it as the planner writes it.");
+  m.def(
+      "_normalise_plan",
+      [](const std::string& text, const std::string& source) {
+        py::gil_scoped_release r;
+        return normalisePlanJson(text, source);
+      },
+      "Validate viscon-plan/1 text; return it as the planner writes it.");
   m.def("_simulate", &simulate, py::arg("scene"), py::arg("plan_json"), py::arg("trials"),
         py::arg("seed"), py::arg("world"), py::arg("inflate"), py::arg("threads"),
         py::arg("images"), "(results JSON, failed step per trial, reason per trial).");
-  m.def("_servo",
-        [](const std::string& task, bool is_text, const std::string& world) {
-          ServoOutput o;
-          {
-            py::gil_scoped_release r;
-            o = runServo(task, is_text, world);
-          }
-          return py::make_tuple(o.outcome, o.message, o.summary, o.json);
-        },
-        "(outcome, message, summary, report JSON) of a servo task.");
-  m.def("_render",
-        [](const SceneValue& scene, const std::string& plan_json, const std::string& format,
-           bool cspace) {
-          std::string bytes;
-          {
-            py::gil_scoped_release r;
-            bytes = renderPicture(scene, plan_json, format, cspace);
-          }
-          return py::bytes(bytes);
-        },
-        "SVG or PNG bytes of a scene and optional plan.");
+  m.def(
+      "_servo",
+      [](const std::string& task, bool is_text, const std::string& world) {
+        ServoOutput o;
+        {
+          py::gil_scoped_release r;
+          o = runServo(task, is_text, world);
+        }
+        return py::make_tuple(o.outcome, o.message, o.summary, o.json);
+      },
+      "(outcome, message, summary, report JSON) of a servo task.");
+  m.def(
+      "_render",
+      [](const SceneValue& scene, const std::string& plan_json, const std::string& format,
+         bool cspace) {
+        std::string bytes;
+        {
+          py::gil_scoped_release r;
+          bytes = renderPicture(scene, plan_json, format, cspace);
+        }
+        return py::bytes(bytes);
+      },
+      "SVG or PNG bytes of a scene and optional plan.");
 }
