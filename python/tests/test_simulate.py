@@ -52,3 +52,22 @@ def test_servo_matches_the_command_line(tmp_path):
     import yaml
     from_dict = viscon.servo(yaml.safe_load(task.read_text()), world="kinematic")
     assert from_dict.outcome == report.outcome
+
+
+@pytest.mark.parametrize("images", ["geometric", "rendered"])
+def test_physics_world_matches_the_command_line(images, cli_plans, tmp_path):
+    plan_path = cli_plans[("fig4", "force,position,vision")]
+    scene_path = EXAMPLES / "fig4.yaml"
+    out = tmp_path / "physics.json"
+    rc, o, e = cli("simulate", scene_path, "--plan", plan_path, "--trials", 6, "--seed", 3,
+                   "--world", "physics", "--images", images, "-q", "--json", out)
+    s = viscon.Scene.load(str(scene_path))
+    p = viscon.Plan.from_json(plan_path.read_text())
+    if rc == 2:  # no offscreen rendering here: the same refusal from both
+        with pytest.raises(viscon.InputError):
+            viscon.simulate(s, p, trials=6, seed=3, world="physics", images=images)
+        return
+    assert rc in (0, 4), o + e
+    r = viscon.simulate(s, p, trials=6, seed=3, world="physics", images=images)
+    assert r.world == "physics"
+    assert without_timings(r.to_dict()) == without_timings(read_json(out))
