@@ -156,9 +156,42 @@ std::size_t PolygonSet::size() const {
   return impl_->set.number_of_polygons_with_holes();
 }
 
+namespace {
+
+// Twice the signed area of a ring in interval arithmetic on the vertices' approximations
+// (the FPU must round upward).
+CGAL::Interval_nt<false> ringArea2(const cg::Polygon& ring) {
+  CGAL::Interval_nt<false> sum = 0.0;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = CGAL::approx(ring[i]);
+    const auto& b = CGAL::approx(ring[(i + 1) % n]);
+    sum += a.x() * b.y() - b.x() * a.y();
+  }
+  return sum;
+}
+
+}  // namespace
+
 double PolygonSet::area() const {
+  // From the approximations where their enclosure is tight to 1e-12 relative (a chain of
+  // lazy constructions can widen it); otherwise exactly.
+  const std::vector<cg::PolygonWithHoles> all = pieces(impl_->set);
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    CGAL::Interval_nt<false> sum = 0.0;
+    for (const cg::PolygonWithHoles& p : all) {
+      sum += ringArea2(p.outer_boundary());
+      for (auto h = p.holes_begin(); h != p.holes_end(); ++h) sum += ringArea2(*h);
+    }
+    const double lo = sum.inf(), hi = sum.sup();
+    if (std::isfinite(lo) && std::isfinite(hi) && lo > 0.0 && hi - lo <= 1e-12 * lo) {
+      const double mid = lo + 0.5 * (hi - lo);
+      return 0.5 * mid;
+    }
+  }
   cg::Kernel::FT total = 0;
-  for (const cg::PolygonWithHoles& p : pieces(impl_->set)) {
+  for (const cg::PolygonWithHoles& p : all) {
     total += p.outer_boundary().area();
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) total += h->area();  // holes CW: < 0
   }

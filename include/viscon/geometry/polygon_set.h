@@ -24,7 +24,8 @@ enum class SegmentPlacement {
 /// chains of boolean operations never accumulate rounding error and never fail on
 /// degenerate input (coincident edges, vertices on edges, near-parallel edges).
 /// Conversions from viscon types are exact (doubles are rationals); `polygons()` rounds
-/// the exact vertices to the nearest double. `area()` is the exact area rounded once.
+/// the exact vertices to the nearest double. `area()` is the area to within 1e-12 relative
+/// (from the vertices' interval approximations where they are that tight, else exactly).
 /// Results are regularised (closure of the interior): a boolean operation never leaves
 /// isolated edges or points.
 ///
@@ -61,7 +62,7 @@ class PolygonSet {
   PolygonSet eroded(double r, int sides = 32) const;
 
   bool empty() const;
-  /// Exact area (length² units), rounded to double.
+  /// Area (length² units) to within 1e-12 relative.
   double area() const;
   /// Exact point location.
   Containment locate(const Vec2& p) const;
