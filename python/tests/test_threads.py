@@ -45,7 +45,13 @@ def _longest_pause(call):
 def test_the_gil_is_released_while_simulating_and_planning():
     s = viscon.Scene.load(str(EXAMPLES / "fig3.yaml"))
     p = viscon.plan(s)
-    pause, total = _longest_pause(lambda: viscon.simulate(s, p, trials=200000, seed=5, threads=1))
+    trials = 200000
+    for _ in range(5):  # long enough to tell, on a fast machine too
+        pause, total = _longest_pause(
+            lambda: viscon.simulate(s, p, trials=trials, seed=5, threads=1))
+        if total > 0.5:
+            break
+        trials *= 2
     # Holding the GIL would stop the ticks for the whole call.
     assert total > 0.5, f"the call took {total:.2f} s: too short to tell"
     assert pause < 0.25 * total, f"ticks paused {pause:.3f} s of {total:.3f} s"

@@ -40,10 +40,14 @@ grep -q "0 case(s) run, $n done before" "$work/log.out" || { cat "$work/log.out"
 cmp "$work/before.jsonl" "$work/all/shard-0-of-1.jsonl" || fail "resume changed the file"
 
 # SIGINT: exit 130, finished cases kept whole; a second run completes the same records.
+# The signal goes as soon as the first case is in the shard file (polled every 10 ms).
 "$exe" sweep "$spec" --out "$work/stopped" --threads 1 >"$work/stop.out" 2>"$work/stop.err" &
 pid=$!
-sleep 0.8
-kill -INT $pid
+for _ in $(seq 1 2000); do
+  [ -s "$work/stopped/shard-0-of-1.jsonl" ] && break
+  sleep 0.01
+done
+kill -INT $pid || fail "the sweep ended before the signal"
 wait $pid
 rc=$?
 [ "$rc" -eq 130 ] || { cat "$work/stop.err"; fail "SIGINT: exit $rc, expected 130"; }
