@@ -26,6 +26,7 @@ stop() {
   done
 }
 trap stop EXIT
+trap 'exit 1' INT TERM  # ctest's timeout: stop the daemons on the way out
 # Ports of their own, so that two builds' tests can run at once.
 port=$((20000 + ($$ % 10000) * 2))
 node=$(hostname -s)
