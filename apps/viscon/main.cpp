@@ -140,8 +140,10 @@ int main(int argc, char** argv) {
       ->default_str("")
       ->required();
   simulate->add_option("--world", sim_args.world,
-                       "model (exact generalized-damper kinematics) or physics (MuJoCo: the "
-                       "scene extruded, velocity actuators, contact forces, a rendered camera)")
+                       "model (exact generalized-damper kinematics), physics (MuJoCo: the "
+                       "scene extruded, velocity actuators, contact forces, a rendered camera) "
+                       "or puma (the scene in a plane of the PUMA 560 work cell: the arm "
+                       "carries P-hat, 640x480 camera, wrist force sensor, wrong model)")
       ->capture_default_str();
   simulate->add_option("--images", sim_args.images,
                        "Physics world's vision: rendered (MuJoCo offscreen frames read by the "

@@ -12,6 +12,7 @@
 #include "viscon/io/plan_reader.h"
 #include "viscon/io/scene_reader.h"
 #include "viscon/physics/physics_executor.h"
+#include "viscon/servo/puma_execution.h"
 #include "viscon/sim/monte_carlo.h"
 #include "viscon/sim/results_json.h"
 #include "viscon/viz/plan_drawing.h"
@@ -37,17 +38,37 @@ std::string picture(const Scene& scene, const Plan& plan, const MonteCarloResult
 
 // The options CLI11 cannot check by type alone.
 void checkArgs(const SimulateArgs& args) {
-  if (args.world != "model" && args.world != "physics")
-    throw InputError("--world: unknown world '" + args.world + "'; expected model or physics");
+  if (args.world != "model" && args.world != "physics" && args.world != "puma")
+    throw InputError("--world: unknown world '" + args.world +
+                     "'; expected model, physics or puma");
   if (args.images != "rendered" && args.images != "geometric")
     throw InputError("--images: unknown image model '" + args.images +
                      "'; expected rendered or geometric");
-  if (args.world == "physics" && args.trials > SimulateArgs::kMaxPhysicsTrials)
+  if (args.world != "model" && args.trials > SimulateArgs::kMaxPhysicsTrials)
     throw InputError("--trials: got " + std::to_string(args.trials) +
-                     "; expected at most 1000000 in the physics world");
+                     "; expected at most 1000000 in the " + args.world + " world");
   if (!(args.inflate > 0.0 && std::isfinite(args.inflate)))
     throw InputError("--inflate: expected a finite factor > 0, got " +
                      std::to_string(args.inflate));
+}
+
+// The PUMA world: the arm's check of the plan before any trial, then the trials.
+MonteCarloResults runPuma(const SimulateArgs& args, const Scene& scene, const Plan& plan,
+                          const Executor& executor, MonteCarloOptions& mo) {
+  const std::string what = args.plan + " against " + args.scene + " (PUMA world): ";
+  try {
+    const PumaPlaneOptions puma;
+    const physics::PhysicsExecutor px(
+        scene, plan, pumaExecutorOptions(scene, puma, args.inflate, args.images == "rendered"));
+    setActivity("checking the plan on the PUMA");
+    const PumaPlaneWorld world(scene, puma);
+    checkPlanOnArm(world, scene, plan, executor.startRadius());
+    setActivity("simulating " + scene.name + " on the PUMA");
+    mo.keep_paths = std::min<std::size_t>(mo.trials, 100);
+    return runPumaMonteCarlo(px, mo, puma);
+  } catch (const InputError& e) {
+    throw InputError(what + e.what());
+  }
 }
 
 MonteCarloResults run(const SimulateArgs& args, const Scene& scene, const Plan& plan,
@@ -64,7 +85,8 @@ MonteCarloResults run(const SimulateArgs& args, const Scene& scene, const Plan& 
   const Executor executor = against("", [&] { return Executor(scene, plan, eo); });
   const StopAtChecks checks;  // a signal ends the trials at the next chunk
   mo.stop = interruptRequested;
-  if (args.world != "physics") return runMonteCarlo(executor, mo);
+  if (args.world == "model") return runMonteCarlo(executor, mo);
+  if (args.world == "puma") return runPuma(args, scene, plan, executor, mo);
   physics::PhysicsOptions po;
   po.inflate = args.inflate;
   po.rendered = args.images == "rendered";

@@ -147,6 +147,8 @@ class Reader {
   void readUncertainty(const YAML::Node& node, Scene& scene);
   void readGoal(const YAML::Node& node, Scene& scene);
   void readPlanner(const YAML::Node& node, Scene& scene);
+  void readPuma(const YAML::Node& node, Scene& scene);
+  Vec3 unitVector(const YAML::Node& node, const std::string& key) const;
 
   std::string source_;
 };
@@ -155,7 +157,7 @@ Scene Reader::read(const YAML::Node& root) {
   if (!root || root.IsNull()) throw InputError(source_ + ": the file is empty; expected a scene mapping");
   requireMap(root, "(top level)");
   checkKeys(root, "", {"version", "name", "world", "robot", "camera", "features",
-                       "uncertainty", "goal", "planner"});
+                       "uncertainty", "goal", "planner", "puma"});
   Scene scene;
   scene.source = source_;
   scene.version = integer(required(root, "", "version"), "version", 1, 1000);
@@ -170,6 +172,7 @@ Scene Reader::read(const YAML::Node& root) {
   readUncertainty(required(root, "", "uncertainty"), scene);
   readGoal(required(root, "", "goal"), scene);
   if (root["planner"]) readPlanner(root["planner"], scene);
+  if (root["puma"] && !root["puma"].IsNull()) readPuma(root["puma"], scene);
   if (scene.planner.uses(Sensing::kVision) && !scene.camera)
     fail(root, "planner.sensing", "lists 'vision' but the scene has no camera; add a camera "
                                   "or use [force, position]");
@@ -335,6 +338,53 @@ void Reader::readPlanner(const YAML::Node& node, Scene& scene) {
     }
   }
   if (node["max_steps"]) scene.planner.max_steps = integer(node["max_steps"], "planner.max_steps", 1, 64);
+}
+
+Vec3 Reader::unitVector(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsSequence() || node.size() != 3) fail(node, key, "expected a direction [x, y, z]");
+  Vec3 v;
+  for (int i = 0; i < 3; ++i)
+    v[i] = numberIn(node[i], key + "[" + std::to_string(i) + "]", -100, 100, false,
+                    "a number in [-100, 100]");
+  if (!(v.norm() >= 1e-6)) fail(node, key, "expected a non-zero direction");
+  return v.normalized();
+}
+
+// The `puma:` block is read strictly: it configures a robot, so an unknown key (a typo that
+// would silently leave a default in place) is an error, not a warning.
+void Reader::readPuma(const YAML::Node& node, Scene& scene) {
+  requireMap(node, "puma");
+  const std::vector<std::string> known{"origin", "x_axis", "y_axis", "scale", "camera_rate",
+                                       "latency_frames"};
+  for (const auto& kv : node) {
+    const std::string name = kv.first.Scalar();
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      fail(kv.first, join("puma", name),
+           "unknown key" + didYouMean(name, known) +
+               " (known keys here: origin, x_axis, y_axis, scale, camera_rate, latency_frames)");
+  }
+  ScenePuma p;
+  if (node["origin"]) {
+    const YAML::Node o = node["origin"];
+    if (!o.IsSequence() || o.size() != 3) fail(o, "puma.origin", "expected a point [x, y, z] (metres)");
+    for (int i = 0; i < 3; ++i)
+      p.origin[i] = numberIn(o[i], "puma.origin[" + std::to_string(i) + "]", -10, 10, false,
+                             "a coordinate in [-10, 10] (metres)");
+  }
+  if (node["x_axis"]) p.x_axis = unitVector(node["x_axis"], "puma.x_axis");
+  if (node["y_axis"]) p.y_axis = unitVector(node["y_axis"], "puma.y_axis");
+  if (!(std::abs(p.x_axis.dot(p.y_axis)) <= 1e-6))
+    fail(node, "puma.y_axis", "expected a direction perpendicular to puma.x_axis (|x·y| <= 1e-6)");
+  p.y_axis = (p.y_axis - p.y_axis.dot(p.x_axis) * p.x_axis).normalized();
+  if (node["scale"])
+    p.scale = numberIn(node["scale"], "puma.scale", 0, 10, false, "metres per scene unit in (0, 10]");
+  if (!(p.scale > 0)) fail(node["scale"], "puma.scale", "expected metres per scene unit in (0, 10]");
+  if (node["camera_rate"])
+    p.camera_rate = numberIn(node["camera_rate"], "puma.camera_rate", 1, 1000, false,
+                             "frames per second in [1, 1000]");
+  if (node["latency_frames"])
+    p.latency_frames = integer(node["latency_frames"], "puma.latency_frames", 0, 10);
+  scene.puma = p;
 }
 
 }  // namespace

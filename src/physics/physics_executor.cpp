@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -81,6 +82,7 @@ bool PhysicsOptions::isValid(std::string* why) const {
   if (!(std::isfinite(camera_rate) && camera_rate > 0)) return bad("camera_rate must be > 0");
   if (!(std::isfinite(servo_gain) && servo_gain > 0)) return bad("servo_gain must be > 0");
   if (!(std::isfinite(max_time) && max_time > 0)) return bad("max_time must be > 0");
+  if (line_pixels < 0 || line_pixels > (1 << 24)) return bad("line_pixels must be in [0, 2^24]");
   return world.isValid(why);
 }
 
@@ -103,6 +105,7 @@ struct PhysicsExecutor::Impl {
   double slack = 0.0;
   int filter_window = 20;           // the force and speed filters' samples: 10 ms
   std::vector<int> release_window;  // per step: the release predicate's filter (samples)
+  double pixel_ratio = 1.0;         // the world's image pixels per scene camera pixel
 };
 
 namespace {
@@ -126,7 +129,68 @@ std::vector<int> releaseWindows(const Plan& plan, const PlanarWorldOptions& worl
   return out;
 }
 
+// The instant where P̂'s image offset w (pixels) reaches 0, extrapolated linearly from two
+// frames (w0 exposed at t0, w1 at t1), if it falls before `horizon`; NaN otherwise.
+double predictedCrossing(double w0, double t0, double w1, double t1, double horizon) {
+  if (!(std::isfinite(w0) && std::isfinite(t0) && t1 > t0)) return std::nan("");
+  const double rate = (w1 - w0) / (t1 - t0);
+  if (!(rate * w1 < 0)) return std::nan("");  // not approaching the feature's image
+  const double t = t1 - w1 / rate;
+  return t <= horizon ? t : std::nan("");
+}
+
+// How far the image is shifted from what a camera model known to 1 cm / 1° predicts: the
+// offset s (pixels, |s| ≤ kMaxShift) that lays the most predicted obstacle vertices within
+// 1.5 px of a measured edge (ties: the smallest |s|). Pose errors of that size move every
+// image point by nearly the same amount, so s registers the model on the image before the
+// features are looked for within their usual 3 px.
+constexpr double kMaxShift = 60.0;
+double imageShift(const LineReading& reading, const std::vector<double>& predicted) {
+  double best = 0.0;
+  int best_count = 0;
+  for (const double p : predicted)
+    for (const LineEdge& e : reading.edges) {
+      const double s = e.px - p;
+      if (std::abs(s) > kMaxShift) continue;
+      int count = 0;
+      for (const double q : predicted)
+        for (const LineEdge& f : reading.edges)
+          if (std::abs(q + s - f.px) < 1.5) {
+            ++count;
+            break;
+          }
+      if (count > best_count || (count == best_count && std::abs(s) < std::abs(best))) {
+        best = s;
+        best_count = count;
+      }
+    }
+  return best;
+}
+
 }  // namespace
+
+// The goal's image for vision + force: predicted by the executor's camera model, or, when
+// that model's pose is only approximately the world's, the measured image of the feature
+// nearest to it plus the model's offset between the two (the pose error then cancels to
+// first order).
+static double goalPixel(const PhysicsExecutor::Impl& m, const Camera2D& cam, const Vec2& goal,
+                        const std::vector<double>& predicted_features,
+                        std::vector<double>& feature_px,
+                        const std::function<void()>& measure_features) {
+  const double predicted = *cam.projectToPixel(goal);
+  if (m.options.calibrated_camera || !m.options.rendered) return predicted;
+  measure_features();
+  const std::vector<double>& pf = predicted_features;
+  int best = -1;
+  for (std::size_t f = 0; f < pf.size(); ++f)
+    if (std::isfinite(pf[f]) &&
+        (best < 0 || std::abs(pf[f] - predicted) <
+                         std::abs(pf[static_cast<std::size_t>(best)] - predicted)))
+      best = static_cast<int>(f);
+  if (best < 0) return predicted;
+  const auto b = static_cast<std::size_t>(best);
+  return feature_px[b] + (predicted - pf[b]);
+}
 
 PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const PhysicsOptions& options) {
   std::string why;
@@ -143,7 +207,12 @@ PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const Phy
   // The planner's default travel is a fraction of the configuration space's diagonal.
   m.release_window = releaseWindows(plan, m.world, m.model.world().diagonal(), m.filter_window);
   if (scene.camera) {
-    m.camera.emplace(sceneCamera(scene));
+    const Camera2D nominal = sceneCamera(scene);
+    const int pixels = options.line_pixels > 0 ? options.line_pixels : scene.camera->pixels;
+    m.pixel_ratio = double(pixels) / scene.camera->pixels;
+    m.camera.emplace(Camera2D::fromCentre(nominal.centre(), -nominal.axisK(),
+                                          nominal.focalLength(),
+                                          LineSensor::fromSize(scene.camera->width, pixels)));
     for (const SceneFeature& f : scene.features)
       m.feature_px.push_back(m.camera->projectToPixel(f.point).value_or(std::nan("")));
   }
@@ -179,7 +248,7 @@ const PhysicsOptions& PhysicsExecutor::options() const {
   return impl_->options;
 }
 
-TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::uint64_t trial,
+TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std::uint64_t trial,
                                       bool record) const {
   const Impl& m = *impl_;
   const Scene& scene = m.scene;
@@ -190,13 +259,14 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
   const double delta = K * u.force_normal_deg * std::numbers::pi / 180.0;
   const double visual_px = K * u.visual_px;
   const double speed = m.world.speed;
-  const double h = w.options().timestep;
+  const double h = w.timestep();
   const int frame_steps = std::max(1, static_cast<int>(std::lround(1.0 / (m.options.camera_rate * h))));
   const double max_time = m.options.max_time * m.diagonal / speed;
   const double f_contact = 0.02 * w.gain() * speed;  // 2 % of a head-on push
   const double v_stuck = 0.004 * speed;  // below sin(0.5°): the planner's robust margin
   const int window = m.filter_window;  // 10 ms
   SplitMix64 rng(Executor::trialSeed(seed, trial));  // the model world's generator
+  w.beginTrial(Executor::trialSeed(seed, trial) ^ 0x9e3779b97f4a7c15ULL);
   TrialResult r;
   const Vec2 start = m.model.startCentre() + rng.inDisc(m.model.startRadius(), 0.2);
   w.place(start);
@@ -212,14 +282,43 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
 
   // The features' images, measured once with the robot hidden (the camera and features are
   // static), from a rendered frame; predicted from the calibrated camera otherwise.
-  std::vector<double> feature_px = m.feature_px;
+  // The controller's camera model: the world's own belief (a camera known to 1 cm / 1°), or
+  // the scene's camera.
+  const std::optional<Camera2D> believed = w.cameraModel();
+  const Camera2D* model_camera = believed ? &*believed : (m.camera ? &*m.camera : nullptr);
+  std::vector<double> predicted_features = m.feature_px;
+  if (believed)
+    for (std::size_t f = 0; f < scene.features.size(); ++f)
+      predicted_features[f] = believed->projectToPixel(scene.features[f].point).value_or(std::nan(""));
+  std::vector<double> feature_px = predicted_features;
   LineImage image;
   const bool rendered = m.options.rendered && m.camera.has_value();
+  double exposure = 0.0;  // of the last frame read
   const auto measure = [&](bool with_robot) {
-    w.renderLine(image, with_robot);
-    return readLineImage(*m.camera, image);
+    exposure = w.senseLine(image, with_robot);
+    return readLineImage(*model_camera, image);
   };
   bool features_measured = false;
+  const auto measureFeatures = [&] {
+    if (!rendered || features_measured) return;
+    const LineReading empty = measure(false);
+    std::vector<double> vertices;
+    if (!m.options.calibrated_camera)
+      for (const SceneObstacle& o : scene.obstacles)
+        for (const Vec2& v : o.polygon)
+          if (const auto px = model_camera->projectToPixel(v)) vertices.push_back(*px);
+    for (std::size_t f = 0; f < feature_px.size(); ++f) {
+      if (!std::isfinite(feature_px[f])) continue;
+      // Registered on the vertices near the feature's image: the shift varies across the
+      // image with depth (parallax of the centre's error).
+      std::vector<double> near;
+      for (const double v : vertices)
+        if (std::abs(v - feature_px[f]) < 2 * kMaxShift) near.push_back(v);
+      const double shift = near.empty() ? 0.0 : imageShift(empty, near);
+      feature_px[f] = measureFeature(empty, feature_px[f] + shift).value_or(feature_px[f] + shift);
+    }
+    features_measured = true;
+  };
   // P̂'s image in a camera frame: rendered and extracted, or predicted from the true P̂ plus
   // an image error η. A frame without P̂ (occluded at the end of a line, or a sub-threshold
   // marker) keeps the last command; more than kMissingFrames in a row end the step.
@@ -250,7 +349,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
     bounds = t.bounds;
     forces.push_back(t.force);
     force_sum += t.force;
-    const double v = w.velocity().norm();
+    const double v = w.sensedVelocity().norm();
     speeds.push_back(v);
     speed_sum += v;
     if (static_cast<int>(forces.size()) > window) {
@@ -280,7 +379,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
     const double t0 = w.time();
     std::string seen;
     const auto report = [&](const std::string& what) {
-      return name + " " + what + " (sensed position " + format(Vec2(w.position() + e)) + seen + ")";
+      return name + " " + what + " (sensed position " + format(Vec2(w.sensedPosition() + e)) + seen + ")";
     };
     bool done = false;
     FailureReason reason = FailureReason::kBudget;
@@ -293,19 +392,14 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
       const double normal_error = rng.symmetric(delta, 0.3);
       int feature = -1;
       double eta = 0.0, last_w = std::nan("");
-      std::optional<Simulation::State> frame_state;
+      bool frame_state = false;  // a frame's state saved to roll back to
       double last_marker = std::nan("");
+      double last_exposure = std::nan(""), stop_at = std::nan("");
       if (s.stop == StopOn::kCrossing) {
         for (std::size_t f = 0; f < scene.features.size(); ++f)
           if (scene.features[f].name == s.stop_surface) feature = static_cast<int>(f);
         VISCON_CHECK(feature >= 0 && m.camera, "a crossing of an unknown surface");
-        if (rendered && !features_measured) {
-          const LineReading empty = measure(false);
-          for (std::size_t f = 0; f < feature_px.size(); ++f)
-            if (std::isfinite(feature_px[f]))
-              feature_px[f] = measureFeature(empty, feature_px[f]).value_or(feature_px[f]);
-          features_measured = true;
-        }
+        measureFeatures();
         if (!rendered) eta = rng.symmetric(visual_px, 0.3);
       }
       const Vec2 v0 = s.velocity.normalized();
@@ -353,8 +447,11 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           break;
         }
         w.command(speed * rotated(v0, policy.at(t)));
-        if (s.stop == StopOn::kCrossing && rendered && (ticks % frame_steps == 0))
-          frame_state = w.simulation().saveState();
+        if (s.stop == StopOn::kCrossing && rendered && w.rewindable() &&
+            (ticks % frame_steps == 0)) {
+          w.saveState();
+          frame_state = true;
+        }
         advance();
         if (bounds) {
           reason = FailureReason::kBounds;
@@ -377,14 +474,20 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
             if (inContact() && stuck()) done = true;
             break;
           case StopOn::kRegion:
-            if (ticks % 4 == 0 && s.stop_region.contains(w.position() + e)) done = true;
+            if (ticks % 4 == 0 && s.stop_region.contains(w.sensedPosition() + e)) done = true;
             break;
           case StopOn::kRelease:
             if (release->update(forces.back())) done = true;
             break;
           case StopOn::kCrossing: {
+            if (std::isfinite(stop_at) && w.time() >= stop_at) {
+              done = true;  // the crossing predicted from the last two frames
+              break;
+            }
             if (rendered && ticks % frame_steps != 0) break;
+            const double prev_exposure = last_exposure;
             const Witness now = witness();
+            last_exposure = exposure;
             const bool visible_before = was_visible;
             was_visible = std::isfinite(now.value);
             if (std::isnan(last_w)) {
@@ -396,11 +499,24 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
             // frame interval): localise by restoring the earlier frame's state and stepping
             // one physics step at a time, rendering each.
             const bool frame_crossed = crossed(last_w, now);
+            if (rendered && !w.rewindable()) {
+              // No rolling back: a crossing seen in a (late) frame ends the step now; one
+              // that the last two frames' image motion puts before the next frame ends it
+              // at that instant (a witness extrapolated linearly in time).
+              if (frame_crossed) {
+                done = true;
+              } else if (std::isfinite(now.value)) {
+                stop_at = predictedCrossing(last_w, prev_exposure, now.value, exposure,
+                                            w.time() + 1.5 * frame_steps * h);
+                last_w = now.value;
+              }
+              break;
+            }
             if (frame_crossed || (rendered && now.lost && visible_before)) {
               bool found = !rendered || !frame_state;
               if (rendered && frame_state) {
                 const double before = last_w;
-                w.simulation().restoreState(*frame_state);
+                w.restoreState();
                 for (int i = 0; i < frame_steps; ++i) {
                   w.command(speed * rotated(v0, policy.at(w.time() - t0)));
                   w.step(1);
@@ -434,7 +550,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         if (scene.features[f].name == s.surface) feature = static_cast<int>(f);
       VISCON_CHECK(feature >= 0 && m.camera, "Type II along an unknown surface");
       const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
-      const Camera2D& cam = *m.camera;
+      const Camera2D& cam = *model_camera;
       // The servo holds P̂'s image inside the resolution band, 0.8 visual_px to the side
       // whose projection ray runs further before it meets an obstacle: the surface passes
       // its feature's corner, and a robot of any size would catch on it if the image were
@@ -445,7 +561,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
         const auto hit = m.obstacles.shoot(cam.centre(), d);
         return hit ? hit->t : std::numeric_limits<double>::infinity();
       };
-      const double side = 0.8 * u.visual_px;
+      const double side = 0.8 * u.visual_px * m.pixel_ratio;
       const double target_px = reach(base_px + side) >= reach(base_px - side) ? base_px + side
                                                                               : base_px - side;
       Vec2 correction = Vec2::Zero();
@@ -465,7 +581,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           if (track.fresh()) {
             // Image error (metres on the image line) → a world correction ⊥ K at the depth
             // of the sensed position.
-            const Vec2 sensed = w.position() + e + scene.robot.point;
+            const Vec2 sensed = w.sensedPosition() + e + scene.robot.point;
             const Projection pr = cam.project(sensed);
             const double err = cam.fromPixel(target_px) - cam.fromPixel(*track.px);
             correction =
@@ -486,9 +602,10 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
     } else {
       // Goal-driven vision + force (paper §5): push into the sensed normal, slide along the
       // tangent toward the goal's image, stop (stick) where the image error vanishes.
-      const Camera2D& cam = *m.camera;
+      const Camera2D& cam = *model_camera;
       const Vec2 goal = 0.5 * (s.expected_segments.front().a + s.expected_segments.front().b);
-      const double goal_px = *cam.projectToPixel(goal + scene.robot.point);
+      const double goal_px = goalPixel(m, cam, goal + scene.robot.point, predicted_features, feature_px,
+                                     measureFeatures);
       const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
       const double tilt = std::abs(rng.symmetric(theta, 0.3));
       double tangential = 0.0;
@@ -521,7 +638,7 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
           }
           if (track.fresh()) {
             // dX'_I/ds along t at the sensed position: the image Jacobian.
-            const Vec2 sensed = w.position() + e + scene.robot.point;
+            const Vec2 sensed = w.sensedPosition() + e + scene.robot.point;
             const double err = cam.fromPixel(goal_px) - cam.fromPixel(*track.px);
             const Mat12 J = cam.imageJacobian(sensed);
             const double dj = (J * t)(0, 0);
@@ -567,10 +684,19 @@ TrialResult PhysicsExecutor::runTrial(PlanarWorld& w, std::uint64_t seed, std::u
 
 MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
                                        const MonteCarloOptions& options) {
+  return runPhysicsMonteCarlo(
+      executor, options,
+      [&executor] { return std::unique_ptr<ExecutionWorld>(new PlanarWorld(executor.makeWorld())); },
+      "physics");
+}
+
+MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
+                                       const MonteCarloOptions& options,
+                                       const WorldFactory& make, const std::string& world_name) {
   std::string why;
   if (!options.isValid(&why)) throw InputError("Monte Carlo options: " + why);
   MonteCarloResults r;
-  r.world = "physics";
+  r.world = world_name;
   r.scene = executor.model().scene().name;
   r.trials = options.trials;
   r.seed = options.seed;
@@ -580,7 +706,7 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
   std::size_t n = options.trials;
   // One chunk's results at a time: memory does not grow with the number of trials.
   std::vector<TrialResult> results;
-  tbb::enumerable_thread_specific<std::unique_ptr<PlanarWorld>> worlds;
+  tbb::enumerable_thread_specific<std::unique_ptr<ExecutionWorld>> worlds;
   const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(16, n / 20 + 1));
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t first = 0; first < n; first += chunk) {
@@ -590,7 +716,7 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
       tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
                         [&](const tbb::blocked_range<std::size_t>& range) {
                           auto& world = worlds.local();
-                          if (!world) world = std::make_unique<PlanarWorld>(executor.makeWorld());
+                          if (!world) world = make();
                           for (std::size_t i = range.begin(); i != range.end(); ++i)
                             results[i - first] = executor.runTrial(*world, options.seed, i,
                                                                    i < options.keep_paths);

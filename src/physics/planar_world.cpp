@@ -119,6 +119,7 @@ struct PlanarWorld::Impl {
   std::vector<char> is_bound;  // per geom
   int pixels = 0;
   bool has_camera = false;
+  std::optional<Simulation::State> saved;
 };
 
 PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
@@ -367,6 +368,27 @@ void PlanarWorld::renderLine(LineImage& image, bool with_robot) {
     image.intensity[i] = static_cast<float>((red + green + blue) / 3.0);
     image.depth[i] = m.frame.depthAt(u, 0);
   }
+}
+
+}  // namespace viscon::physics
+
+namespace viscon::physics {
+
+double PlanarWorld::senseLine(LineImage& image, bool with_robot) {
+  renderLine(image, with_robot);
+  return time();
+}
+
+int PlanarWorld::linePixels() const {
+  return impl_->pixels;
+}
+
+void PlanarWorld::saveState() {
+  impl_->saved = impl_->sim->saveState();
+}
+
+void PlanarWorld::restoreState() {
+  if (impl_->saved) impl_->sim->restoreState(*impl_->saved);
 }
 
 }  // namespace viscon::physics

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -121,6 +122,73 @@ void PumaWorldOptions::validate() const {
   if (samples < 0 || samples > 16) throw InputError("physics world samples: expected 0..16");
 }
 
+std::string pumaArmMjcf(const DhChain& arm, const Vec3& point_in_tool, double marker_radius,
+                        const std::string& tip_contact) {
+  std::ostringstream out;
+  // The arm: body i carries joint i about its z axis (z_{i−1}); inside it, body i+1 sits at
+  // A_i(0) = Rot_z(offset_i) Trans_z(d_i) Trans_x(a_i) Rot_x(α_i), so qpos is the DH q.
+  const auto& links = arm.links();
+  const JointVector lo = arm.limits().lower(), hi = arm.limits().upper();
+  out << "    <body name=\"link1\">\n";
+  for (int i = 0; i < kArmJoints; ++i) {
+    const DhLink& l = links[static_cast<std::size_t>(i)];
+    out << "      <joint name=\"q" << i + 1 << "\" range=\""
+        << num(std::isfinite(lo[i]) ? lo[i] : -1e3) << " "
+        << num(std::isfinite(hi[i]) ? hi[i] : 1e3) << "\"/>";
+    const Vec3 d_end(0, 0, l.d);
+    const Vec3 a_end = Vec3(l.a * std::cos(l.offset), l.a * std::sin(l.offset), l.d);
+    const double mass = i < 3 ? 4.0 - i : 0.5;
+    out << "<inertial pos=\"" << vec(0.5 * a_end) << "\" mass=\"" << num(mass)
+        << "\" diaginertia=\"" << vec(Vec3::Constant(0.01 * mass)) << "\"/>";
+    const double r = i < 3 ? 0.045 : 0.03;
+    out << "<geom type=\"cylinder\" fromto=\"0 0 " << num(-r) << " 0 0 " << num(r) << "\" size=\""
+        << num(r + 0.01) << "\" rgba=\"0.6 0.6 0.63 1\"/>";
+    capsule(out, Vec3::Zero(), d_end, r);
+    capsule(out, d_end, a_end, r);
+    out << "\n";
+    const Mat3 rot = rotZ(l.offset) * rotX(l.alpha);
+    if (i + 1 < kArmJoints) {
+      out << "    <body name=\"link" << i + 2 << "\" pos=\"" << vec(a_end) << "\" quat=\""
+          << quat(rot) << "\">\n";
+      continue;
+    }
+    // Frame 6 (the flange), then the tool frame with the marker sphere at P̂ and the wrist
+    // site (the tool frame's origin) where a force/torque sensor may read the tool's load.
+    const Pose& tool = arm.tool();
+    out << "    <body name=\"tool\" pos=\"" << vec(a_end + rot * tool.position) << "\" quat=\""
+        << quat(rot * tool.rotation) << "\">";
+    const Vec3 p = point_in_tool;
+    const double shaft = std::min(0.004, 0.5 * marker_radius);
+    // A millimetre tip has too little inertia for MuJoCo's compiler: give the tool 1 g.
+    if (marker_radius < 0.004)
+      out << "<inertial pos=\"" << vec(0.5 * p) << "\" mass=\"0.001\" diaginertia=\"1e-7 1e-7 1e-7\"/>";
+    if (p.norm() > marker_radius + 2 * shaft)
+      out << "<geom name=\"tool_shaft\" type=\"capsule\" fromto=\"0 0 0 "
+          << vec(p * (1.0 - (marker_radius + 0.5 * shaft) / p.norm())) << "\" size=\""
+          << num(shaft) << "\" rgba=\"0.3 0.3 0.32 1\"/>";
+    out << "<geom name=\"tip\" type=\"sphere\" material=\"marker\" rgba=\"1 0 0 1\" pos=\""
+        << vec(p) << "\" size=\"" << num(marker_radius) << "\" contype=\"1\" conaffinity=\"1\" "
+        << tip_contact << "/>";
+    out << "<site name=\"phat\" group=\"4\" pos=\"" << vec(p) << "\" size=\"0.001\"/>"
+        << "<site name=\"wrist\" group=\"4\" pos=\"0 0 0\" size=\"0.001\"/></body>\n";
+  }
+  for (int i = 0; i < kArmJoints; ++i) out << "    </body>\n";
+  return out.str();
+}
+
+std::string pumaActuatorMjcf(double kp, double kv) {
+  std::ostringstream out;
+  out << "  <actuator>\n";
+  for (int i = 0; i < kArmJoints; ++i)
+    out << "    <position name=\"servo_q" << i + 1 << "\" joint=\"q" << i + 1 << "\" kp=\""
+        << num(kp) << "\"/>\n";
+  for (int i = 0; i < kArmJoints; ++i)
+    out << "    <velocity name=\"rate_q" << i + 1 << "\" joint=\"q" << i + 1 << "\" kv=\""
+        << num(kv) << "\"/>\n";
+  out << "  </actuator>\n";
+  return out.str();
+}
+
 std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOptions& options) {
   options.validate();
   const Sensor& s = camera.sensor();
@@ -196,57 +264,11 @@ std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOp
   out << "    <geom name=\"pedestal\" type=\"cylinder\" fromto=\"0 0 -0.1 0 0 -0.9\" size=\"0.09\" "
          "rgba=\"0.5 0.5 0.52 1\"/>\n";
 
-  // The arm: body i carries joint i about its z axis (z_{i−1}); inside it, body i+1 sits at
-  // A_i(0) = Rot_z(offset_i) Trans_z(d_i) Trans_x(a_i) Rot_x(α_i), so qpos is the DH q.
-  const auto& links = arm.links();
-  const JointVector lo = arm.limits().lower(), hi = arm.limits().upper();
-  out << "    <body name=\"link1\">\n";
-  for (int i = 0; i < kArmJoints; ++i) {
-    const DhLink& l = links[static_cast<std::size_t>(i)];
-    out << "      <joint name=\"q" << i + 1 << "\" range=\""
-        << num(std::isfinite(lo[i]) ? lo[i] : -1e3) << " "
-        << num(std::isfinite(hi[i]) ? hi[i] : 1e3) << "\"/>";
-    const Vec3 d_end(0, 0, l.d);
-    const Vec3 a_end = Vec3(l.a * std::cos(l.offset), l.a * std::sin(l.offset), l.d);
-    const double mass = i < 3 ? 4.0 - i : 0.5;
-    out << "<inertial pos=\"" << vec(0.5 * a_end) << "\" mass=\"" << num(mass)
-        << "\" diaginertia=\"" << vec(Vec3::Constant(0.01 * mass)) << "\"/>";
-    const double r = i < 3 ? 0.045 : 0.03;
-    out << "<geom type=\"cylinder\" fromto=\"0 0 " << num(-r) << " 0 0 " << num(r) << "\" size=\""
-        << num(r + 0.01) << "\" rgba=\"0.6 0.6 0.63 1\"/>";
-    capsule(out, Vec3::Zero(), d_end, r);
-    capsule(out, d_end, a_end, r);
-    out << "\n";
-    const Mat3 rot = rotZ(l.offset) * rotX(l.alpha);
-    if (i + 1 < kArmJoints) {
-      out << "    <body name=\"link" << i + 2 << "\" pos=\"" << vec(a_end) << "\" quat=\""
-          << quat(rot) << "\">\n";
-      continue;
-    }
-    // Frame 6 (the flange), then the tool frame with the marker sphere at P̂.
-    const Pose& tool = arm.tool();
-    out << "    <body name=\"tool\" pos=\"" << vec(a_end + rot * tool.position) << "\" quat=\""
-        << quat(rot * tool.rotation) << "\">";
-    const Vec3 p = options.point_in_tool;
-    if (p.norm() > options.marker_radius + 0.004)
-      out << "<geom name=\"tool_shaft\" type=\"capsule\" fromto=\"0 0 0 "
-          << vec(p * (1.0 - (options.marker_radius + 0.002) / p.norm()))
-          << "\" size=\"0.004\" rgba=\"0.3 0.3 0.32 1\"/>";
-    out << "<geom name=\"tip\" type=\"sphere\" material=\"marker\" rgba=\"1 0 0 1\" pos=\""
-        << vec(p) << "\" size=\"" << num(options.marker_radius)
-        << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"" << num(cell.friction)
-        << " 0.005 0.0001\"/>";
-    out << "<site name=\"phat\" pos=\"" << vec(p) << "\" size=\"0.001\"/></body>\n";
-  }
-  for (int i = 0; i < kArmJoints; ++i) out << "    </body>\n";
-  out << "  </worldbody>\n  <actuator>\n";
-  for (int i = 0; i < kArmJoints; ++i)
-    out << "    <position name=\"servo_q" << i + 1 << "\" joint=\"q" << i + 1 << "\" kp=\""
-        << num(options.kp) << "\"/>\n";
-  for (int i = 0; i < kArmJoints; ++i)
-    out << "    <velocity name=\"rate_q" << i + 1 << "\" joint=\"q" << i + 1 << "\" kv=\""
-        << num(options.kv) << "\"/>\n";
-  out << "  </actuator>\n</mujoco>\n";
+  out << pumaArmMjcf(arm, options.point_in_tool, options.marker_radius,
+                     "condim=\"3\" friction=\"" + num(cell.friction) + " 0.005 0.0001\"")
+      << "  </worldbody>\n"
+      << pumaActuatorMjcf(options.kp, options.kv);
+  out << "</mujoco>\n";
   return out.str();
 }
 

@@ -31,6 +31,14 @@ struct PhysicsOptions {
   double servo_gain = 40.0;
   /// Safety cap on simulated time per step, in units of diagonal / speed.
   double max_time = 20.0;
+  /// Pixels of the world's 1-D image (ExecutionWorld::linePixels); 0: the scene camera's.
+  /// The executor's camera model keeps the scene camera's width and focal length, so its
+  /// field of view, with this many pixels; visual_px stays in the scene camera's pixels.
+  int line_pixels = 0;
+  /// True: the executor's camera model is the world's camera (the goal's image is predicted
+  /// from it). False (a camera whose pose is known to about 1 cm / 1°): the goal of vision +
+  /// force is located relative to the measured image of the feature nearest to it.
+  bool calibrated_camera = true;
   bool isValid(std::string* why = nullptr) const;
 };
 
@@ -47,7 +55,7 @@ class PhysicsExecutor {
 
   /// Trial `trial` of the run seeded `seed` in `world` (which must be built from this
   /// executor's scene, see makeWorld()). Deterministic given (seed, trial).
-  TrialResult runTrial(PlanarWorld& world, std::uint64_t seed, std::uint64_t trial,
+  TrialResult runTrial(ExecutionWorld& world, std::uint64_t seed, std::uint64_t trial,
                        bool record_path = false) const;
   /// A world for this executor's scene and options (one per thread).
   PlanarWorld makeWorld() const;
@@ -68,5 +76,13 @@ class PhysicsExecutor {
 /// with its own world), results in the model world's format with world = "physics".
 MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
                                        const MonteCarloOptions& options);
+
+/// Makes one world per worker thread.
+using WorldFactory = std::function<std::unique_ptr<ExecutionWorld>()>;
+/// The same in the worlds `make` builds (which must be of the executor's scene), results
+/// labelled `world_name`.
+MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
+                                       const MonteCarloOptions& options,
+                                       const WorldFactory& make, const std::string& world_name);
 
 }  // namespace viscon::physics

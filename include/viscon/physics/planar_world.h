@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "viscon/common/types.h"
+#include "viscon/physics/execution_world.h"
 #include "viscon/physics/mujoco_simulation.h"
 #include "viscon/scene/scene.h"
 #include "viscon/sim/line_image.h"
@@ -33,17 +34,10 @@ struct PlanarWorldOptions {
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// What the force sensor reads: the total contact force on the robot.
-struct PlanarTouch {
-  bool obstacle = false;  ///< some obstacle pushes on the robot
-  bool bounds = false;    ///< a bounds wall does
-  /// Net force of the obstacles on the robot in the plane, newtons; its direction is the
-  /// sensed contact normal (into free space).
-  Vec2 force = Vec2::Zero();
-};
-
-/// One planar scene in MuJoCo. Not thread-safe: one world per thread.
-class PlanarWorld {
+/// One planar scene in MuJoCo. Not thread-safe: one world per thread. As an ExecutionWorld
+/// its sensors are ground truth (the executor adds its drawn errors), its camera frame is
+/// rendered when asked for, with no latency, and it may be rolled back.
+class PlanarWorld final : public ExecutionWorld {
  public:
   /// Throws InputError for an invalid scene or options, or when MuJoCo rejects the model.
   explicit PlanarWorld(const Scene& scene, const PlanarWorldOptions& options = {});
@@ -56,17 +50,25 @@ class PlanarWorld {
   Simulation& simulation();
   const PlanarWorldOptions& options() const;  ///< with the derived values filled in
   /// Puts the robot's reference point at q at rest (no command).
-  void place(const Vec2& q);
+  void place(const Vec2& q) override;
   /// Ground truth (never shown to an executor's predicates): the reference point.
-  Vec2 position() const;
+  Vec2 position() const override;
   Vec2 velocity() const;
+  Vec2 sensedVelocity() const override { return velocity(); }
   /// The commanded velocity v* of the damper.
-  void command(const Vec2& v);
-  void step(int n = 1);
-  double time() const;
-  PlanarTouch touch() const;
+  void command(const Vec2& v) override;
+  void step(int n = 1) override;
+  double time() const override;
+  double timestep() const override { return options().timestep; }
+  PlanarTouch touch() const override;
   /// k_v: the damper's gain, N s / m (mass 1 kg).
-  double gain() const;
+  double gain() const override;
+  /// renderLine now; returns time().
+  double senseLine(LineImage& image, bool with_robot = true) override;
+  int linePixels() const override;
+  bool rewindable() const override { return true; }
+  void saveState() override;
+  void restoreState() override;
 
   /// Offscreen rendering of the camera's middle row into `image` (depth, grey level, marker
   /// coverage: the marker is pure emissive red, everything else grey). Throws InputError

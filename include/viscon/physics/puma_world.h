@@ -89,6 +89,17 @@ struct PumaWorldOptions {
 /// Throws InputError on invalid options or a camera MuJoCo cannot represent.
 std::string pumaMjcf(const DhChain& arm, const Camera& camera, const PumaWorldOptions& options);
 
+/// The arm's part of pumaMjcf, to be written inside `<worldbody>`: the bodies link1 … link6
+/// and the tool body with the red sphere "tip" (radius marker_radius, centred on P̂; its
+/// contact attributes `tip_contact`, e.g. condim and friction), the thin shaft to it, the
+/// site "phat" at P̂ and the site "wrist" at the tool frame's origin. Uses the material
+/// "marker", which the caller's `<asset>` defines.
+std::string pumaArmMjcf(const DhChain& arm, const Vec3& point_in_tool, double marker_radius,
+                        const std::string& tip_contact);
+/// The arm's joint servo: a position actuator "servo_q<i>" (gain kp) and a velocity
+/// actuator "rate_q<i>" (gain kv) per joint, the whole `<actuator>` element.
+std::string pumaActuatorMjcf(double kp, double kv);
+
 /// Normal force on the tool tip (the marker sphere) from the table and the block.
 struct TipContact {
   bool in_contact = false;

@@ -83,6 +83,33 @@ struct ScenePlanner {
   bool uses(Sensing s) const;
 };
 
+/// Where the planar scene stands in the PUMA 560 work cell (`viscon simulate --world puma`,
+/// docs/simulation.md): the scene point (x, y) is the work-cell point
+///   X = origin + scale (x x_axis + y y_axis)     (world metres, the arm's base frame),
+/// so the scene's plane is the plane through `origin` spanned by the two axes, and its
+/// obstacles are extruded across it along n = x_axis × y_axis. Every scene length (obstacles,
+/// start ball, ε, the camera's position) scales by `scale`; angles, pixels and the focal
+/// length in pixels do not. The camera renders 640×480 frames at `camera_rate`, delivered
+/// `latency_frames` frames late.
+struct ScenePuma {
+  Vec3 origin = Vec3(0.6, 0.0, -0.2);      ///< world metres of scene (0, 0)
+  Vec3 x_axis = Vec3(0, 1, 0);             ///< unit world direction of scene +x
+  Vec3 y_axis = Vec3(0, 0, 1);             ///< unit world direction of scene +y, ⊥ x_axis
+  double scale = 0.3;                      ///< metres per scene unit, (0, 10]
+  double camera_rate = 30.0;               ///< frames per second, [1, 1000]
+  int latency_frames = 1;                  ///< frames, [0, 10]
+
+  /// The work-cell point of scene point p, and the plane's unit normal x_axis × y_axis.
+  Vec3 toWorld(const Vec2& p) const { return origin + scale * (p.x() * x_axis + p.y() * y_axis); }
+  Vec3 normal() const { return x_axis.cross(y_axis); }
+  /// The scene point of world point X (its projection on the plane), and X's signed distance
+  /// from the plane along normal(), metres.
+  Vec2 toScene(const Vec3& X) const {
+    return Vec2((X - origin).dot(x_axis), (X - origin).dot(y_axis)) / scale;
+  }
+  double offPlane(const Vec3& X) const { return (X - origin).dot(normal()); }
+};
+
 /// A whole scene file. `source` is the file it came from (for messages).
 struct Scene {
   int version = 1;
@@ -96,6 +123,8 @@ struct Scene {
   SceneUncertainty uncertainty;
   SceneGoal goal;
   ScenePlanner planner;
+  /// The `puma:` block; nothing: ScenePuma's defaults when run on the PUMA.
+  std::optional<ScenePuma> puma;
 
   /// The feature called `name`, or nullptr.
   const SceneFeature* feature(const std::string& name) const;

@@ -1,0 +1,121 @@
+// A planar scene executed by the PUMA 560 (DESIGN §7, `viscon simulate --world puma`): the
+// scene stands in a vertical plane of the MuJoCo work cell (Scene::puma), its obstacles
+// extruded across the plane; the arm's tool carries P̂ (a red sphere); a 640×480 MuJoCo
+// camera at the scene camera's place renders frames at the camera rate, delivered with
+// latency; a wrist force/torque sensor reads the tool's load. The arm's controller sees only
+// joints, frames and the wrist sensor, and has a wrong kinematic model and camera pose.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "viscon/control/perturbed_model.h"
+#include "viscon/physics/execution_world.h"
+#include "viscon/physics/puma_world.h"
+#include "viscon/robot/damped_least_squares.h"
+#include "viscon/scene/scene.h"
+
+namespace viscon {
+
+/// How the arm carries out the executor's commands. Zero means "derived" as documented.
+struct PumaPlaneOptions {
+  /// |v*| in scene units per second (the executor's speed); 0: 0.1 × the bounds' diagonal.
+  double speed = 0;
+  /// Radius of P̂'s sphere in scene units; 0: pumaMarkerRadius(scene).
+  double marker_radius = 0;
+  /// The admittance (generalized damper) v = v* + B⁻¹ F: B is chosen so that a head-on
+  /// push at |v*| reads this force, newtons (> 0).
+  double push_force = 2.0;
+  /// Out-of-plane correction (Type I on the scene's plane, whose image is the middle row):
+  /// ṗ = k J_v⁻¹ e on the row error, 1/s (≥ 0; 0: uncorrected).
+  double plane_gain = 8.0;
+  /// The tool's orientation is held at its start by ω = k_r (rotation error), 1/s (≥ 0).
+  double orientation_gain = 5.0;
+  /// Half-thickness of the extruded obstacles across the plane, metres (> 0; less than the
+  /// tool's length, so that only the tool meets them).
+  double extrusion = 0.04;
+  /// The arm, servo, MuJoCo step and image (width × height, multisampling: 8 here). The
+  /// joint servo's position gain is 200 N·m/rad here (the servo tasks' 2000 with this
+  /// admittance makes a limit cycle in contact: the force loop's gain K/B is ten times
+  /// higher, and a tool pressed into a corner bounces at tens of newtons; measured in
+  /// docs/simulation.md).
+  physics::PumaWorldOptions world = [] {
+    physics::PumaWorldOptions w;
+    w.samples = 8;
+    w.kp = 200;
+    return w;
+  }();
+  /// The controller's wrong model: links 2 %, joint offsets 1°, camera 1 cm / 1°.
+  PerturbationOptions model_error;
+  DlsOptions dls;
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// The radius of P̂'s sphere on the PUMA, in scene units: 1.25 × the slide-joint world's
+/// defaultRobotRadius (whose image is 0.9 scene-camera pixels wide at the farthest of the
+/// start, the features in view and the goal), clamped to [1e-4, 2e-3] × the bounds'
+/// diagonal. It must pass a Type II step's rim corner inside the resolution band (0.8
+/// visual_px off the corner's ray), so it cannot be larger; its image is then about 0.7
+/// pixels of the 640-pixel camera wide, found by its coverage with 8× multisampling.
+double pumaMarkerRadius(const Scene& scene);
+
+/// What went on out of sight of the executor during the current trial.
+struct PumaTrialFigures {
+  double max_drift = 0;       ///< max |true P̂'s distance from the plane|, metres
+  double max_damping = 0;     ///< max DLS λ used
+  double min_singular = 1e9;  ///< min σ_min of the model's Jacobian
+  long frames = 0;            ///< frames rendered
+  long marker_lost = 0;       ///< frames without P̂'s marker
+};
+
+/// The PUMA work cell of one scene. Not thread-safe: one per thread.
+class PumaPlaneWorld final : public physics::ExecutionWorld {
+ public:
+  /// Throws InputError when the scene cannot run on the arm: a robot that is not a point,
+  /// a camera MuJoCo cannot place, invalid options.
+  PumaPlaneWorld(const Scene& scene, const PumaPlaneOptions& options = {});
+  ~PumaPlaneWorld() override;
+
+  const ScenePuma& plane() const;
+  const std::string& mjcf() const;
+  /// The true arm's joints with P̂ at configuration q and the tool at its fixed orientation
+  /// (normal to the plane, pointing into it), from `seed`; nothing when out of reach or
+  /// outside the joint limits. `min_singular` gets σ_min of the 6×6 Jacobian there.
+  std::optional<JointVector> solve(const Vec2& q, const JointVector& seed,
+                                   double* min_singular = nullptr) const;
+  /// Joints of the bounds' centre, the seed of every solve.
+  const JointVector& homeJoints() const;
+
+  /// Draws the controller's arm model and the true camera's pose error.
+  void beginTrial(std::uint64_t seed) override;
+  void place(const Vec2& q) override;
+  Vec2 position() const override;
+  Vec2 sensedPosition() const override;
+  Vec2 sensedVelocity() const override;
+  void command(const Vec2& v) override;
+  void step(int n = 1) override;
+  double time() const override;
+  double timestep() const override;
+  physics::PlanarTouch touch() const override;
+  double gain() const override;
+  double senseLine(LineImage& image, bool with_robot = true) override;
+  int linePixels() const override;
+  /// The trial's wrong camera pose, seen in the plane: its centre's and look direction's
+  /// projections on the plane, the scene camera's focal length and width, 640 cells.
+  std::optional<Camera2D> cameraModel() const override;
+
+  /// True P̂'s signed distance from the plane, metres (ground truth).
+  double drift() const;
+  const PumaTrialFigures& figures() const;
+  /// The last rendered frame (for pictures).
+  const physics::Frame& lastFrame() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace viscon

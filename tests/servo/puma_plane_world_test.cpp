@@ -1,0 +1,278 @@
+// The PUMA 560 carrying a planar scene (`simulate --world puma`): the scene's `puma:` block,
+// the work cell and its sensors against independent quantities (the DH chain, the table's
+// height, the admittance's steady force), the scale argument in the model world, and a few
+// rendered trials of a plan on the arm.
+#include "viscon/servo/puma_plane_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "common/test_trials.h"
+#include "viscon/common/error.h"
+#include "viscon/io/plan_reader.h"
+#include "viscon/io/scene_reader.h"
+#include "viscon/physics/offscreen_renderer.h"
+#include "viscon/robot/puma560.h"
+#include "viscon/servo/puma_execution.h"
+#include "viscon/sim/monte_carlo.h"
+
+namespace viscon {
+namespace {
+
+std::string data(const std::string& f) {
+  return std::string(VISCON_SIM_TEST_DATA) + "/" + f;
+}
+
+const char* kScene = R"(version: 1
+name: s
+world:
+  bounds: [-1, -0.2, 1, 1.5]
+  obstacles:
+    - {name: table, polygon: [[-1, -0.2], [1, -0.2], [1, 0], [-1, 0]]}
+uncertainty:
+  start: {center: [0.5, 1.0], radius: 0.1}
+  control_cone_deg: 5
+goal:
+  edge: {from: [-0.5, 0], to: [0.5, 0]}
+planner:
+  sensing: [force]
+)";
+
+TEST(ScenePuma, TheBlockIsOptionalAndReadStrictly) {
+  EXPECT_FALSE(parseScene(kScene, "s.yaml").scene.puma.has_value());
+  const Scene s = parseScene(std::string(kScene) +
+                                 "puma: {origin: [0.5, 0.1, -0.1], x_axis: [0, 2, 0], "
+                                 "y_axis: [0, 0, 1], scale: 0.25, camera_rate: 60}\n",
+                             "s.yaml")
+                      .scene;
+  ASSERT_TRUE(s.puma.has_value());
+  EXPECT_NEAR((s.puma->x_axis - Vec3(0, 1, 0)).norm(), 0, 1e-15);  // normalised
+  EXPECT_EQ(s.puma->scale, 0.25);
+  EXPECT_EQ(s.puma->camera_rate, 60);
+  EXPECT_EQ(s.puma->latency_frames, 1);
+  // The map and its inverse: X = origin + s (x X + y Y), and n = X × Y.
+  const Vec3 X = s.puma->toWorld(Vec2(2, -4));
+  EXPECT_NEAR((X - Vec3(0.5, 0.6, -1.1)).norm(), 0, 1e-15);
+  EXPECT_NEAR((s.puma->toScene(X + 0.3 * s.puma->normal()) - Vec2(2, -4)).norm(), 0, 1e-14);
+  EXPECT_NEAR(s.puma->offPlane(X + 0.3 * s.puma->normal()), 0.3, 1e-15);
+  const auto rejects = [&](const std::string& block, const std::string& key) {
+    try {
+      parseScene(std::string(kScene) + block + "\n", "s.yaml");
+      ADD_FAILURE() << block;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  rejects("puma: {scal: 0.3}", "puma.scal: unknown key; did you mean 'scale'");
+  rejects("puma: {scale: 0}", "puma.scale");
+  rejects("puma: {scale: 11}", "puma.scale");
+  rejects("puma: {x_axis: [0, 0, 0]}", "puma.x_axis: expected a non-zero direction");
+  rejects("puma: {x_axis: [1, 0, 0], y_axis: [1, 0, 1]}", "puma.y_axis: expected a direction perpendicular");
+  rejects("puma: {origin: [0, 0]}", "puma.origin");
+  rejects("puma: {camera_rate: 0.5}", "puma.camera_rate");
+  rejects("puma: {latency_frames: 11}", "puma.latency_frames");
+  rejects("puma: [1, 2]", "puma: expected a mapping");
+}
+
+TEST(PumaPlaneWorld, ReachesTheWholeExampleWorldAwayFromSingularities) {
+  const Scene scene = readSceneFile(data("fig3.yaml")).scene;
+  const PumaPlaneWorld w(scene);
+  const DhChain arm = puma560::model();
+  KinematicsWorkspace ws(arm);
+  for (double y = -0.2; y <= 1.5 + 1e-9; y += 0.17)
+    for (double x = -1; x <= 1 + 1e-9; x += 0.2) {
+      double sigma = 0;
+      const auto q = w.solve(Vec2(x, y), w.homeJoints(), &sigma);
+      ASSERT_TRUE(q.has_value()) << x << " " << y;
+      EXPECT_GT(sigma, 0.1) << x << " " << y;
+      // Independent: the DH chain's P̂ (0.1 m along the tool's z) is in the plane there.
+      const Vec3 p = arm.pointPosition(*q, Vec3(0, 0, 0.1), ws);
+      EXPECT_NEAR((w.plane().toScene(p) - Vec2(x, y)).norm(), 0, 1e-6);
+      EXPECT_NEAR(w.plane().offPlane(p), 0, 1e-7);
+    }
+  // Out of reach: a plane 3 m away.
+  Scene far = scene;
+  far.puma = ScenePuma{};
+  far.puma->origin = Vec3(3, 0, 0);
+  EXPECT_THROW(PumaPlaneWorld{far}, InputError);
+}
+
+TEST(PumaPlaneWorld, TheAdmittanceSettlesOnTheTableAtItsDesignForce) {
+  const Scene scene = readSceneFile(data("fig3.yaml")).scene;
+  PumaPlaneOptions o;
+  PumaPlaneWorld w(scene, o);
+  w.beginTrial(0);  // the exact model
+  w.place(Vec2(0.7, 0.1));
+  EXPECT_NEAR((w.position() - Vec2(0.7, 0.1)).norm(), 0, 1e-6);
+  const double speed = 0.1 * std::hypot(2.0, 1.7);
+  for (int i = 0; i < 4000; ++i) {
+    w.command(Vec2(0, -speed));
+    w.step(1);
+  }
+  const physics::PlanarTouch t = w.touch();
+  EXPECT_TRUE(t.obstacle);
+  EXPECT_FALSE(t.bounds);
+  // v = v* + B⁻¹F = 0 along the normal: F = B |v*| = push_force, along +y (into free space).
+  EXPECT_NEAR(t.force.y(), o.push_force, 0.02 * o.push_force);
+  EXPECT_NEAR(t.force.x(), 0, 0.01 * o.push_force);
+  EXPECT_NEAR(t.force.y(), w.gain() * speed, 1e-9 + 0.02 * o.push_force);
+  // The sphere's centre rests one radius above the table top (y = 0), within the contact's
+  // softness; the sensed velocity is zero.
+  EXPECT_NEAR(w.position().y(), pumaMarkerRadius(scene), 0.1 * pumaMarkerRadius(scene));
+  EXPECT_LT(w.sensedVelocity().norm(), 2e-3 * speed);
+  EXPECT_LT(std::abs(w.drift()), 3e-3);  // metres; out of the camera's view, uncorrected
+}
+
+TEST(PumaPlaneWorld, AWrongModelMovesTheSensedPositionNotTheTrueOne) {
+  const Scene scene = readSceneFile(data("fig3.yaml")).scene;
+  PumaPlaneWorld w(scene);
+  w.beginTrial(0);
+  w.place(Vec2(0.2, 0.9));
+  EXPECT_NEAR((w.sensedPosition() - w.position()).norm(), 0, 1e-9);
+  w.beginTrial(12345);  // links 2 %, offsets 1°
+  w.place(Vec2(0.2, 0.9));
+  EXPECT_NEAR((w.position() - Vec2(0.2, 0.9)).norm(), 0, 1e-6);
+  const double error = (w.sensedPosition() - w.position()).norm() * w.plane().scale;
+  EXPECT_GT(error, 1e-3);   // metres: the model is wrong by millimetres ...
+  EXPECT_LT(error, 0.05);   // ... not by more than 2 % of the reach plus 1° of each joint
+  ASSERT_TRUE(w.cameraModel().has_value());
+  EXPECT_GT((w.cameraModel()->centre() - sceneCamera(scene).centre()).norm(), 1e-3);
+}
+
+// The scale argument (docs/simulation.md): multiplying every length of the scene and plan by
+// s (obstacles, bounds, start ball, ε, the camera's position, focal length and sensor width;
+// not angles, not pixels, not the focal length in pixels) maps every trajectory of the model
+// world onto itself scaled.
+Scene scaled(Scene s, double k) {
+  const auto sc = [k](Vec2& p) { p *= k; };
+  s.bounds = {k * s.bounds.xmin, k * s.bounds.ymin, k * s.bounds.xmax, k * s.bounds.ymax};
+  for (SceneObstacle& o : s.obstacles)
+    for (Vec2& p : o.polygon) sc(p);
+  sc(s.robot.point);
+  if (s.camera) {
+    // The focal length and the sensor width are lengths too: the surfaces end at the image
+    // plane, d_f in front of the centre. Their ratio, the focal length in pixels, is kept.
+    sc(s.camera->center);
+    s.camera->focal_length *= k;
+    s.camera->width *= k;
+  }
+  for (SceneFeature& f : s.features) sc(f.point);
+  sc(s.uncertainty.start_center);
+  s.uncertainty.start_radius *= k;
+  s.uncertainty.position_sensing *= k;
+  sc(s.goal.from);
+  sc(s.goal.to);
+  for (Vec2& p : s.goal.region) sc(p);
+  return s;
+}
+
+PolygonSet scaled(const PolygonSet& set, double k) {
+  PolygonSet out;
+  for (const PolygonWithHoles& p : set.polygons()) {
+    const auto poly = [k](const Polygon& q) {
+      std::vector<Vec2> v = q.vertices();
+      for (Vec2& x : v) x *= k;
+      return Polygon(v);
+    };
+    std::vector<Polygon> holes;
+    for (const Polygon& h : p.holes()) holes.push_back(poly(h));
+    out = out.unionWith(PolygonSet(PolygonWithHoles(poly(p.outer()), holes)));
+  }
+  return out;
+}
+
+Plan scaled(Plan p, double k) {
+  for (PlanStep& s : p.steps) {
+    s.stop_region = scaled(s.stop_region, k);
+    s.stop_travel *= k;
+    for (Segment& g : s.expected_segments) g = {k * g.a, k * g.b};
+    s.expected_region = scaled(s.expected_region, k);
+    s.preimage = scaled(s.preimage, k);
+    for (Segment& g : s.preimage_segments) g = {k * g.a, k * g.b};
+  }
+  return p;
+}
+
+std::string firstDifference(const MonteCarloResults& a, const MonteCarloResults& b) {
+  for (std::size_t i = 0; i < std::min(a.failures.size(), b.failures.size()); ++i)
+    if (a.failures[i].trial != b.failures[i].trial || a.failures[i].step != b.failures[i].step)
+      return a.failures[i].detail + " | " + b.failures[i].detail;
+  return "";
+}
+
+TEST(PumaScale, TheSamePlanAtScaleOneAndScaleSGivesTheSameOutcomes) {
+  for (const auto& [scene_file, plan_file] :
+       {std::pair{"fig3.yaml", "fig3_vision.json"}, {"ledge.yaml", "ledge_release.json"},
+        {"wide_hole.yaml", "wide_hole_vision.json"}}) {
+    const Scene scene = readSceneFile(data(scene_file)).scene;
+    const Plan plan = readPlanFile(data(plan_file));
+    for (const double inflate : {1.0, 3.0}) {
+      ExecutorOptions eo;
+      eo.inflate = inflate;
+      MonteCarloOptions mo;
+      mo.trials = test::modelTrials(200);
+      mo.seed = 7;
+      mo.keep_paths = 0;
+      const MonteCarloResults a = runMonteCarlo(Executor(scene, plan, eo), mo);
+      // A power of two: every scaled coordinate is exact, so any difference is the model's.
+      const double k = 0.25;
+      const MonteCarloResults b = runMonteCarlo(Executor(scaled(scene, k), scaled(plan, k), eo), mo);
+      EXPECT_EQ(a.successes, b.successes) << plan_file << " K = " << inflate;
+      ASSERT_EQ(a.failures.size(), b.failures.size()) << plan_file << " K = " << inflate
+                                                      << ": " << firstDifference(a, b);
+      for (std::size_t i = 0; i < a.failures.size(); ++i) {
+        EXPECT_EQ(a.failures[i].trial, b.failures[i].trial);
+        EXPECT_EQ(a.failures[i].step, b.failures[i].step);
+        EXPECT_EQ(a.failures[i].reason, b.failures[i].reason);
+        EXPECT_NEAR((k * a.failures[i].point - b.failures[i].point).norm(), 0, 1e-6 * k);
+      }
+      if (inflate == 3.0) EXPECT_GT(a.failures.size(), 0u) << plan_file;  // the test can fail
+    }
+  }
+}
+
+// A plan on the arm, rendered: a few trials here (50 in docs/simulation.md's benchmark).
+TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
+  std::string why;
+  if (!physics::offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
+  const Scene scene = readSceneFile(data("fig3.yaml")).scene;
+  const Plan plan = readPlanFile(data("fig3_vision.json"));
+  const PumaPlaneOptions po;
+  const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
+  checkPlanOnArm(PumaPlaneWorld(scene, po), scene, plan, ex.model().startRadius());
+  MonteCarloOptions mo;
+  mo.trials = std::min<std::size_t>(test::physicsTrials(3), 3);
+  mo.seed = 1;
+  mo.keep_paths = mo.trials;
+  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
+  EXPECT_EQ(r.world, "puma");
+  EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
+  for (const TrialPath& p : r.paths) {
+    // Each path starts in the start ball and ends in the goal (the hole's floor corner).
+    EXPECT_LE((p.points.front() - scene.uncertainty.start_center).norm(),
+              scene.uncertainty.start_radius + 1e-6);
+    EXPECT_NEAR(p.points.back().y(), 0.2, 0.01);
+  }
+}
+
+TEST(PumaExecution, APlanOutOfReachIsRefusedBeforeAnyTrialNamingTheStep) {
+  Scene scene = readSceneFile(data("fig3.yaml")).scene;
+  const Plan plan = readPlanFile(data("fig3_vision.json"));
+  scene.puma = ScenePuma{};
+  scene.puma->origin = Vec3(0.6, 0.0, -0.45);  // the scene's top out of reach, its centre not
+  scene.puma->scale = 0.8;
+  const PumaPlaneWorld w(scene);
+  try {
+    checkPlanOnArm(w, scene, plan, 0.1);
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("out of the PUMA's reach"), std::string::npos) << m;
+    EXPECT_TRUE(m.find("the start") != std::string::npos || m.find("plan step") != std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace viscon
