@@ -336,10 +336,7 @@ std::optional<JointVector> PumaPlaneWorld::solve(const Vec2& q, const JointVecto
     x += m.dls.solve(k.jacobian, e).qdot;
   }
   const PointKinematics k = m.arm.pointKinematics(x, m.point_in_tool, ws);
-  if (min_singular) {
-    const Eigen::JacobiSVD<Mat6> svd(k.jacobian);
-    *min_singular = svd.singularValues().minCoeff();
-  }
+  if (min_singular) *min_singular = m.dls.solve(k.jacobian, Vec6::Zero()).min_singular_value;
   if (!((k.point - target).norm() < 1e-6) || !m.arm.limits().contains(x)) return std::nullopt;
   return x;
 }

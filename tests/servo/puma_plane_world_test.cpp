@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "common/test_trials.h"
@@ -228,7 +229,9 @@ TEST(PumaScale, TheSamePlanAtScaleOneAndScaleSGivesTheSameOutcomes) {
         EXPECT_EQ(a.failures[i].reason, b.failures[i].reason);
         EXPECT_NEAR((k * a.failures[i].point - b.failures[i].point).norm(), 0, 1e-6 * k);
       }
-      if (inflate == 3.0) EXPECT_GT(a.failures.size(), 0u) << plan_file;  // the test can fail
+      if (inflate == 3.0) {
+        EXPECT_GT(a.failures.size(), 0u) << plan_file;  // the comparison can fail
+      }
     }
   }
 }
@@ -243,7 +246,9 @@ TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
   const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
   checkPlanOnArm(PumaPlaneWorld(scene, po), scene, plan, ex.model().startRadius());
   MonteCarloOptions mo;
-  mo.trials = std::min<std::size_t>(test::physicsTrials(3), 3);
+  // Three trials (about 5 s of CPU each); one in the sanitizer build, which sets
+  // VISCON_PHYSICS_TRIALS (a rendered PUMA trial is ten times slower there).
+  mo.trials = std::getenv("VISCON_PHYSICS_TRIALS") ? 1 : 3;
   mo.seed = 1;
   mo.keep_paths = mo.trials;
   const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
