@@ -33,12 +33,31 @@ cg::Polygon circumscribedDisc(double r, int sides, bool reflect) {
   return disc;
 }
 
+// p without the holes that no translate of b fits in (by bounding boxes; such a hole is
+// filled in p ⊕ b). CGAL 5.5's own filter of these holes erases them from a std::deque
+// through iterators that the first erasure invalidated, which crashes (or throws
+// std::bad_array_new_length) when two or more are removed; removing them here first, with
+// a test that holds for every hole CGAL's would remove, leaves it nothing to erase.
+cg::PolygonWithHoles withoutSmallHoles(const cg::PolygonWithHoles& p, const cg::Polygon& b) {
+  if (!p.has_holes()) return p;
+  const CGAL::Bbox_2 bb = b.bbox();
+  cg::PolygonWithHoles out(p.outer_boundary());
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) {
+    const CGAL::Bbox_2 hb = h->bbox();
+    const bool small = hb.ymax() - hb.ymin() <= bb.ymax() - bb.ymin() ||
+                       hb.xmax() - hb.xmin() <= bb.xmax() - bb.xmin();
+    if (!small) out.add_hole(*h);
+  }
+  return out;
+}
+
 cg::Set sumSet(const cg::Set& set, const cg::Polygon& b) {
   std::vector<cg::PolygonWithHoles> sums;
   std::vector<cg::PolygonWithHoles> in;
   set.polygons_with_holes(std::back_inserter(in));
   sums.reserve(in.size());
-  for (const cg::PolygonWithHoles& p : in) sums.push_back(CGAL::minkowski_sum_2(p, b));
+  for (const cg::PolygonWithHoles& p : in)
+    sums.push_back(CGAL::minkowski_sum_2(withoutSmallHoles(p, b), b));
   cg::Set out;
   std::vector<cg::Polygon> none;
   out.join(none.begin(), none.end(), sums.begin(), sums.end());

@@ -2,6 +2,8 @@
 
 #include "viscon/geometry/segment_distance.h"
 
+#include <gmpxx.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -54,7 +56,15 @@ std::optional<double> rayHitsSegment(const Vec2& p, const Vec2& d, const Segment
   const int den = sideOfLine(s.a, d, s.b);
   if (o == 0 || o * den < 0) return std::nullopt;
   const Vec2 e = s.b - s.a;
-  const double t = cross2(e, p - s.a) / cross2(d, e);
+  double t = cross2(e, p - s.a) / cross2(d, e);
+  if (!std::isfinite(t)) {
+    // Nearly parallel: the denominator rounded to zero though its exact sign is not zero.
+    // In rational arithmetic on the doubles (the quotient is then finite).
+    const mpq_class ex = mpq_class(s.b.x()) - s.a.x(), ey = mpq_class(s.b.y()) - s.a.y();
+    const mpq_class wx = mpq_class(p.x()) - s.a.x(), wy = mpq_class(p.y()) - s.a.y();
+    const mpq_class num = ex * wy - ey * wx, dd = mpq_class(d.x()) * ey - mpq_class(d.y()) * ex;
+    t = mpq_class(num / dd).get_d();
+  }
   return std::max(t, std::numeric_limits<double>::min());  // exactly positive
 }
 

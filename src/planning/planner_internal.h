@@ -20,7 +20,8 @@ PolygonSet thicken(const std::vector<Segment>& segments, double half_width);
 /// predicate watches Q = P ⊖ ε' (ε' = ε / cos(π/32), the polygonal dilation's excess), is
 /// certain to fire once the true position is in `goal` = Q ⊖ ε, and fires only where the
 /// sensed position is in Q, so the true position at firing lies in `terminal` = Q ⊕ ε ⊂ P.
-/// ε = 0: all three are P.
+/// ε = 0: all three are P ⊖ δ, δ = 1e-7 of P's box diagonal (P's own boundary points may
+/// fail the next step, and a motion can first meet P at one).
 struct PositionSubgoal {
   PolygonSet watched, goal, terminal;
 };

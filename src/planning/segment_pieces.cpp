@@ -84,7 +84,16 @@ PolygonSet thicken(const std::vector<Segment>& segments, double half_width) {
 }
 
 PositionSubgoal positionSubgoal(const PolygonSet& region, double epsilon) {
-  if (epsilon <= 0.0) return {region, region, region};
+  if (epsilon <= 0.0) {
+    // Exact sensing: the predicate watches Q = P ⊖ δ (δ = 1e-7 of P's box diagonal), not P
+    // itself. A motion can first meet the closed set P at a boundary point from which the
+    // next step fails (on the workspace bounds, at a convex corner); Q's points all lie
+    // inside P.
+    if (region.empty()) return {region, region, region};
+    const Box box = region.boundingBox();
+    const PolygonSet q = region.eroded(1e-7 * (box.hi() - box.lo()).norm(), 4);
+    return {q, q, q};
+  }
   PositionSubgoal q;
   q.watched = region.eroded(epsilon / std::cos(std::numbers::pi / 32));
   if (q.watched.empty()) return q;

@@ -156,5 +156,32 @@ TEST(Minkowski, UnionOfCObstaclesMatchesSampling) {
   EXPECT_EQ(co.boundingBox().hi(), Vec2(2.5, 1));
 }
 
+// Components (and holes) too small for the disc: erosion removes them and dilation fills
+// them, with several at once (the summand's small holes are dropped before the sum; the
+// Minkowski sum's own filter of them crashed on two or more).
+TEST(Minkowski, ErosionAndDilationWithManySmallPieces) {
+  const Polygon big({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}});
+  std::vector<Polygon> pieces{big};
+  for (int i = 0; i < 4; ++i) {
+    const double x = 1.2 + 0.1 * i;
+    pieces.push_back(Polygon({{x, 0.2}, {x + 0.02, 0.2}, {x + 0.02, 0.22}, {x, 0.22}}));
+  }
+  const PolygonSet scattered = PolygonSet::unionOf(pieces);
+  const double r = 0.05;
+  const PolygonSet eroded = scattered.eroded(r);
+  const PolygonSet alone = PolygonSet(big).eroded(r);
+  EXPECT_GT(alone.area(), 0.7);
+  EXPECT_LE(eroded.difference(alone).area() + alone.difference(eroded).area(), 1e-12);
+  // A square with four small holes: its dilation has none.
+  PolygonSet holed(big);
+  for (int i = 0; i < 4; ++i) {
+    const double x = 0.15 + 0.2 * i;
+    holed = holed.difference(PolygonSet(Polygon({{x, 0.5}, {x + 0.02, 0.5}, {x + 0.02, 0.52}, {x, 0.52}})));
+  }
+  ASSERT_EQ(holed.polygons().front().holes().size(), 4u);
+  const PolygonSet grown = holed.dilated(r), solid = PolygonSet(big).dilated(r);
+  EXPECT_LE(grown.difference(solid).area() + solid.difference(grown).area(), 1e-12);
+}
+
 }  // namespace
 }  // namespace viscon

@@ -135,5 +135,19 @@ TEST(Box, LocateAndRayExit) {
   EXPECT_THROW(Box({0, 0}, {0, 1}), InputError);
 }
 
+// A ray nearly parallel to a segment it crosses, where cross(d, b − a) rounds to zero in
+// doubles (3 · 2·fl(1/3) − 2 rounds to 0; exactly −2^-53): both lines pass through the
+// origin, so the hit is at t = 1 exactly.
+TEST(RayShooting, NearlyParallelCrossingHasTheExactHit) {
+  const double third = 1.0 / 3.0;
+  const Segment s{Vec2(-1.0, -third), Vec2(1.0, third)};
+  const Vec2 d(3.0, 1.0), p(-3.0, -1.0);
+  const Vec2 e = s.b - s.a;
+  ASSERT_EQ(d.x() * e.y() - d.y() * e.x(), 0.0);  // the double denominator
+  const auto t = rayHitsSegment(p, d, s);
+  ASSERT_TRUE(t.has_value());
+  EXPECT_NEAR(*t, 1.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace viscon

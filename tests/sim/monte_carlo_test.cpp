@@ -100,6 +100,24 @@ TEST(MonteCarlo, PlansTheSearchFindsOnFig3Succeed) {
     EXPECT_EQ(f.status, PlanStatus::kStepLimit) << f.message;
 }
 
+// Exact position sensing (ε = 0) and a wide cone (θ = 20°), force only: the region steps'
+// predicates watch the next preimages' interiors. A region step that watched the closed
+// preimage itself ended where sliding along the table first met it, at the corner (1, 0)
+// on the workspace bounds, and the next step failed there in about a quarter of the trials.
+TEST(MonteCarlo, ExactPositionSensingPlansSucceedInEveryTrial) {
+  Scene scene = readSceneFile(std::string(VISCON_EXAMPLES_DIR) + "/fig3.yaml").scene;
+  scene.uncertainty.control_cone_deg = 20.0;
+  scene.uncertainty.position_sensing = 0.0;
+  PlannerOptions force;
+  force.sensing = std::vector<Sensing>{Sensing::kForce, Sensing::kPosition};
+  const Plan f = plan(scene, force);
+  ASSERT_EQ(f.status, PlanStatus::kFound) << f.message;
+  std::size_t region_steps = 0;
+  for (const PlanStep& step : f.steps) region_steps += step.stop == StopOn::kRegion;
+  EXPECT_GT(region_steps, 0u);
+  expectAllSucceed(monteCarlo(scene, f, every()));
+}
+
 TEST(MonteCarlo, InflatedErrorsProduceReportedFailures) {
   const Plan plan = simPlan("fig3_vision");
   const MonteCarloResults r = monteCarlo(fig3(), plan, 10000, 3.0);
