@@ -57,6 +57,7 @@ void strongBackprojection(benchmark::State& state, bool reference) {
   state.counters["n"] = static_cast<double>(state.range(0));
   state.counters["faces"] = static_cast<double>(stats.faces);
   state.counters["rays"] = static_cast<double>(stats.rays);
+  state.counters["inserted"] = stats.rays_inserted ? 1.0 : 0.0;  // 0: a second sweep ran
   state.SetComplexityN(state.range(0));
 }
 void BM_StrongBackprojection(benchmark::State& state) { strongBackprojection(state, false); }
@@ -108,6 +109,7 @@ void backprojectionSmall(benchmark::State& state, bool reference) {
   }
   state.counters["faces"] = static_cast<double>(stats.faces);
   state.counters["rays"] = static_cast<double>(stats.rays);
+  state.counters["inserted"] = stats.rays_inserted ? 1.0 : 0.0;
 }
 void BM_BackprojectionSmall(benchmark::State& state) { backprojectionSmall(state, false); }
 void BM_BackprojectionSmallReference(benchmark::State& state) {
