@@ -88,8 +88,14 @@ bool crossPair(const std::vector<Piece>& pieces, std::uint32_t i, std::uint32_t 
 struct Grid {
   double x0, y0, w, h;
   int n;
-  int col(double x) const { return std::clamp(static_cast<int>((x - x0) / w), 0, n - 1); }
-  int row(double y) const { return std::clamp(static_cast<int>((y - y0) / h), 0, n - 1); }
+  // The index clamped to [0, n − 1] before it is converted (a far point or a degenerate
+  // extent gives a quotient outside int's range).
+  int index(double q) const {
+    if (!(q > 0.0)) return 0;
+    return q >= n - 1 ? n - 1 : static_cast<int>(q);
+  }
+  int col(double x) const { return index((x - x0) / w); }
+  int row(double y) const { return index((y - y0) / h); }
   template <class F>
   void cells(const Piece& s, double margin, F&& f) const {
     const int c0 = col(s.xlo - margin), c1 = col(s.xhi + margin);
