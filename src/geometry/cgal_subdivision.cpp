@@ -62,6 +62,13 @@ CurveInfo segmentCurve(bool region, int id, const cg::Point& a, const cg::Point&
 struct Wide {
   long double lo, hi;
 };
+// Clang reorders and folds floating-point operations across fesetround unless told that
+// the code reads the floating-point environment (GCC does not move them here, and warns on
+// the pragma): the enclosures below and their rounding depend on it.
+#ifdef __clang__
+#pragma STDC FENV_ACCESS ON
+#endif
+
 // Hides a value from the optimiser: it assumes rounding to nearest, where −((−a) · b) is
 // a · b, and would fold the negations away.
 long double opaque(long double v) {
@@ -146,6 +153,10 @@ bool subdivision_detail::roundedMeet(const CurveInfo& c1, const CurveInfo* c2, d
   if (!y_known && y0 == y1) out_y = y0, y_known = true;
   return true;
 }
+
+#ifdef __clang__
+#pragma STDC FENV_ACCESS OFF
+#endif
 
 CurveInfo subdivision_detail::rayCurve(const cg::Point& p, const VertexRay& ray) {
   const Vector d(ray.direction.x(), ray.direction.y());
