@@ -648,6 +648,25 @@ const cg::Point& Subdivision::Impl::exactPoint(std::size_t v) const {
   return points[v];
 }
 
+std::optional<std::size_t> Subdivision::Impl::sectorOf(std::size_t v, const Vec2& u) const {
+  const std::uint32_t* out = vertex_out.data() + vertex_start[v];
+  const std::size_t k = vertex_start[v + 1] - vertex_start[v];
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t g = out[i], g2 = out[(i + 1) % k];
+    const int sg = side(g, u);
+    if (sg == 0 && along(g, u) > 0) return std::nullopt;
+    if (k == 1) return i;
+    const int sg2 = side(g2, u);
+    // The sector from g counter-clockwise to g2 (face(g) on its left), convex or not.
+    const bool inside = turn(g, g2) > 0 ? sg > 0 && sg2 < 0 : !(sg2 >= 0 && sg <= 0);
+    if (inside) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> Subdivision::sectorOf(std::size_t v, const Vec2& d) const {
+  return impl_->sectorOf(v, d);
+}
 int Subdivision::side(std::size_t h, const Vec2& d) const { return impl_->side(h, d); }
 int Subdivision::along(std::size_t h, const Vec2& d) const { return impl_->along(h, d); }
 int Subdivision::turn(std::size_t h1, std::size_t h2) const { return impl_->turn(h1, h2); }

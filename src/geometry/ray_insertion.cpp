@@ -20,6 +20,7 @@
 #include "subdivision_impl.h"
 
 #include "viscon/common/error.h"
+#include "viscon/geometry/predicates.h"
 
 namespace viscon {
 
@@ -155,38 +156,9 @@ bool crossings(const std::vector<Piece>& pieces, std::uint32_t first_ray,
   return true;
 }
 
-// Exact sign of cross(u, w) for double vectors.
-int crossSign(const Vec2& u, const Vec2& w) {
-  const double a = u.x() * w.y(), b = u.y() * w.x();
-  const double bound = 4.0 * std::numeric_limits<double>::epsilon() * (std::abs(a) + std::abs(b));
-  if (a - b > bound) return 1;
-  if (b - a > bound) return -1;
-  const mpq_class v = mpq_class(u.x()) * mpq_class(w.y()) - mpq_class(u.y()) * mpq_class(w.x());
-  return sgn(v);
-}
-
 }  // namespace
 
 namespace {
-
-// Where direction u leaves vertex v of `base`: the index i of its outgoing half-edges such
-// that u lies strictly inside the counter-clockwise sector from out[i] to out[i + 1];
-// nullopt when u runs along an edge.
-std::optional<std::size_t> sectorOf(const Subdivision::Impl& base, std::size_t v, const Vec2& u) {
-  const std::uint32_t* out = base.vertex_out.data() + base.vertex_start[v];
-  const std::size_t k = base.vertex_start[v + 1] - base.vertex_start[v];
-  for (std::size_t i = 0; i < k; ++i) {
-    const std::size_t g = out[i], g2 = out[(i + 1) % k];
-    const int sg = base.side(g, u);
-    if (sg == 0 && base.along(g, u) > 0) return std::nullopt;
-    if (k == 1) return i;
-    const int t = base.turn(g, g2);
-    const int sg2 = base.side(g2, u);
-    const bool inside = t > 0 ? sg > 0 && sg2 < 0 : !(sg2 >= 0 && sg <= 0);
-    if (inside) return i;
-  }
-  return std::nullopt;
-}
 
 // Does u come before w counter-clockwise from half-edge g (both strictly inside a sector
 // starting at g)?
@@ -197,7 +169,7 @@ bool ccwBefore(const Subdivision::Impl& base, std::size_t g, const Vec2& u, cons
   };
   const int hu = half(u), hw = half(w);
   if (hu != hw) return hu < hw;
-  return crossSign(u, w) > 0;
+  return sideOfLine(Vec2::Zero(), u, w) > 0;  // cross(u, w) > 0, exactly
 }
 
 }  // namespace
@@ -309,7 +281,7 @@ bool rotations(Subdivision::Impl& out, const Subdivision::Impl& base,
   // Rays by start vertex, with their sector there.
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> starting(V);  // (sector, ray)
   for (std::size_t r = 0; r < R; ++r) {
-    const auto sector = sectorOf(base, rays[r].vertex, rays[r].direction);
+    const auto sector = base.sectorOf(rays[r].vertex, rays[r].direction);
     if (!sector) return false;
     starting[rays[r].vertex].emplace_back(*sector, r);
   }

@@ -86,6 +86,8 @@ struct Subdivision::Impl {
   int side(std::size_t h, const Vec2& d) const;
   int along(std::size_t h, const Vec2& d) const;
   int turn(std::size_t h1, std::size_t h2) const;
+  // As Subdivision::sectorOf.
+  std::optional<std::size_t> sectorOf(std::size_t v, const Vec2& u) const;
 
   void build();
   template <class Arr>

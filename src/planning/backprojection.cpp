@@ -364,33 +364,12 @@ std::vector<VertexRay> Builder::rays(const Subdivision& base) const {
     const Vec2 p = base.point(v);
     for (const auto& [d, ray_label] : dirs) {
       const Vec2 u = -d;
-      // Only rays that start into free space: find the sector of u at v.
+      // Only rays that start into free space (not along an existing edge: nothing new).
       bool into_free = true;
       if (!out_he.empty()) {
-        into_free = false;
-        const std::size_t k = out_he.size();
-        for (std::size_t i = 0; i < k; ++i) {
-          const std::size_t g = out_he[i];
-          if (base.side(g, u) == 0 && base.along(g, u) > 0) {
-            into_free = false;  // along an existing edge: nothing new
-            break;
-          }
-          const std::size_t g2 = out_he[(i + 1) % k];
-          // u strictly inside the CCW sector from g to g2 (face(g) on its left)?
-          bool inside;
-          const int t = base.turn(g, g2);
-          if (k == 1) {
-            inside = true;
-          } else if (t > 0) {
-            inside = base.side(g, u) > 0 && base.side(g2, u) < 0;
-          } else {
-            inside = !(base.side(g2, u) >= 0 && base.side(g, u) <= 0);
-          }
-          if (inside) {
-            into_free = base.faceInRegion(base.face(g), kFree) && !base.faceUnbounded(base.face(g));
-            break;
-          }
-        }
+        const auto sector = base.sectorOf(v, u);
+        const std::size_t f = sector ? base.face(out_he[*sector]) : 0;
+        into_free = sector && base.faceInRegion(f, kFree) && !base.faceUnbounded(f);
       }
       if (!into_free) continue;
       // Shoot from slightly upstream of p so that the curves through p do not count.

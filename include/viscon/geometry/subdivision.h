@@ -100,6 +100,10 @@ class Subdivision {
   int along(std::size_t h, const Vec2& d) const;
   /// Exact sign of cross(dir(h1), dir(h2)).
   int turn(std::size_t h1, std::size_t h2) const;
+  /// Where direction d leaves vertex v: the index i into outgoing(v) such that d lies
+  /// strictly inside the counter-clockwise sector from outgoing(v)[i] to the next one (the
+  /// sector of face(outgoing(v)[i])); nullopt when d runs along an edge or v has none.
+  std::optional<std::size_t> sectorOf(std::size_t v, const Vec2& d) const;
 
   /// Labels of the input segments (and rays) that contain edge e, ascending, no repeats.
   std::span<const int> labels(std::size_t e) const;
