@@ -303,6 +303,71 @@ Vec2 Subdivision::Impl::filteredDoubles(const Vertex& v, const std::vector<doubl
 }
 
 template <class Arr>
+void Subdivision::Impl::flattenRotations(Arr& arr) {
+  // Vertices: outgoing half-edges, counter-clockwise (CGAL circulates incoming ones
+  // clockwise; their twins in reverse order are the outgoing ones counter-clockwise).
+  vertex_start.assign(points.size() + 1, 0);
+  vertex_out.clear();
+  vertex_out.reserve(2 * arr.number_of_edges());
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
+    const auto vi = static_cast<std::size_t>(v->data());
+    const std::size_t first = vertex_out.size();
+    if (!v->is_isolated()) {
+      auto c = v->incident_halfedges();
+      const auto end = c;
+      do {
+        vertex_out.push_back(static_cast<std::uint32_t>(c->twin()->data()));
+      } while (++c != end);
+    }
+    std::reverse(vertex_out.begin() + static_cast<std::ptrdiff_t>(first), vertex_out.end());
+    vertex_start[vi + 1] = static_cast<std::uint32_t>(vertex_out.size() - first);
+  }
+  // The loop visited vertices in index order, so the counts are in place: prefix sums.
+  for (std::size_t v = 0; v < points.size(); ++v) vertex_start[v + 1] += vertex_start[v];
+}
+
+// Edges (numbered in the arrangement's order): the curve each runs along, labels and region
+// sides.
+template <class Arr>
+void Subdivision::Impl::flattenEdges(Arr& arr) {
+  const std::size_t edges = arr.number_of_edges();
+  edge_label_start.assign(edges + 1, 0);
+  edge_curve.assign(edges, 0);
+  edge_along.assign(edges, 1);
+  edge_labels.clear();
+  region_side.assign(edges * regions, 0);
+  // An edge runs along each of its curves, forwards or backwards: the two agree exactly
+  // when both go from the lexicographically smaller end point to the larger (no exact
+  // vector is constructed).
+  std::vector<char> curve_rightward(curves.size());
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    curve_rightward[i] = CGAL::compare_xy(curves[i].a, curves[i].b) == CGAL::SMALLER;
+  std::vector<int> labels;
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    const auto ei = static_cast<std::size_t>(e->data()) / 2;
+    const bool rightward = e->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+    edge_curve[ei] = static_cast<std::uint32_t>(*e->curve().data().begin());
+    edge_along[ei] = (curve_rightward[edge_curve[ei]] != 0) == rightward ? 1 : -1;
+    labels.clear();
+    for (auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) {
+      const auto ci = static_cast<std::size_t>(*d);
+      const CurveInfo& c = curves[ci];
+      if (c.region) {
+        region_side[ei * regions + static_cast<std::size_t>(c.id)] =
+            static_cast<std::int8_t>((curve_rightward[ci] != 0) == rightward ? 1 : -1);
+      } else {
+        labels.push_back(c.id);
+      }
+    }
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    edge_labels.insert(edge_labels.end(), labels.begin(), labels.end());
+    edge_label_start[ei + 1] = static_cast<std::uint32_t>(labels.size());
+  }
+  for (std::size_t e = 0; e < edges; ++e) edge_label_start[e + 1] += edge_label_start[e];
+}
+
+template <class Arr>
 void Subdivision::Impl::flatten(Arr& arr) {
   // Vertical and horizontal input curves with double coordinates (NaN: not such a curve).
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -356,62 +421,9 @@ void Subdivision::Impl::flatten(Arr& arr) {
     he_next[i] = static_cast<std::uint32_t>(h->next()->data());
   }
 
-  // Vertices: outgoing half-edges, counter-clockwise (CGAL circulates incoming ones
-  // clockwise; their twins in reverse order are the outgoing ones counter-clockwise).
-  vertex_start.assign(points.size() + 1, 0);
-  vertex_out.clear();
-  vertex_out.reserve(2 * edges);
-  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
-    const auto vi = static_cast<std::size_t>(v->data());
-    const std::size_t first = vertex_out.size();
-    if (!v->is_isolated()) {
-      auto c = v->incident_halfedges();
-      const auto end = c;
-      do {
-        vertex_out.push_back(static_cast<std::uint32_t>(c->twin()->data()));
-      } while (++c != end);
-    }
-    std::reverse(vertex_out.begin() + static_cast<std::ptrdiff_t>(first), vertex_out.end());
-    vertex_start[vi + 1] = static_cast<std::uint32_t>(vertex_out.size() - first);
-  }
-  // The loop visited vertices in index order, so the counts are in place: prefix sums.
-  for (std::size_t v = 0; v < points.size(); ++v) vertex_start[v + 1] += vertex_start[v];
+  flattenRotations(arr);
 
-  // Edges: labels and region sides.
-  edge_label_start.assign(edges + 1, 0);
-  edge_curve.assign(edges, 0);
-  edge_along.assign(edges, 1);
-  edge_labels.clear();
-  region_side.assign(edges * regions, 0);
-  // An edge runs along each of its curves, forwards or backwards: the two agree exactly
-  // when both go from the lexicographically smaller end point to the larger (no exact
-  // vector is constructed).
-  std::vector<char> curve_rightward(curves.size());
-  for (std::size_t i = 0; i < curves.size(); ++i)
-    curve_rightward[i] = CGAL::compare_xy(curves[i].a, curves[i].b) == CGAL::SMALLER;
-  std::vector<int> labels;
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    const auto ei = static_cast<std::size_t>(e->data()) / 2;
-    const bool rightward = e->direction() == CGAL::ARR_LEFT_TO_RIGHT;
-    edge_curve[ei] = static_cast<std::uint32_t>(*e->curve().data().begin());
-    edge_along[ei] = (curve_rightward[edge_curve[ei]] != 0) == rightward ? 1 : -1;
-    labels.clear();
-    for (auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) {
-      const auto ci = static_cast<std::size_t>(*d);
-      const CurveInfo& c = curves[ci];
-      if (c.region) {
-        region_side[ei * regions + static_cast<std::size_t>(c.id)] =
-            static_cast<std::int8_t>((curve_rightward[ci] != 0) == rightward ? 1 : -1);
-      } else {
-        labels.push_back(c.id);
-      }
-    }
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    edge_labels.insert(edge_labels.end(), labels.begin(), labels.end());
-    edge_label_start[ei + 1] = static_cast<std::uint32_t>(labels.size());
-  }
-  for (std::size_t e = 0; e < edges; ++e) edge_label_start[e + 1] += edge_label_start[e];
+  flattenEdges(arr);
 
   face_unbounded.assign(faces, 0);
   std::size_t outer = faces;
@@ -593,12 +605,7 @@ bool Subdivision::Impl::exactDirection(std::size_t h, mpq_class& x, mpq_class& y
   if (mode != SubdivisionMode::kFiltered) return false;
   const CurveInfo& c = curves[edge_curve[h / 2]];
   if (c.line == CurveInfo::kNone) return false;
-  if (c.line == CurveInfo::kRay) {
-    x = c.to.x(), y = c.to.y();
-  } else {
-    x = mpq_class(c.to.x()) - mpq_class(c.from.x());
-    y = mpq_class(c.to.y()) - mpq_class(c.from.y());
-  }
+  c.lineDirection(x, y);
   if ((edge_along[h / 2] < 0) != ((h & 1u) != 0)) x = -x, y = -y;
   return true;
 }

@@ -202,8 +202,7 @@ void exactLine(const subdivision_detail::CurveInfo& c, mpq_class& px, mpq_class&
     return;
   }
   px = c.from.x(), py = c.from.y();
-  dx = c.line == C::kRay ? mpq_class(c.to.x()) : mpq_class(c.to.x()) - px;
-  dy = c.line == C::kRay ? mpq_class(c.to.y()) : mpq_class(c.to.y()) - py;
+  c.lineDirection(dx, dy);
 }
 
 // The meet of two curves' supporting lines in rational arithmetic, rounded as the exact

@@ -32,6 +32,12 @@ struct CurveInfo {
   enum Line : char { kNone, kSegment, kRay } line = kNone;
   Vec2 from = Vec2::Zero(), to = Vec2::Zero();
   double length = 0.0;  // kRay: b = from + length · to
+
+  // The direction a → b of the double line, exactly (up to a positive factor); line ≠ kNone.
+  void lineDirection(mpq_class& x, mpq_class& y) const {
+    x = line == kRay ? mpq_class(to.x()) : mpq_class(to.x()) - mpq_class(from.x());
+    y = line == kRay ? mpq_class(to.y()) : mpq_class(to.y()) - mpq_class(from.y());
+  }
 };
 
 // Is p exactly a pair of doubles (its interval approximation a single point)?
@@ -92,6 +98,10 @@ struct Subdivision::Impl {
   void build();
   template <class Arr>
   void flatten(Arr& arr);
+  template <class Arr>
+  void flattenRotations(Arr& arr);  // outgoing half-edges of each vertex, counter-clockwise
+  template <class Arr>
+  void flattenEdges(Arr& arr);
   template <class Vertex>
   Vec2 filteredDoubles(const Vertex& v, const std::vector<double>& vertical_x,
                        const std::vector<double>& horizontal_y) const;
