@@ -156,10 +156,6 @@ bool crossings(const std::vector<Piece>& pieces, std::uint32_t first_ray,
   return true;
 }
 
-}  // namespace
-
-namespace {
-
 // Does u come before w counter-clockwise from half-edge g (both strictly inside a sector
 // starting at g)?
 bool ccwBefore(const Subdivision::Impl& base, std::size_t g, const Vec2& u, const Vec2& w) {
@@ -171,10 +167,6 @@ bool ccwBefore(const Subdivision::Impl& base, std::size_t g, const Vec2& u, cons
   if (hu != hw) return hu < hw;
   return sideOfLine(Vec2::Zero(), u, w) > 0;  // cross(u, w) > 0, exactly
 }
-
-}  // namespace
-
-namespace {
 
 // Coordinates that a curve fixes exactly: x on a vertical one with double description, y
 // on a horizontal one.
