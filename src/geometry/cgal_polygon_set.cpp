@@ -1,9 +1,13 @@
 // PolygonSet's boolean operations and queries, and the exact fall-backs of the predicates,
 // in CGAL's exact kernel. One of the two CGAL translation units of the module.
+#include <CGAL/Arr_batched_point_location.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "cgal_bridge.h"
 #include "exact.h"
@@ -211,77 +215,6 @@ Containment PolygonSet::locate(const Vec2& p) const {
 
 namespace {
 
-// Where the segment [a, b] lies with respect to the closed set whose pieces are given.
-SegmentPlacement placeSegment(const cg::Set& set, const std::vector<cg::PolygonWithHoles>& pcs,
-                              const Vec2& a, const Vec2& b) {
-  requireFinite(a, "segment start");
-  requireFinite(b, "segment end");
-  const cg::Point pa = cg::toCgal(a), pb = cg::toCgal(b);
-  if (a == b)
-    return set.oriented_side(pa) == CGAL::ON_NEGATIVE_SIDE ? SegmentPlacement::kOutside
-                                                           : SegmentPlacement::kInside;
-  // Break the segment at every exact intersection with the boundary; each open piece in
-  // between is then wholly inside or wholly outside, and its midpoint says which.
-  const cg::Kernel::Segment_2 seg(pa, pb);
-  const CGAL::Bbox_2 box = seg.bbox();
-  std::vector<cg::Point> cuts{pa, pb};
-  const auto addRing = [&](const cg::Polygon& ring) {
-    if (!CGAL::do_overlap(box, ring.bbox())) return;
-    for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) {
-      if (!CGAL::do_overlap(box, e->bbox()) || !CGAL::do_intersect(seg, *e)) continue;
-      const auto r = CGAL::intersection(seg, *e);
-      if (!r) continue;
-      if (const cg::Point* p = boost::get<cg::Point>(&*r)) {
-        cuts.push_back(*p);
-      } else {
-        const auto& s = boost::get<cg::Kernel::Segment_2>(*r);
-        cuts.push_back(s.source());
-        cuts.push_back(s.target());
-      }
-    }
-  };
-  for (const cg::PolygonWithHoles& p : pcs) {
-    addRing(p.outer_boundary());
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) addRing(*h);
-  }
-  std::sort(cuts.begin(), cuts.end(), [&](const cg::Point& p, const cg::Point& q) {
-    return CGAL::compare_distance_to_point(pa, p, q) == CGAL::SMALLER;
-  });
-  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  bool anyIn = false, anyOut = false;
-  const auto note = [&](const cg::Point& p) {
-    (set.oriented_side(p) == CGAL::ON_NEGATIVE_SIDE ? anyOut : anyIn) = true;
-  };
-  note(pa);
-  note(pb);
-  if (cuts.size() > 2) anyIn = true;  // interior cuts lie on the boundary
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) note(CGAL::midpoint(cuts[i], cuts[i + 1]));
-  if (anyIn && anyOut) return SegmentPlacement::kCrosses;
-  return anyIn ? SegmentPlacement::kInside : SegmentPlacement::kOutside;
-}
-
-}  // namespace
-
-SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const {
-  if (a == b) {
-    requireFinite(a, "segment start");
-    return contains(a) ? SegmentPlacement::kInside : SegmentPlacement::kOutside;
-  }
-  return placeSegment(impl_->set, pieces(impl_->set), a, b);
-}
-
-std::vector<SegmentPlacement> PolygonSet::classifySegments(
-    std::span<const std::pair<Vec2, Vec2>> segments) const {
-  std::vector<SegmentPlacement> out;
-  out.reserve(segments.size());
-  if (segments.empty()) return out;
-  const std::vector<cg::PolygonWithHoles> pcs = pieces(impl_->set);
-  for (const auto& [a, b] : segments) out.push_back(placeSegment(impl_->set, pcs, a, b));
-  return out;
-}
-
-namespace {
-
 struct RingEdge {
   cg::Point a, b;
   CGAL::Bbox_2 box;
@@ -299,6 +232,204 @@ std::vector<RingEdge> ringEdges(const cg::Set& set) {
   }
   return out;
 }
+
+// The ring edges of a set in a uniform grid over their bounding boxes (about two edges per
+// cell), so that the edges near a query box are found without scanning all of them. The
+// boxes are CGAL's conservative double boxes of the exact edges; every decision made on the
+// edges found is exact.
+class EdgeGrid {
+ public:
+  explicit EdgeGrid(std::vector<RingEdge> edges) : edges_(std::move(edges)), stamp_(edges_.size(), 0) {
+    if (edges_.empty()) return;
+    CGAL::Bbox_2 all = edges_.front().box;
+    for (const RingEdge& e : edges_) all += e.box;
+    x0_ = all.xmin();
+    y0_ = all.ymin();
+    const int side = std::clamp(static_cast<int>(std::sqrt(0.5 * static_cast<double>(edges_.size()))), 1, 1024);
+    nx_ = ny_ = side;
+    w_ = std::max(all.xmax() - x0_, 1e-300) / nx_;
+    h_ = std::max(all.ymax() - y0_, 1e-300) / ny_;
+    cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+    for (std::uint32_t i = 0; i < edges_.size(); ++i) {
+      const CellRange r = cellsOf(edges_[i].box);
+      for (int y = r.y0; y <= r.y1; ++y)
+        for (int x = r.x0; x <= r.x1; ++x) cells_[index(x, y)].push_back(i);
+    }
+  }
+
+  const std::vector<RingEdge>& edges() const { return edges_; }
+
+  // Calls f(edge) once for every edge whose box overlaps `box`.
+  template <class F>
+  void forEachNear(const CGAL::Bbox_2& box, F&& f) const {
+    if (edges_.empty()) return;
+    ++query_;
+    const CellRange r = cellsOf(box);
+    for (int y = r.y0; y <= r.y1; ++y)
+      for (int x = r.x0; x <= r.x1; ++x)
+        for (std::uint32_t i : cells_[index(x, y)]) {
+          if (stamp_[i] == query_) continue;
+          stamp_[i] = query_;
+          if (CGAL::do_overlap(box, edges_[i].box)) f(edges_[i]);
+        }
+  }
+
+ private:
+  struct CellRange {
+    int x0, x1, y0, y1;
+  };
+  int clampCell(double t, int n) const {
+    if (!(t > 0.0)) return 0;  // also NaN
+    return t >= n - 1 ? n - 1 : static_cast<int>(t);
+  }
+  CellRange cellsOf(const CGAL::Bbox_2& b) const {
+    return {clampCell((b.xmin() - x0_) / w_, nx_), clampCell((b.xmax() - x0_) / w_, nx_),
+            clampCell((b.ymin() - y0_) / h_, ny_), clampCell((b.ymax() - y0_) / h_, ny_)};
+  }
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
+  }
+
+  std::vector<RingEdge> edges_;
+  double x0_ = 0.0, y0_ = 0.0, w_ = 1.0, h_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<std::uint32_t>> cells_;
+  mutable std::vector<std::uint32_t> stamp_;
+  mutable std::uint32_t query_ = 0;
+};
+
+// Where each point lies with respect to the closed set (CGAL's convention: positive inside,
+// on the oriented boundary, negative outside). Many points are located in one sweep over the
+// set's arrangement (O((n + m) log(n + m))) instead of one walk through it each.
+std::vector<CGAL::Oriented_side> sidesOf(const cg::Set& set, const std::vector<cg::Point>& points) {
+  std::vector<CGAL::Oriented_side> out(points.size(), CGAL::ON_NEGATIVE_SIDE);
+  if (points.empty() || set.is_empty()) return out;
+  if (points.size() <= 4) {
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = set.oriented_side(points[i]);
+    return out;
+  }
+  const auto lexLess = [](const cg::Point& p, const cg::Point& q) {
+    return CGAL::compare_xy(p, q) == CGAL::SMALLER;
+  };
+  std::vector<cg::Point> unique = points;
+  std::sort(unique.begin(), unique.end(), lexLess);
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  using Arr = std::remove_cvref_t<decltype(set.arrangement())>;
+  using Result = typename CGAL::Arr_point_location_result<Arr>::Type;
+  std::vector<std::pair<cg::Point, Result>> located;
+  located.reserve(unique.size());
+  CGAL::locate(set.arrangement(), unique.begin(), unique.end(), std::back_inserter(located));
+  std::vector<CGAL::Oriented_side> side(unique.size(), CGAL::ON_ORIENTED_BOUNDARY);
+  for (const auto& [p, r] : located) {
+    const auto at = std::lower_bound(unique.begin(), unique.end(), p, lexLess);
+    VISCON_CHECK(at != unique.end() && *at == p, "batched point location returned an unknown point");
+    if (const auto* f = boost::get<typename Arr::Face_const_handle>(&r))
+      side[static_cast<std::size_t>(at - unique.begin())] =
+          (*f)->contained() ? CGAL::ON_POSITIVE_SIDE : CGAL::ON_NEGATIVE_SIDE;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto at = std::lower_bound(unique.begin(), unique.end(), points[i], lexLess);
+    out[i] = side[static_cast<std::size_t>(at - unique.begin())];
+  }
+  return out;
+}
+
+// The points at which the segment [pa, pb] (pa ≠ pb) meets the set's boundary, with its
+// end points, ordered from pa along the segment and without repeats.
+std::vector<cg::Point> segmentCuts(const EdgeGrid& grid, const cg::Point& pa, const cg::Point& pb) {
+  const cg::Kernel::Segment_2 seg(pa, pb);
+  std::vector<cg::Point> cuts{pa, pb};
+  grid.forEachNear(seg.bbox(), [&](const RingEdge& e) {
+    const cg::Kernel::Segment_2 edge(e.a, e.b);
+    if (!CGAL::do_intersect(seg, edge)) return;
+    const auto r = CGAL::intersection(seg, edge);
+    if (!r) return;
+    if (const cg::Point* p = boost::get<cg::Point>(&*r)) {
+      cuts.push_back(*p);
+    } else {
+      const auto& s = boost::get<cg::Kernel::Segment_2>(*r);
+      cuts.push_back(s.source());
+      cuts.push_back(s.target());
+    }
+  });
+  std::sort(cuts.begin(), cuts.end(), [&](const cg::Point& p, const cg::Point& q) {
+    return CGAL::compare_distance_to_point(pa, p, q) == CGAL::SMALLER;
+  });
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  return cuts;
+}
+
+// Where each closed segment lies with respect to the closed set. Each segment is broken at
+// its exact meets with the boundary; each open piece in between is then wholly inside or
+// wholly outside, and its midpoint says which (all the points located in one sweep).
+std::vector<SegmentPlacement> placeSegments(const cg::Set& set,
+                                            std::span<const std::pair<Vec2, Vec2>> segments) {
+  struct Probe {
+    std::size_t first = 0, count = 0;  // its points in `points`
+    bool on_boundary = false;          // a cut strictly inside the segment
+  };
+  const EdgeGrid grid(ringEdges(set));
+  std::vector<Probe> probes(segments.size());
+  std::vector<cg::Point> points;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const auto& [a, b] = segments[i];
+    requireFinite(a, "segment start");
+    requireFinite(b, "segment end");
+    const cg::Point pa = cg::toCgal(a), pb = cg::toCgal(b);
+    probes[i].first = points.size();
+    points.push_back(pa);
+    if (a != b) {
+      points.push_back(pb);
+      const std::vector<cg::Point> cuts = segmentCuts(grid, pa, pb);
+      probes[i].on_boundary = cuts.size() > 2;
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) points.push_back(CGAL::midpoint(cuts[k], cuts[k + 1]));
+    }
+    probes[i].count = points.size() - probes[i].first;
+  }
+  const std::vector<CGAL::Oriented_side> sides = sidesOf(set, points);
+  std::vector<SegmentPlacement> out;
+  out.reserve(segments.size());
+  for (const Probe& pr : probes) {
+    bool anyIn = pr.on_boundary, anyOut = false;
+    for (std::size_t k = pr.first; k < pr.first + pr.count; ++k)
+      (sides[k] == CGAL::ON_NEGATIVE_SIDE ? anyOut : anyIn) = true;
+    out.push_back(anyIn && anyOut ? SegmentPlacement::kCrosses
+                                  : anyIn ? SegmentPlacement::kInside : SegmentPlacement::kOutside);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Containment> PolygonSet::locateAll(std::span<const Vec2> points) const {
+  std::vector<cg::Point> q;
+  q.reserve(points.size());
+  for (const Vec2& p : points) {
+    requireFinite(p, "point");
+    q.push_back(cg::toCgal(p));
+  }
+  const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, q);
+  std::vector<Containment> out;
+  out.reserve(sides.size());
+  for (CGAL::Oriented_side s : sides)
+    out.push_back(s == CGAL::ON_POSITIVE_SIDE   ? Containment::kInside
+                  : s == CGAL::ON_NEGATIVE_SIDE ? Containment::kOutside
+                                                : Containment::kBoundary);
+  return out;
+}
+
+SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const {
+  const std::pair<Vec2, Vec2> one{a, b};
+  return placeSegments(impl_->set, {&one, 1}).front();
+}
+
+std::vector<SegmentPlacement> PolygonSet::classifySegments(
+    std::span<const std::pair<Vec2, Vec2>> segments) const {
+  if (segments.empty()) return {};
+  return placeSegments(impl_->set, segments);
+}
+
+namespace {
 
 // Does the closed segment [a, b] meet the interior of the counter-clockwise convex polygon
 // w? They are disjoint exactly when a separating axis exists among w's edge normals (both
@@ -320,21 +451,6 @@ bool meetsInterior(const std::vector<cg::Point>& w, const RingEdge& e) {
     right = right || o == CGAL::RIGHT_TURN;
   }
   return left && right;
-}
-
-// Even-odd rule over every ring of the set, for a point on no ring.
-bool insideByParity(const std::vector<RingEdge>& edges, const cg::Point& c) {
-  bool inside = false;
-  for (const RingEdge& e : edges) {
-    const bool a_below = CGAL::compare_y(e.a, c) != CGAL::LARGER;
-    const bool b_below = CGAL::compare_y(e.b, c) != CGAL::LARGER;
-    if (a_below == b_below) continue;
-    // The edge crosses the horizontal line through c: is the crossing to the right of c?
-    const CGAL::Orientation o = a_below ? CGAL::orientation(e.a, e.b, c)
-                                        : CGAL::orientation(e.b, e.a, c);
-    if (o == CGAL::LEFT_TURN) inside = !inside;
-  }
-  return inside;
 }
 
 // A point in the interior of a counter-clockwise convex polygon: the centroid of a
@@ -363,45 +479,35 @@ std::vector<cg::Point> convexRing(const Polygon& polygon) {
 std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> convex) const {
   std::vector<char> out(convex.size(), 0);
   if (convex.empty() || impl_->set.is_empty()) return out;
-  const std::vector<RingEdge> edges = ringEdges(impl_->set);
+  const EdgeGrid grid(ringEdges(impl_->set));
+  // A polygon that no boundary edge meets in its interior lies wholly inside or wholly
+  // outside the set, and an interior point of it (on no edge) says which.
+  std::vector<std::size_t> unmet;
+  std::vector<cg::Point> probes;
   for (std::size_t i = 0; i < convex.size(); ++i) {
     const std::vector<cg::Point> w = convexRing(*convex[i]);
     CGAL::Bbox_2 box = w.front().bbox();
     for (const cg::Point& p : w) box += p.bbox();
     bool met = false;
-    for (const RingEdge& e : edges) {
-      if (!CGAL::do_overlap(box, e.box) || !meetsInterior(w, e)) continue;
-      met = true;
-      break;
-    }
-    // No boundary meets the interior: it lies wholly inside or wholly outside the set.
-    out[i] = !met && insideByParity(edges, interiorPoint(w));
+    grid.forEachNear(box, [&](const RingEdge& e) { met = met || meetsInterior(w, e); });
+    if (met) continue;
+    unmet.push_back(i);
+    probes.push_back(interiorPoint(w));
   }
+  const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, probes);
+  for (std::size_t k = 0; k < unmet.size(); ++k) out[unmet[k]] = sides[k] == CGAL::ON_POSITIVE_SIDE;
   return out;
 }
-
-namespace {
-
-// Is c strictly outside the set bounded by `edges`: off every edge and outside by the
-// even-odd rule? (A point on the boundary is not.)
-bool strictlyOutside(const std::vector<RingEdge>& edges, const cg::Point& c) {
-  const CGAL::Bbox_2 box = c.bbox();
-  for (const RingEdge& e : edges)
-    if (CGAL::do_overlap(box, e.box) && CGAL::orientation(e.a, e.b, c) == CGAL::COLLINEAR &&
-        CGAL::collinear_are_ordered_along_line(e.a, c, e.b))
-      return false;
-  return !insideByParity(edges, c);
-}
-
-}  // namespace
 
 bool PolygonSet::containsSet(const PolygonSet& other) const {
   if (other.impl_->set.is_empty()) return true;
   if (impl_->set.is_empty()) return false;
-  const std::vector<RingEdge> edges = ringEdges(impl_->set);
+  // A vertex of `other` strictly outside this set answers no without the difference.
+  std::vector<cg::Point> vertices;
   for (const cg::PolygonWithHoles& p : pieces(other.impl_->set))
-    for (auto v = p.outer_boundary().vertices_begin(); v != p.outer_boundary().vertices_end(); ++v)
-      if (strictlyOutside(edges, *v)) return false;
+    vertices.insert(vertices.end(), p.outer_boundary().vertices_begin(), p.outer_boundary().vertices_end());
+  for (CGAL::Oriented_side s : sidesOf(impl_->set, vertices))
+    if (s == CGAL::ON_NEGATIVE_SIDE) return false;
   cg::Set rest = other.impl_->set;
   rest.difference(impl_->set);
   return rest.is_empty();

@@ -271,12 +271,15 @@ void Search::goodCells(const Backprojection& b, const std::vector<EarlyFiringZon
   const std::vector<SegmentPlacement> placed = n.step.preimage.classifySegments(ends);
   for (std::size_t i = 0; i < good.size(); ++i)
     if (placed[i] == SegmentPlacement::kInside) n.good_contacts.push_back(good[i]);
-  for (const Vec2& v : b.good_vertices) {
-    const bool outside = std::all_of(bands.begin(), bands.end(), [&](const EarlyFiringZone& z) {
-      return z.zone.locate(v) == Containment::kOutside;
-    });
-    if (outside && n.step.preimage.contains(v)) n.good_vertices.push_back(v);
-  }
+  std::vector<Vec2> vertices;
+  for (const Vec2& v : b.good_vertices)
+    if (std::all_of(bands.begin(), bands.end(), [&](const EarlyFiringZone& z) {
+          return z.zone.locate(v) == Containment::kOutside;
+        }))
+      vertices.push_back(v);
+  const std::vector<Containment> where = n.step.preimage.locateAll(vertices);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    if (where[i] != Containment::kOutside) n.good_vertices.push_back(vertices[i]);
 }
 
 std::vector<Segment> Search::alongSurface(std::size_t i, bool toward,

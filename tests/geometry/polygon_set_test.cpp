@@ -240,6 +240,76 @@ TEST(PolygonSet, ClassifySegment) {
   EXPECT_EQ(s.classifySegment({0.5, 0.5}, {3.5, 3.5}), SegmentPlacement::kInside);  // to the tip
 }
 
+// A checkerboard of unit squares (pieces meeting at corners) beside a square ring, with
+// integer vertices: the boundary lies on the integer grid lines.
+PolygonSet checkerboardAndRing() {
+  std::vector<Polygon> squares;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      if ((i + j) % 2 == 0) squares.push_back(Polygon::rectangle(Box(Vec2(i, j), Vec2(i + 1, j + 1))));
+  return PolygonSet::unionOf(squares).unionWith(
+      PolygonSet(Box(Vec2(20, 0), Vec2(30, 10))).difference(PolygonSet(Box(Vec2(22, 2), Vec2(28, 8)))));
+}
+
+// The batched queries against one-point location (CGAL's walk, a separate code path):
+// locateAll point by point, and classifySegments on segments of slope 0, ∞ or ±1 with
+// quarter-unit ends. Such a segment meets the grid lines at exact parameters, and between
+// two consecutive meets it lies in one open grid cell or along one cell edge, so the
+// location of its ends, its meets and the midpoints between them decides its placement.
+TEST(PolygonSet, BatchedQueriesMatchPointLocation) {
+  const PolygonSet set = checkerboardAndRing();
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coord(-8, 124), length(0, 40), dir(0, 3);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 3000; ++i) points.emplace_back(0.25 * coord(rng), 0.25 * (coord(rng) % 48));
+  const std::vector<Containment> where = set.locateAll(points);
+  ASSERT_EQ(where.size(), points.size());
+  int boundary = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(where[i], set.locate(points[i])) << format(points[i]);
+    boundary += where[i] == Containment::kBoundary;
+  }
+  EXPECT_GT(boundary, 100);  // vertices and edges are exercised
+  const Vec2 dirs[] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  std::vector<std::pair<Vec2, Vec2>> segments;
+  std::vector<SegmentPlacement> want;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 a(0.25 * coord(rng), 0.25 * (coord(rng) % 48));
+    const Vec2 d = dirs[dir(rng)];
+    const double len = 0.25 * length(rng);
+    std::vector<double> ts{0.0, len};
+    for (int k = -10; k <= 40; ++k) {
+      if (d.x() != 0.0) ts.push_back((k - a.x()) / d.x());
+      if (d.y() != 0.0) ts.push_back((k - a.y()) / d.y());
+    }
+    std::erase_if(ts, [&](double t) { return t < 0.0 || t > len; });
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    bool in = false, out = false;
+    const auto note = [&](double t) { (set.locate(a + t * d) == Containment::kOutside ? out : in) = true; };
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      note(ts[k]);
+      if (k + 1 < ts.size()) note(0.5 * (ts[k] + ts[k + 1]));
+    }
+    segments.emplace_back(a, a + len * d);
+    want.push_back(in && out ? SegmentPlacement::kCrosses : in ? SegmentPlacement::kInside : SegmentPlacement::kOutside);
+  }
+  const std::vector<SegmentPlacement> got = set.classifySegments(segments);
+  ASSERT_EQ(got.size(), segments.size());
+  int count[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    ++count[static_cast<int>(want[i])];
+    EXPECT_EQ(got[i], want[i]) << format(segments[i].first) << " to " << format(segments[i].second);
+    if (i % 50 == 0) {
+      EXPECT_EQ(set.classifySegment(segments[i].first, segments[i].second), want[i]);
+    }
+  }
+  for (int c : count) EXPECT_GT(c, 100);  // every answer is exercised
+  EXPECT_TRUE(set.locateAll({}).empty());
+  EXPECT_TRUE(set.classifySegments({}).empty());
+  EXPECT_EQ(PolygonSet().locateAll(points), std::vector<Containment>(points.size(), Containment::kOutside));
+}
+
 // containsConvex against the Boolean operations (W ⊂ S exactly when W − S is empty), on
 // convex polygons with vertices on a coarse grid, so that many of them share edges,
 // vertices and collinear pieces with a set that has a hole and a concave notch.

@@ -116,7 +116,9 @@ std::vector<Problem> generatedProblems(int count) {
     p.motion.cone_half_angle = theta;
     p.motion.friction = (i % 2) ? 0.3 : 0.0;
     p.term.on = stick ? StopOn::kStick : StopOn::kContact;
-    const Backprojection b = backproject(p.cspace, p.motion, p.term, p.goal, {false, {}});
+    BackprojectionOptions strong_only;
+    strong_only.weak = false;
+    const Backprojection b = backproject(p.cspace, p.motion, p.term, p.goal, strong_only);
     if (b.strong.area() < 0.001 * p.cspace.bounds().area()) {
       if (++redrawn > 20 * count) ADD_FAILURE() << "too many scenes with a negligible backprojection";
       if (redrawn > 20 * count) break;

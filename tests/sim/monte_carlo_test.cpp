@@ -207,7 +207,9 @@ TEST(MonteCarlo, ReportsProgressAndRejectsBadOptions) {
 
 // A stop request ends the run between chunks; what is reported is what ran.
 TEST(MonteCarlo, StopEndsTheRunEarlyWithTheTrialsDone) {
-  const Executor executor(fig3(), simPlan("fig3_vision"), ExecutorOptions{3.0});
+  ExecutorOptions inflated;
+  inflated.inflate = 3.0;
+  const Executor executor(fig3(), simPlan("fig3_vision"), inflated);
   MonteCarloOptions o;
   o.trials = 100000;
   o.seed = 7;

@@ -67,16 +67,22 @@ class PolygonSet {
   /// Exact point location.
   Containment locate(const Vec2& p) const;
   bool contains(const Vec2& p) const { return locate(p) != Containment::kOutside; }
+  /// Exact point location of many points at once: one sweep over the set's boundary
+  /// (O((n + m) log(n + m)) for n boundary edges and m points) instead of one walk each.
+  std::vector<Containment> locateAll(std::span<const Vec2> points) const;
   /// Exact: does the closed segment [a, b] lie inside the closed region, outside it, or
   /// cross its boundary? A segment that only touches the boundary from outside is kCrosses
   /// (it has points in the closed region); one that runs along the boundary is kInside.
   SegmentPlacement classifySegment(const Vec2& a, const Vec2& b) const;
-  /// classifySegment for many segments at once (the set's boundary is walked once).
+  /// classifySegment for many segments at once: the boundary edges near each segment come
+  /// from a grid over the boundary, and every probe point is located in one sweep, so the
+  /// cost is near-linear in the boundary size plus the number of segments and crossings.
   std::vector<SegmentPlacement> classifySegments(std::span<const std::pair<Vec2, Vec2>> segments) const;
   /// Exact: for each closed convex polygon, does it lie in this closed set? With
   /// predicates only (no constructed intersections): a polygon lies in the set when no
   /// edge of the set's boundary meets its interior (a separating-axis test per edge near
-  /// it) and an interior point of it lies in the set. InputError if a polygon is not
+  /// it, found through a grid over the boundary) and an interior point of it lies in the
+  /// set (all such points located in one sweep). InputError if a polygon is not
   /// convex.
   std::vector<char> containsConvex(std::span<const Polygon* const> convex) const;
   /// Exact: does this closed set contain the closed set `other` (other − this is empty)?
