@@ -100,6 +100,8 @@ bool PumaPlaneOptions::isValid(std::string* why) const {
   if (!(std::isfinite(marker_radius) && marker_radius >= 0))
     return bad("marker_radius must be finite and >= 0");
   if (!(std::isfinite(push_force) && push_force > 0)) return bad("push_force must be > 0");
+  if (!(std::isfinite(command_filter) && command_filter >= 0))
+    return bad("command_filter must be finite and >= 0");
   if (!(std::isfinite(plane_gain) && plane_gain >= 0)) return bad("plane_gain must be >= 0");
   if (!(std::isfinite(orientation_gain) && orientation_gain >= 0))
     return bad("orientation_gain must be >= 0");
@@ -143,6 +145,7 @@ struct PumaPlaneWorld::Impl {
   // Trial state.
   JointVector q_ref = JointVector::Zero(), qdot = JointVector::Zero();
   Vec2 v_cmd = Vec2::Zero();
+  Vec2 v_shaped = Vec2::Zero();  // v_cmd through the command filter
   Mat3 hold = Mat3::Identity();  // the model's tool orientation to hold
   Vec3 plane_correction = Vec3::Zero();
   Vec3 force_filtered = Vec3::Zero();
@@ -375,6 +378,7 @@ void PumaPlaneWorld::place(const Vec2& q) {
   m.q_ref = *joints;
   m.qdot.setZero();
   m.v_cmd.setZero();
+  m.v_shaped.setZero();
   m.plane_correction.setZero();
   m.force_filtered.setZero();
   m.hold = m.model.pointKinematics(*joints, m.point_in_tool, m.ws).tool.rotation;
@@ -560,8 +564,11 @@ void PumaPlaneWorld::Impl::control() {
   Vec3 answer = force_filtered / damping_b;
   const double cap = 2.0 * plane.scale * v_cmd.norm();
   if (answer.norm() > cap) answer *= cap / answer.norm();
-  const Vec3 v = plane.scale * (v_cmd.x() * plane.x_axis + v_cmd.y() * plane.y_axis) + answer +
-                 plane_correction;
+  // The command reaches the arm through a first-order filter (command_filter): the arm's
+  // coupled inertia turns a step of the Cartesian command into a transient off its direction.
+  v_shaped += (h / (h + options.command_filter)) * (v_cmd - v_shaped);
+  const Vec3 v = plane.scale * (v_shaped.x() * plane.x_axis + v_shaped.y() * plane.y_axis) +
+                 answer + plane_correction;
   Vec6 xdot;
   xdot << v, options.orientation_gain * rotationError(hold, k.tool.rotation);
   const DlsResult r = dls.solve(k.jacobian, xdot);

@@ -120,8 +120,11 @@ TEST(PumaPlaneWorld, TheAdmittanceSettlesOnTheTableAtItsDesignForce) {
   EXPECT_NEAR(t.force.x(), 0, 0.01 * o.push_force);
   EXPECT_NEAR(t.force.y(), w.gain() * speed, 1e-9 + 0.02 * o.push_force);
   // The sphere's centre rests one radius above the table top (y = 0), within the contact's
-  // softness; the sensed velocity is zero.
-  EXPECT_NEAR(w.position().y(), pumaMarkerRadius(scene), 0.1 * pumaMarkerRadius(scene));
+  // softness (about 30 µm at 10 N: a fifth of this 0.17 mm sphere); the sensed velocity is
+  // zero.
+  const double r = pumaMarkerRadius(scene);
+  EXPECT_LT(w.position().y(), r);
+  EXPECT_GT(w.position().y(), 0.75 * r);
   EXPECT_LT(w.sensedVelocity().norm(), 2e-3 * speed);
   EXPECT_LT(std::abs(w.drift()), 3e-3);  // metres; out of the camera's view, uncorrected
 }
@@ -260,6 +263,23 @@ TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
               scene.uncertainty.start_radius + 1e-6);
     EXPECT_NEAR(p.points.back().y(), 0.2, 0.01);
   }
+}
+
+// A force-only plan with friction on the arm: it lands on the ledge at |v*|, slides along
+// its top (μ = 0.3), loses the contact at its corner (the release predicate), drops on to the
+// ledge's side and sticks on the floor. With a 2 N admittance and a 200 N·m/rad servo the tool
+// bounced off at every landing and the release fired mid-face (0 of 10).
+TEST(PumaExecution, TheLedgeWithFrictionSucceedsOnTheArmWithAWrongModel) {
+  const Scene scene = readSceneFile(data("ledge_friction.yaml")).scene;
+  const Plan plan = readPlanFile(data("ledge_friction_release.json"));
+  const PumaPlaneOptions po;
+  const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
+  checkPlanOnArm(PumaPlaneWorld(scene, po), scene, plan, ex.model().startRadius());
+  MonteCarloOptions mo;
+  mo.trials = test::physicsTrials(8);  // about 0.6 s each (no camera in this scene)
+  mo.seed = 3;
+  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
+  EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
 }
 
 TEST(PumaExecution, APlanOutOfReachIsRefusedBeforeAnyTrialNamingTheStep) {

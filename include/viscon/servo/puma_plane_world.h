@@ -25,8 +25,20 @@ struct PumaPlaneOptions {
   /// Radius of P̂'s sphere in scene units; 0: pumaMarkerRadius(scene).
   double marker_radius = 0;
   /// The admittance (generalized damper) v = v* + B⁻¹ F: B is chosen so that a head-on
-  /// push at |v*| reads this force, newtons (> 0).
-  double push_force = 2.0;
+  /// push at |v*| reads this force, newtons (> 0). 10 N makes B (about 130 N·s/m in the
+  /// examples) larger than the joint servo's own velocity feed-forward seen at the tool
+  /// (kv/ℓ², about 120 N·s/m), so the path commanded speed → sensed force → commanded speed
+  /// has a gain below 1, and it makes the retreat that the impact's impulse m v_n commands
+  /// (m v_n / B, m ≈ 2 kg the arm's apparent mass) a fraction of a millimetre: with 2 N the
+  /// tool bounced off at every landing and the release and lost-contact predicates fired
+  /// mid-face (docs/simulation.md).
+  double push_force = 10.0;
+  /// The executor's v* reaches the arm through a first-order filter of this time constant,
+  /// seconds (≥ 0; 0: unfiltered): an arm whose joints are servoed one by one follows a step
+  /// in the Cartesian command with a transient off its direction (the coupled inertia), and a
+  /// step of a sliding command lifted the tool off the surface it slid on. 30 ms is one
+  /// camera frame, the rate at which the visual servos change their command.
+  double command_filter = 0.03;
   /// Out-of-plane correction (Type I on the scene's plane, whose image is the middle row):
   /// ṗ = k J_v⁻¹ e on the row error, 1/s (≥ 0; 0: uncorrected).
   double plane_gain = 8.0;
@@ -36,14 +48,13 @@ struct PumaPlaneOptions {
   /// tool's length, so that only the tool meets them).
   double extrusion = 0.04;
   /// The arm, servo, MuJoCo step and image (width × height, multisampling: 8 here). The
-  /// joint servo's position gain is 200 N·m/rad here (the servo tasks' 2000 with this
-  /// admittance makes a limit cycle in contact: the force loop's gain K/B is ten times
-  /// higher, and a tool pressed into a corner bounces at tens of newtons; measured in
-  /// docs/simulation.md).
+  /// joint servo's position gain is the servo tasks' 2000 N·m/rad (about 8 kN/m at the
+  /// tool): with B of the 10 N push the force loop's bandwidth K/B is about 60 /s, well
+  /// below the force filter's 200 rad/s; a softer servo (200) let the landing's rebound
+  /// lift the tool off for longer than the contact filters' 10 ms (docs/simulation.md).
   physics::PumaWorldOptions world = [] {
     physics::PumaWorldOptions w;
     w.samples = 8;
-    w.kp = 200;
     return w;
   }();
   /// The controller's wrong model: links 2 %, joint offsets 1°, camera 1 cm / 1°.
