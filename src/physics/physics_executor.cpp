@@ -40,6 +40,12 @@ struct ConePolicy {
     return angles[i];
   }
   double lastSwitch() const { return times.back(); }
+  // Time since the direction last changed (the step's start counts as a change).
+  double sinceChange(double t) const {
+    std::size_t i = 0;
+    while (i + 1 < times.size() && t >= times[i + 1]) ++i;
+    return t - times[i];
+  }
 };
 
 ConePolicy drawPolicy(SplitMix64& rng, double theta, double period) {
@@ -395,6 +401,7 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
       bool frame_state = false;  // a frame's state saved to roll back to
       double last_marker = std::nan("");
       double last_exposure = std::nan(""), stop_at = std::nan("");
+      double last_w_exposure = std::nan("");  // the exposure of the frame last_w is from
       if (s.stop == StopOn::kCrossing) {
         for (std::size_t f = 0; f < scene.features.size(); ++f)
           if (scene.features[f].name == s.stop_surface) feature = static_cast<int>(f);
@@ -471,7 +478,10 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
             }
             break;
           case StopOn::kStick:
-            if (inContact() && stuck()) done = true;
+            // Not while the robot's velocity is still settling on a new direction: a speed
+            // passing through zero on its way from the last command to this one is not
+            // sticking (an arm takes w.responseTime() to get there).
+            if (inContact() && stuck() && policy.sinceChange(t) >= w.responseTime()) done = true;
             break;
           case StopOn::kRegion:
             if (ticks % 4 == 0 && s.stop_region.contains(w.sensedPosition() + e)) done = true;
@@ -492,6 +502,7 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
             was_visible = std::isfinite(now.value);
             if (std::isnan(last_w)) {
               last_w = now.value;
+              last_w_exposure = exposure;
               break;
             }
             // A sign change or a disappearance next to the feature between two frames, or P̂
@@ -500,15 +511,20 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
             // one physics step at a time, rendering each.
             const bool frame_crossed = crossed(last_w, now);
             if (rendered && !w.rewindable()) {
+              // The camera's frame interval is not a whole number of physics steps: now and
+              // then the executor reads a frame it has read already, which says nothing new
+              // (and would cancel a predicted crossing: two frames of one exposure).
+              if (exposure <= prev_exposure) break;
               // No rolling back: a crossing seen in a (late) frame ends the step now; one
               // that the last two frames' image motion puts before the next frame ends it
               // at that instant (a witness extrapolated linearly in time).
               if (frame_crossed) {
                 done = true;
               } else if (std::isfinite(now.value)) {
-                stop_at = predictedCrossing(last_w, prev_exposure, now.value, exposure,
+                stop_at = predictedCrossing(last_w, last_w_exposure, now.value, exposure,
                                             w.time() + 1.5 * frame_steps * h);
                 last_w = now.value;
+                last_w_exposure = exposure;
               }
               break;
             }
@@ -537,7 +553,7 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
           }
         }
         if (!done && s.stop != StopOn::kStick && inContact() && stuck() &&
-            w.time() - t0 > policy.lastSwitch() + 0.1) {
+            w.time() - t0 > policy.lastSwitch() + std::max(0.1, w.responseTime())) {
           reason = FailureReason::kStuck;
           why = "stuck at " + format(w.position());
           break;

@@ -439,6 +439,9 @@ double PumaPlaneWorld::timestep() const {
 double PumaPlaneWorld::gain() const {
   return impl_->damping_b * impl_->plane.scale;
 }
+double PumaPlaneWorld::responseTime() const {
+  return 5.0 * impl_->options.command_filter + 0.05;
+}
 int PumaPlaneWorld::linePixels() const {
   return impl_->options.world.width;
 }

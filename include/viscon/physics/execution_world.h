@@ -49,6 +49,11 @@ class ExecutionWorld {
   virtual PlanarTouch touch() const = 0;
   /// The damper's gain B: a head-on push at speed v reads about B v newtons.
   virtual double gain() const = 0;
+  /// Seconds the robot's velocity takes to settle on a new commanded velocity (within a
+  /// fraction of a percent of |v*|); sticking is not sensed sooner after the command changes.
+  /// 0: at once (the slide-joint world's damper settles in a few milliseconds, inside the
+  /// speed filter's 10 ms).
+  virtual double responseTime() const { return 0.0; }
   /// The camera's 1-D image: the latest frame delivered to the controller, read into
   /// `image`; `with_robot` false: a frame with the robot hidden (for the features' images).
   /// Returns the frame's exposure time.

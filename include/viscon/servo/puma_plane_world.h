@@ -111,6 +111,9 @@ class PumaPlaneWorld final : public physics::ExecutionWorld {
   double timestep() const override;
   physics::PlanarTouch touch() const override;
   double gain() const override;
+  /// 5 command_filter + 50 ms: the command filter to within 1 % (4.6 time constants) and the
+  /// force loop and joint servo behind it.
+  double responseTime() const override;
   double senseLine(LineImage& image, bool with_robot = true) override;
   int linePixels() const override;
   /// The trial's wrong camera pose, seen in the plane: its centre's and look direction's
