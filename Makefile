@@ -63,7 +63,7 @@ bench: build
 # time, which the sanitizers stretch to minutes before planning starts: normal build only. The
 # Slurm sweep test (app_slurm) runs the same sweep code as app_sweep, through a job array:
 # normal build only. The Python module is not built with the sanitizers (CMakeLists.txt).
-ASAN_SKIP = ^app_(demo|report_browser|plan_timeout_large_scene|slurm)$$|PreimageExact\..*/(large_uncertainty|friction|second_hole|camera_blind|fig3_two_features|camera_right|fig3_force_only|narrow_hole)_|PlannerScenes\..*/(large_uncertainty|second_hole|fig3_two_features|friction)$$
+ASAN_SKIP = ^app_(demo|report_browser|plan_timeout_large_scene|slurm)$$|PreimageExact\..*/(large_uncertainty|friction|second_hole|camera_blind|fig3_two_features|camera_right|fig3_force_only|narrow_hole)(_|$$)|PlannerScenes\..*/(large_uncertainty|second_hole|fig3_two_features|friction)$$
 
 asan-configure: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \

@@ -52,6 +52,13 @@ std::vector<Vec2> roundRing(const Polygon& ring, bool reverse) {
   }
   while (v.size() > 1 && v.front() == v.back()) v.pop_back();
   if (reverse) std::reverse(v.begin(), v.end());
+  // Start at the lexicographically smallest vertex, so that a ring's listing does not depend
+  // on how the arrangement holding it was built (a set rebuilt from its own output lists
+  // the same rings).
+  const auto first = std::min_element(v.begin(), v.end(), [](const Vec2& p, const Vec2& q) {
+    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+  });
+  std::rotate(v.begin(), first, v.end());
   return v;
 }
 
@@ -362,13 +369,12 @@ std::vector<cg::Point> segmentCuts(const EdgeGrid& grid, const cg::Point& pa, co
 // Where each closed segment lies with respect to the closed set. Each segment is broken at
 // its exact meets with the boundary; each open piece in between is then wholly inside or
 // wholly outside, and its midpoint says which (all the points located in one sweep).
-std::vector<SegmentPlacement> placeSegments(const cg::Set& set,
+std::vector<SegmentPlacement> placeSegments(const cg::Set& set, const EdgeGrid& grid,
                                             std::span<const std::pair<Vec2, Vec2>> segments) {
   struct Probe {
     std::size_t first = 0, count = 0;  // its points in `points`
     bool on_boundary = false;          // a cut strictly inside the segment
   };
-  const EdgeGrid grid(ringEdges(set));
   std::vector<Probe> probes(segments.size());
   std::vector<cg::Point> points;
   for (std::size_t i = 0; i < segments.size(); ++i) {
@@ -401,6 +407,50 @@ std::vector<SegmentPlacement> placeSegments(const cg::Set& set,
 
 }  // namespace
 
+std::vector<std::pair<Vec2, Vec2>> PolygonSet::clipSegment(const Vec2& a, const Vec2& b) const {
+  requireFinite(a, "segment start");
+  requireFinite(b, "segment end");
+  std::vector<std::pair<Vec2, Vec2>> out;
+  if (a == b || impl_->set.is_empty()) return out;
+  const cg::Point pa = cg::toCgal(a), pb = cg::toCgal(b);
+  const EdgeGrid grid(ringEdges(impl_->set));
+  const std::vector<cg::Point> cuts = segmentCuts(grid, pa, pb);
+  std::vector<cg::Point> mids;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) mids.push_back(CGAL::midpoint(cuts[k], cuts[k + 1]));
+  const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, mids);
+  // Consecutive inside pieces join into one (they meet at a boundary point, in the set).
+  std::vector<std::pair<cg::Point, cg::Point>> exact;
+  for (std::size_t k = 0; k < mids.size(); ++k) {
+    if (sides[k] == CGAL::ON_NEGATIVE_SIDE) continue;
+    if (!exact.empty() && exact.back().second == cuts[k]) exact.back().second = cuts[k + 1];
+    else exact.emplace_back(cuts[k], cuts[k + 1]);
+  }
+  // The exact ends rounded to doubles may lie just outside: pull each end toward the other
+  // by growing fractions of the piece until the rounded piece lies in the set (exact test).
+  std::vector<std::pair<Vec2, Vec2>> rounded, trial;
+  for (const auto& [p, q] : exact) rounded.emplace_back(cg::toVec(p), cg::toVec(q));
+  std::vector<char> done(rounded.size(), 0);
+  for (double f = 0.0; f < 0.25; f = f == 0.0 ? 1e-15 : 16.0 * f) {
+    trial.clear();
+    for (const auto& [u, v] : rounded) trial.emplace_back(u + f * (v - u), v + f * (u - v));
+    const std::vector<SegmentPlacement> placed = placeSegments(impl_->set, grid, trial);
+    bool open = false;
+    for (std::size_t k = 0; k < trial.size(); ++k) {
+      if (done[k]) continue;
+      if (placed[k] == SegmentPlacement::kInside && trial[k].first != trial[k].second) {
+        done[k] = 1;
+        rounded[k] = trial[k];
+      } else {
+        open = true;
+      }
+    }
+    if (!open) break;
+  }
+  for (std::size_t k = 0; k < rounded.size(); ++k)
+    if (done[k]) out.push_back(rounded[k]);
+  return out;
+}
+
 std::vector<Containment> PolygonSet::locateAll(std::span<const Vec2> points) const {
   std::vector<cg::Point> q;
   q.reserve(points.size());
@@ -420,13 +470,13 @@ std::vector<Containment> PolygonSet::locateAll(std::span<const Vec2> points) con
 
 SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const {
   const std::pair<Vec2, Vec2> one{a, b};
-  return placeSegments(impl_->set, {&one, 1}).front();
+  return placeSegments(impl_->set, EdgeGrid(ringEdges(impl_->set)), {&one, 1}).front();
 }
 
 std::vector<SegmentPlacement> PolygonSet::classifySegments(
     std::span<const std::pair<Vec2, Vec2>> segments) const {
   if (segments.empty()) return {};
-  return placeSegments(impl_->set, segments);
+  return placeSegments(impl_->set, EdgeGrid(ringEdges(impl_->set)), segments);
 }
 
 namespace {

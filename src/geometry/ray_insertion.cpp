@@ -44,6 +44,7 @@ struct Piece {
   IPoint a, b;
   double xlo, xhi, ylo, yhi;  // bounding box, outward
   std::uint32_t va, vb;       // base vertices at the ends (kNoVertex: a ray's far end)
+  Vec2 direction{0.0, 0.0};   // a ray's exact direction (zero for a base edge)
 };
 
 // One certified proper crossing of pieces p and q at parameters tp, tq (intervals in
@@ -74,6 +75,12 @@ bool crossPair(const std::vector<Piece>& pieces, std::uint32_t i, std::uint32_t 
   if (sharesVertex(p, q)) return true;  // meet only there: no piece lies along another
   const Interval o1 = orient(p.a, p.b, q.a), o2 = orient(p.a, p.b, q.b);
   const int s1 = certainSign(o1), s2 = certainSign(o2);
+  // Two rays of one direction are parallel: they meet only when collinear, which a certain
+  // side of one's start with respect to the other's line excludes.
+  if (p.direction != Vec2::Zero() && p.direction == q.direction) {
+    const IPoint far{p.a.x + Interval(p.direction.x()), p.a.y + Interval(p.direction.y())};
+    return certainSign(orient(p.a, far, q.a)) != 0;
+  }
   if (s1 != 0 && s1 == s2) return true;
   const Interval o3 = orient(q.a, q.b, p.a), o4 = orient(q.a, q.b, p.b);
   const int s3 = certainSign(o3), s4 = certainSign(o4);
@@ -480,6 +487,7 @@ bool Subdivision::Impl::insertRays(const Impl& base, std::span<const VertexRay> 
       const Interval len(r.length);
       const IPoint end{p.x + len * Interval(r.direction.x()), p.y + len * Interval(r.direction.y())};
       pieces.push_back(makePiece(p, end, static_cast<std::uint32_t>(r.vertex), kNoVertex));
+      pieces.back().direction = r.direction;
     }
     if (!crossings(pieces, static_cast<std::uint32_t>(E), cross)) return false;
   }

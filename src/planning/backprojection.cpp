@@ -208,6 +208,9 @@ class Builder {
   void releaseArcs(const Subdivision& s, CellGraph& g) const;
   void boundaryCells(const Subdivision& full, const CellGraph& graph,
                      const std::vector<char>& to_bad, Backprojection& out) const;
+  PolygonSet withoutBadCells(const Subdivision& full, const CellGraph& graph,
+                             const std::vector<char>& to_bad, const std::vector<char>& strong,
+                             const PolygonSet& closure) const;
   // Does contact with an edge of free-space tangent `t` end a kContact motion?
   enum class Fires { kNever, kMaybe, kCertain };
   Fires contactFires(const Vec2& t) const {
@@ -771,6 +774,57 @@ void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
   std::sort(out.good_vertices.begin(), out.good_vertices.end(), lexLess);
 }
 
+// The union of the good faces, minus the points near the bad edges and vertices of its
+// closure (the bounds, watched pieces outside G, contact pieces and corners from which some
+// motion fails, bad edges between two good faces): a closed set every point of which
+// succeeds. A bad vertex is covered by the square of half-side m = options_.closure_margin;
+// a bad edge by the band of half-width m along it, tapered to a point at an end that is a
+// good vertex (the taper's half-angle is about 1e-3 rad), so that a good corner stays in the
+// set, reached through the set's wedge there.
+PolygonSet Builder::withoutBadCells(const Subdivision& full, const CellGraph& graph,
+                                    const std::vector<char>& to_bad, const std::vector<char>& strong,
+                                    const PolygonSet& closure) const {
+  const double m = options_.closure_margin;
+  std::vector<Polygon> cuts;
+  const auto square = [&](const Vec2& c, double h) {
+    cuts.push_back(Polygon::rectangle(Box(c - Vec2(h, h), c + Vec2(h, h))));
+  };
+  const auto onClosure = [&](std::size_t v) {
+    const auto out = full.outgoing(v);
+    return std::any_of(out.begin(), out.end(), [&](std::uint32_t h) { return strong[full.face(h)] != 0; });
+  };
+  for (std::size_t e = 0; e < full.edgeCount(); ++e) {
+    if (!strong[full.face(2 * e)] && !strong[full.face(2 * e + 1)]) continue;
+    if (!to_bad[graph.edge(e)]) continue;
+    const std::size_t va = full.source(2 * e), vb = full.target(2 * e);
+    const Vec2 a = full.point(va), b = full.point(vb);
+    const double len = (b - a).norm();
+    if (len <= 4.0 * m) {
+      square(0.5 * (a + b), m + len);
+      continue;
+    }
+    const Vec2 u = (b - a) / len, n = rotateCcw90(u) * m;
+    const double taper = std::min(0.5 * len, 1e3 * m);
+    std::vector<Vec2> ring;
+    const bool good_a = !to_bad[graph.vertex(va)], good_b = !to_bad[graph.vertex(vb)];
+    // Counter-clockwise: along −n from a to b, back along +n.
+    if (good_a) ring.push_back(a);
+    else ring.push_back(a - n);
+    if (good_a) ring.push_back(a + taper * u - n);
+    if (good_b) ring.push_back(b - taper * u - n);
+    ring.push_back(good_b ? b : b - n);
+    if (!good_b) ring.push_back(b + n);
+    if (good_b) ring.push_back(b - taper * u + n);
+    if (good_a) ring.push_back(a + taper * u + n);
+    else ring.push_back(a + n);
+    cuts.push_back(Polygon::anyOrientation(std::move(ring), "closure cut"));
+  }
+  for (std::size_t v = 0; v < full.vertexCount(); ++v)
+    if (to_bad[graph.vertex(v)] && onClosure(v)) square(full.point(v), m);
+  if (cuts.empty()) return closure;
+  return closure.difference(PolygonSet::unionOf(cuts));
+}
+
 void Builder::prepare(BackprojectionSetup::Impl& setup) {
   validateGoal();
   std::vector<PolygonSet> regions{cspace_.free()};
@@ -832,6 +886,8 @@ Backprojection Builder::run(const BackprojectionSetup::Impl& setup) {
     strong[f] = !to_bad[graph.face(f)];
   }
   out.strong = full.unionOfFaces(strong);
+  if (options_.closure_margin > 0.0 && !out.strong.empty())
+    out.strong = withoutBadCells(full, graph, to_bad, strong, out.strong);
   if (options_.weak) {
     const std::vector<char> to_good = graph.reaching(graph.good());
     std::vector<char> weak(full.faceCount(), 0);

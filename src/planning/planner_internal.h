@@ -10,8 +10,10 @@
 
 namespace viscon::planning_detail {
 
-/// The pieces of the closed segment s inside the closed region (exact containment).
-std::vector<Segment> clipSegment(const Segment& s, const PolygonSet& region);
+/// How far, relative to the workspace diagonal, each reported preimage keeps away from the
+/// cells of its closure that do not succeed (BackprojectionOptions::closure_margin).
+inline constexpr double kClosureMargin = 1e-7;
+
 double totalLength(const std::vector<Segment>& segments);
 /// A thin closed rectangle around each segment, united.
 PolygonSet thicken(const std::vector<Segment>& segments, double half_width);

@@ -8,11 +8,32 @@
 
 #include "viscon/camera/camera2d.h"
 #include "viscon/common/error.h"
+#include "viscon/geometry/segment_distance.h"
 #include "viscon/surfaces/point_surface2d.h"
 
 namespace viscon {
 
 namespace {
+
+// The band's end edges cross the surface segment within rounding of its end points; each
+// end point that lies that close to an edge of the band polygon becomes a vertex of it, so
+// that the band's and the segment's vertices there coincide instead of lying a few units
+// of the last place apart (near-coincident vertices defeat the arrangements' filters).
+void withSegmentEnds(std::vector<Vec2>& poly, const Segment& segment, double tol) {
+  for (const Vec2& q : {segment.a, segment.b}) {
+    if (std::find(poly.begin(), poly.end(), q) != poly.end()) continue;
+    std::size_t best = poly.size();
+    double best_d = tol;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const double d = distanceToSegment(q, Segment{poly[i], poly[(i + 1) % poly.size()]});
+      if (d <= best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+    if (best < poly.size()) poly.insert(poly.begin() + static_cast<std::ptrdiff_t>(best + 1), q);
+  }
+}
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
@@ -106,6 +127,7 @@ CSpaceSurface surfaceOf(const Scene& scene, const Camera2D& camera, const SceneF
     if (lmax > lmin) {
       const PointSurface2D band_surface(camera, f.point, SurfaceOptions{lmin, lmax, f.name});
       std::vector<Vec2> poly = band_surface.configurationSpace(scene.robot.point).bandPolygon(u.visual_px);
+      withSegmentEnds(poly, s.segment, 1e-9 * diag);
       s.band = PolygonSet(Polygon::anyOrientation(poly, "band of " + f.name));
       s.band_half_width =
           u.visual_px * camera.sensor().pixel_width * (d1 + 1e-9) / c.focal_length;

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -81,6 +81,11 @@ class Search {
     force_ = uses(Sensing::kForce);
     const Box& b = p.cspace.bounds();
     scale_ = (b.hi() - b.lo()).norm();
+    // A crossing step starts outside each band and off its boundary (at the band's near
+    // end the shifted firing lines do not reach), so preimages leave out the band grown by
+    // the closure margin.
+    for (const CSpaceSurface& s : p.surfaces)
+      if (!s.band.empty()) grown_bands_.emplace(&s.band.impl(), s.band.dilated(kClosureMargin * scale_, 8));
   }
 
   Plan run(const std::string& name);
@@ -150,6 +155,7 @@ class Search {
   int max_steps_ = 8;
   bool vision_ = false, position_ = false, force_ = false;
   double scale_ = 1.0;
+  std::map<const PolygonSet::Impl*, PolygonSet> grown_bands_;  // by the band's representation
   Polygon start_polygon_;  // the start ball (convex, counter-clockwise)
   Clock::time_point t0_;
   std::vector<Node> nodes_;
@@ -199,6 +205,9 @@ std::optional<BackprojectionSetup> Search::setup(const Termination& term, const 
                                                  const BackprojectionOptions& bo) const {
   BackprojectionOptions opts = bo;
   opts.weak = false;
+  // Reported preimages are closed sets of points that all succeed (DESIGN: plans are
+  // checked point by point), so the bad cells on the good faces' closure are left out.
+  opts.closure_margin = kClosureMargin * scale_;
   opts.deadline = t0_ + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(o_.timeout_s));
   try {
@@ -242,7 +251,10 @@ void Search::backprojectOne(int parent, int depth, const BackprojectionSetup& pr
   // the firing line behind the robot, it would never see the crossing.
   static const std::vector<EarlyFiringZone> kNoBands;
   const std::vector<EarlyFiringZone>& bands = proto.stop == StopOn::kCrossing ? bo.early_firing : kNoBands;
-  for (const EarlyFiringZone& z : bands) n.step.preimage = n.step.preimage.difference(z.zone);
+  for (const EarlyFiringZone& z : bands) {
+    const auto grown = grown_bands_.find(&z.zone.impl());
+    n.step.preimage = n.step.preimage.difference(grown != grown_bands_.end() ? grown->second : z.zone);
+  }
   if (n.step.preimage.empty()) return;
   n.size = n.step.preimage.area();
   if (n.size <= 1e-12 * scale_ * scale_) return;
@@ -268,7 +280,31 @@ void Search::goodCells(const Backprojection& b, const std::vector<EarlyFiringZon
     good.push_back(piece.segment);
     ends.emplace_back(piece.segment.a, piece.segment.b);
   }
-  const std::vector<SegmentPlacement> placed = n.step.preimage.classifySegments(ends);
+  // The preimage leaves out the points near bad cells (closure_margin), so a good piece that
+  // ends at a bad vertex, or beside a bad edge at an acute corner, reaches out of it: such a
+  // piece is kept shortened at both ends, by growing multiples of the margin.
+  std::vector<SegmentPlacement> placed = n.step.preimage.classifySegments(ends);
+  const double margin = kClosureMargin * scale_;
+  for (double cut = 2.0 * margin; cut <= 2e4 * margin; cut *= 10.0) {
+    std::vector<std::size_t> retry;
+    std::vector<std::pair<Vec2, Vec2>> shorter;
+    for (std::size_t i = 0; i < good.size(); ++i) {
+      if (placed[i] != SegmentPlacement::kCrosses) continue;
+      const Vec2 d = good[i].b - good[i].a;
+      const double len = d.norm();
+      if (len <= 4.0 * cut) continue;
+      const Vec2 from = good[i].a + (cut / len) * d, to = good[i].b - (cut / len) * d;
+      retry.push_back(i);
+      shorter.emplace_back(from, to);
+    }
+    if (retry.empty()) break;
+    const std::vector<SegmentPlacement> again = n.step.preimage.classifySegments(shorter);
+    for (std::size_t k = 0; k < retry.size(); ++k) {
+      if (again[k] == SegmentPlacement::kCrosses) continue;
+      placed[retry[k]] = again[k];
+      if (again[k] == SegmentPlacement::kInside) good[retry[k]] = {shorter[k].first, shorter[k].second};
+    }
+  }
   for (std::size_t i = 0; i < good.size(); ++i)
     if (placed[i] == SegmentPlacement::kInside) n.good_contacts.push_back(good[i]);
   std::vector<Vec2> vertices;
@@ -414,8 +450,8 @@ void Search::expand(int index, std::vector<Node>& out) {
       if (!s.in_view) continue;
       const PolygonSet inner = s.band_half_width > 0.0 ? pre.eroded(2.0 * s.band_half_width) : pre;
       std::vector<Segment> pieces;
-      for (const Segment& piece : clipSegment(s.segment, inner))
-        if ((piece.b - piece.a).norm() > 1e-9 * scale_) pieces.push_back(piece);
+      for (const auto& [a, b] : inner.clipSegment(s.segment.a, s.segment.b))
+        if ((b - a).norm() > 1e-9 * scale_) pieces.push_back({a, b});
       if (pieces.empty()) continue;
       if (!fresh(key("cross", static_cast<int>(i), pieces, 0.0))) continue;
       Termination term;
@@ -424,7 +460,9 @@ void Search::expand(int index, std::vector<Node>& out) {
       Goal goal;
       goal.segments = pieces;
       BackprojectionOptions bo;
-      if (!s.band.empty()) bo.early_firing.push_back({s.band, pre});
+      // Only the preimage's part in the band decides whether an early firing is allowed, so
+      // the arrangement gets that part's boundary (and rays) instead of the whole preimage's.
+      if (!s.band.empty()) bo.early_firing.push_back({s.band, pre.intersection(s.band)});
       PlanStep proto;
       proto.stop = StopOn::kCrossing;
       proto.stop_surface = s.name;

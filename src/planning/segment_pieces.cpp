@@ -8,63 +8,6 @@
 
 namespace viscon::planning_detail {
 
-// The pieces of the closed segment s inside the closed region `region`.
-std::vector<Segment> clipSegment(const Segment& s, const PolygonSet& region) {
-  std::vector<Segment> out;
-  if (region.empty()) return out;
-  switch (region.classifySegment(s.a, s.b)) {
-    case SegmentPlacement::kInside: return {s};
-    case SegmentPlacement::kOutside: return out;
-    case SegmentPlacement::kCrosses: break;
-  }
-  std::vector<double> ts{0.0, 1.0};
-  const Vec2 d = s.b - s.a;
-  for (const PolygonWithHoles& p : region.polygons()) {
-    std::vector<const Polygon*> rings{&p.outer()};
-    for (const Polygon& h : p.holes()) rings.push_back(&h);
-    for (const Polygon* r : rings) {
-      for (std::size_t i = 0; i < r->size(); ++i) {
-        const Vec2 a = r->vertex(i), b = r->vertex(i + 1);
-        const Vec2 e = b - a;
-        const double den = cross2(d, e);
-        if (den == 0.0) {
-          // Collinear overlap: its end points.
-          if (std::abs(cross2(a - s.a, d)) <= 1e-15 * d.squaredNorm()) {
-            for (const Vec2& q : {a, b}) {
-              const double t = (q - s.a).dot(d) / d.squaredNorm();
-              if (t > 0.0 && t < 1.0) ts.push_back(t);
-            }
-          }
-          continue;
-        }
-        const double t = cross2(a - s.a, e) / den;
-        const double u = cross2(a - s.a, d) / den;
-        if (t > 0.0 && t < 1.0 && u >= -1e-12 && u <= 1.0 + 1e-12) ts.push_back(t);
-      }
-    }
-  }
-  std::sort(ts.begin(), ts.end());
-  const double len = d.norm();
-  std::optional<double> open;
-  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
-    if ((ts[i + 1] - ts[i]) * len < 1e-12) continue;
-    const bool in = region.contains(s.a + 0.5 * (ts[i] + ts[i + 1]) * d);
-    if (in && !open) open = ts[i];
-    if (!in && open) {
-      out.push_back({s.a + *open * d, s.a + ts[i] * d});
-      open.reset();
-    }
-  }
-  if (open) out.push_back({s.a + *open * d, s.b});
-  // Keep pieces that are really inside (classifySegment is exact).
-  std::vector<Segment> kept;
-  for (const Segment& piece : out)
-    if ((piece.b - piece.a).norm() > 1e-12 * std::max(1.0, len) &&
-        region.classifySegment(piece.a, piece.b) == SegmentPlacement::kInside)
-      kept.push_back(piece);
-  return kept;
-}
-
 double totalLength(const std::vector<Segment>& segments) {
   double l = 0.0;
   for (const Segment& s : segments) l += (s.b - s.a).norm();

@@ -121,7 +121,11 @@ std::vector<Segment> visionForceConvergence(const PlanningProblem& p) {
           const double mid = 0.5 * (lo + hi);
           (ok(near + mid * (far - near)) ? lo : hi) = mid;
         }
-        end = near + lo * (far - near);
+        // The cut is where P̂ leaves the view or the image distance stops growing; its own
+        // point may fail (with the image error the servo sees P̂ out of view), so the piece
+        // keeps the closure margin away from it.
+        const double back = planning_detail::kClosureMargin * scale / (far - near).norm();
+        end = near + std::max(0.0, lo - back) * (far - near);
         cut = true;
       }
       if ((end - near).norm() > tol) converging.push_back(Segment{near, end});

@@ -310,6 +310,60 @@ TEST(PolygonSet, BatchedQueriesMatchPointLocation) {
   EXPECT_EQ(PolygonSet().locateAll(points), std::vector<Containment>(points.size(), Containment::kOutside));
 }
 
+// clipSegment against the same construction: on segments of slope 0, ∞ or ±1 with
+// quarter-unit ends the inside length is the sum of the grid-cell pieces whose midpoints
+// (or, for pieces along an edge, any point) lie in the set; every returned piece lies in the
+// set, the pieces are disjoint and ordered from a.
+TEST(PolygonSet, ClipSegmentMatchesTheGridPieces) {
+  const PolygonSet set = checkerboardAndRing();
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> coord(-8, 124), length(1, 40), dir(0, 3);
+  const Vec2 dirs[] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  int crossing = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const Vec2 a(0.25 * coord(rng), 0.25 * (coord(rng) % 48));
+    const Vec2 d = dirs[dir(rng)];
+    const double len = 0.25 * length(rng);
+    std::vector<double> ts{0.0, len};
+    for (int k = -10; k <= 40; ++k) {
+      if (d.x() != 0.0) ts.push_back((k - a.x()) / d.x());
+      if (d.y() != 0.0) ts.push_back((k - a.y()) / d.y());
+    }
+    std::erase_if(ts, [&](double t) { return t < 0.0 || t > len; });
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    double want = 0.0;
+    for (std::size_t k = 0; k + 1 < ts.size(); ++k)
+      if (set.contains(a + 0.5 * (ts[k] + ts[k + 1]) * d)) want += (ts[k + 1] - ts[k]) * d.norm();
+    const Vec2 b = a + len * d;
+    const auto pieces = set.clipSegment(a, b);
+    double got = 0.0, last = -1.0;
+    for (const auto& [p, q] : pieces) {
+      EXPECT_EQ(set.classifySegment(p, q), SegmentPlacement::kInside) << format(p) << " to " << format(q);
+      const double tp = (p - a).dot(d) / d.squaredNorm(), tq = (q - a).dot(d) / d.squaredNorm();
+      EXPECT_LT(tp, tq);
+      EXPECT_GT(tp, last);
+      last = tq;
+      got += (q - p).norm();
+    }
+    EXPECT_NEAR(got, want, 1e-12 * (1.0 + len)) << format(a) << " to " << format(b);
+    crossing += want > 0.0 && want < len * d.norm() - 1e-12;
+  }
+  EXPECT_GT(crossing, 200);  // partly inside segments are exercised
+  // A segment that only touches the set at a corner has no piece; one along an edge is whole.
+  EXPECT_TRUE(set.clipSegment({0.5, 1.5}, {1.5, 0.5}).empty());
+  const auto along = set.clipSegment({0, 0}, {1, 0});
+  ASSERT_EQ(along.size(), 1u);
+  EXPECT_EQ(along.front().first, Vec2(0, 0));
+  EXPECT_EQ(along.front().second, Vec2(1, 0));
+  // An end on a slanted boundary edge is pulled inside when rounding put it outside.
+  const PolygonSet tri(Polygon({{0, 0}, {1, 0}, {0.1, 0.7}}));
+  const auto cut = tri.clipSegment({0.05, 0.3}, {2.0, 0.3});
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_EQ(tri.classifySegment(cut.front().first, cut.front().second), SegmentPlacement::kInside);
+  EXPECT_NEAR(cut.front().second.x(), 0.1 + 0.9 * (0.4 / 0.7), 1e-12);
+}
+
 // containsConvex against the Boolean operations (W ⊂ S exactly when W − S is empty), on
 // convex polygons with vertices on a coarse grid, so that many of them share edges,
 // vertices and collinear pieces with a set that has a hole and a concave notch.

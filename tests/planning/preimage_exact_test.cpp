@@ -35,20 +35,14 @@ constexpr int kMinPoints = 2000;
 struct Case {
   std::string scene;  // file stem (examples/, tests/planning/data/) or "random<seed>"
   bool force_only = false;
-  /// false: points inside each preimage and near its boundary pieces (1e-8 of the diagonal
-  /// to one band width in); true: points exactly on the preimage's closure boundary (its
-  /// boundary pieces, the ends of 1-D preimages).
-  bool closure = false;
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.scene << (c.force_only ? " force-only" : " vision")
-      << (c.closure ? " closure" : " interior");
+  *os << c.scene << (c.force_only ? " force-only" : " vision");
 }
 
 std::string caseName(const testing::TestParamInfo<Case>& info) {
-  return info.param.scene + (info.param.force_only ? "_force_only" : "_vision") +
-         (info.param.closure ? "_closure" : "_interior");
+  return info.param.scene + (info.param.force_only ? "_force_only" : "_vision");
 }
 
 // A generated scene (random_scene.h) as a scene file: a point robot among the obstacles, a
@@ -327,7 +321,8 @@ TEST_P(PreimageExact, EveryPreimagePointReachesTheExpectedSet) {
         for (const Segment& e : step.preimage_segments)
           if ((q.x - e.a).norm() <= strict || (q.x - e.b).norm() <= strict) q.where = "segment end";
     }
-    std::erase_if(points, [&](const StartPoint& q) { return on_closure(q) != c.closure; });
+    const std::size_t closure_points =
+        static_cast<std::size_t>(std::count_if(points.begin(), points.end(), on_closure));
     // The errors of this step, at the extremes of their bounds.
     std::vector<StepErrors> errors;
     std::vector<std::unique_ptr<VelocityPolicy>> policies;
@@ -464,11 +459,9 @@ TEST_P(PreimageExact, EveryPreimagePointReachesTheExpectedSet) {
         "%zu error settings, %zu failing runs\n",
         c.scene.c_str(), c.force_only ? "force-only" : "vision", k, describeStep(step).c_str(),
         used, skipped, errors.size(), step_failures);
-    if (!c.closure)
-      EXPECT_GE(used, static_cast<std::size_t>(kMinPoints) * 9 / 10)
-          << "step " << k << ": too few points sampled";
-    else
-      EXPECT_GT(used, 0u) << "step " << k << ": no closure-boundary points sampled";
+    EXPECT_GE(used, static_cast<std::size_t>(kMinPoints) * 9 / 10)
+        << "step " << k << ": too few points sampled";
+    EXPECT_GT(closure_points, 0u) << "step " << k << ": no closure-boundary points sampled";
 
     // The expected set lies in the next step's preimage (in the goal after the last step).
     const auto inNext = [&](const Vec2& q) {
@@ -512,76 +505,54 @@ TEST_P(PreimageExact, EveryPreimagePointReachesTheExpectedSet) {
 // (fig4 force-only, covered_hole, friction force-only, large_uncertainty force-only,
 // narrow_hole force-only, second_hole force-only, random2, random4 and random20 have none —
 // a closed search or the step limit; goal_in_free_space's goal is not on one C-obstacle
-// edge; start_in_obstacle's start is not free), each as {scene, force-only, closure points}.
-// The generated scenes have no camera: their scene sensing is force and position, so only
-// the force-only case is listed.
+// edge; start_in_obstacle's start is not free), each as {scene, force-only}. The generated
+// scenes have no camera: their scene sensing is force and position, so only the force-only
+// case is listed.
 //
-// Interior points (at least 1e-9 of the diagonal inside every preimage) pass on every plan
-// found. The closure-boundary cases run only where they pass; elsewhere points exactly on a
-// preimage's closure boundary fail, of these kinds (the planner reports closed preimages):
-// - bounds closure (every scene file, and random3, 5, 6, 8–11, 13–16, 18): boundary pieces of
-//   preimages lie on the workspace bounds, where a start touches the bounds at t = 0 (a
-//   failure in the model world), e.g. fig3's position steps from (1, 1.5);
-// - convex-vertex closure (fig3, fig3_two_features, second_hole, start_above_hole,
-//   wide_hole, small_cone, camera_right, narrow_hole, large_uncertainty, friction with
-//   vision; fig3, camera_blind, camera_right, fig3_two_features force-only): a preimage
-//   vertex at a convex C-obstacle corner — the block's corners (-0.5, 0.4), (0.35, 0.4) or a
-//   rim corner (±0.05, 0.4) — from which the cone's right extreme (s = -1) slides down the
-//   corner's other side and sticks on the table ((-0.5, 0) or (0.35, 0), outside the
-//   expected set) or flies to the bounds;
-// - release on its contact edge (fig3, camera_blind, camera_right, fig3_two_features
-//   force-only, step 3 "move (-0.98, 0.20) until release"): the preimage has a boundary
-//   piece on the table top y = 0 (x up to 1) where every cone direction leaves the edge at
-//   once, so the release fires at t = 0 at the start, 0.39 or more from the expected
-//   lift-off region;
-// - visual surface's near end (crossing steps of fig3, fig3_two_features, friction,
-//   large_uncertainty, second_hole with feature A, narrow_hole with B): a preimage vertex on
-//   the projection ray 0.0506 from the camera centre, (-0.81425, 1.16425) for A, from which
-//   s = -1 with image error +1 px never meets the shifted ray and reaches the bounds;
-// - vision + force segment end (fig4): the end (0.22, 0) of the 1-D preimage, where with
-//   image error -1 px P̂ leaves the field of view at once.
+// Each case checks points inside every preimage (at least 1e-9 of the diagonal in), points
+// near its boundary, and points exactly on its closure boundary (boundary pieces, vertices,
+// the ends of 1-D preimages): the planner reports closed preimages that leave out the
+// arrangement's bad cells (BackprojectionOptions::closure_margin) — the workspace bounds,
+// convex corners from which a cone extreme slides away, contact pieces where a release
+// fires at once, a visual surface's near end, and the out-of-view end of a vision + force
+// segment all failed before.
 const Case kCases[] = {
-    {"fig3", false, false},
-    {"fig3", true, false},
-    {"fig4", false, false},
-    {"camera_blind", false, false},
-    {"camera_blind", true, false},
-    {"camera_right", false, false},
-    {"camera_right", true, false},
-    {"fig3_two_features", false, false},
-    {"fig3_two_features", true, false},
-    {"friction", false, false},
-    {"large_uncertainty", false, false},
-    {"narrow_hole", false, false},
-    {"second_hole", false, false},
-    {"small_cone", false, false},
-    {"small_cone", true, false},
-    {"start_above_hole", false, false},
-    {"start_above_hole", true, false},
-    {"wide_hole", false, false},
-    {"wide_hole", true, false},
-    {"random1", true, false},
-    {"random1", true, true},
-    {"random3", true, false},
-    {"random5", true, false},
-    {"random6", true, false},
-    {"random7", true, false},
-    {"random7", true, true},
-    {"random8", true, false},
-    {"random9", true, false},
-    {"random10", true, false},
-    {"random11", true, false},
-    {"random12", true, false},
-    {"random12", true, true},
-    {"random13", true, false},
-    {"random14", true, false},
-    {"random15", true, false},
-    {"random16", true, false},
-    {"random17", true, false},
-    {"random17", true, true},
-    {"random18", true, false},
-    {"random19", true, false},
-    {"random19", true, true},
+    {"fig3", false},
+    {"fig3", true},
+    {"fig4", false},
+    {"camera_blind", false},
+    {"camera_blind", true},
+    {"camera_right", false},
+    {"camera_right", true},
+    {"fig3_two_features", false},
+    {"fig3_two_features", true},
+    {"friction", false},
+    {"large_uncertainty", false},
+    {"narrow_hole", false},
+    {"second_hole", false},
+    {"small_cone", false},
+    {"small_cone", true},
+    {"start_above_hole", false},
+    {"start_above_hole", true},
+    {"wide_hole", false},
+    {"wide_hole", true},
+    {"random1", true},
+    {"random3", true},
+    {"random5", true},
+    {"random6", true},
+    {"random7", true},
+    {"random8", true},
+    {"random9", true},
+    {"random10", true},
+    {"random11", true},
+    {"random12", true},
+    {"random13", true},
+    {"random14", true},
+    {"random15", true},
+    {"random16", true},
+    {"random17", true},
+    {"random18", true},
+    {"random19", true},
 };
 
 INSTANTIATE_TEST_SUITE_P(Plans, PreimageExact, testing::ValuesIn(kCases), caseName);

@@ -78,6 +78,12 @@ class PolygonSet {
   /// from a grid over the boundary, and every probe point is located in one sweep, so the
   /// cost is near-linear in the boundary size plus the number of segments and crossings.
   std::vector<SegmentPlacement> classifySegments(std::span<const std::pair<Vec2, Vec2>> segments) const;
+  /// The pieces of the closed segment [a, b] that lie in the closed region, in order from a,
+  /// each a maximal run (points where the segment only touches the region are left out).
+  /// Their ends are the exact meets with the boundary rounded to doubles, pulled toward the
+  /// piece's middle where rounding put them outside, so every returned piece lies in the
+  /// region (classifySegment says kInside).
+  std::vector<std::pair<Vec2, Vec2>> clipSegment(const Vec2& a, const Vec2& b) const;
   /// Exact: for each closed convex polygon, does it lie in this closed set? With
   /// predicates only (no constructed intersections): a polygon lies in the set when no
   /// edge of the set's boundary meets its interior (a separating-axis test per edge near

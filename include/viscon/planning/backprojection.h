@@ -30,6 +30,12 @@ struct BackprojectionOptions {
   /// Build the arrangement with the plain exact sweep (SubdivisionMode::kReference)
   /// instead of the filtered one: the same result, slower; for cross-checks and benchmarks.
   bool reference_arrangement = false;
+  /// When > 0 (length units), `strong` leaves out the points within this distance of the
+  /// cells of its closure that do not succeed — the workspace bounds, watched pieces
+  /// outside G, contact pieces and vertices from which some motion fails — so that every
+  /// point of the closed set reported succeeds (the union of the good faces alone has such
+  /// cells on its boundary). 0: `strong` is the closure of the good faces.
+  double closure_margin = 0.0;
   /// Stop with BackprojectionCancelled once this time has passed (checked inside both
   /// arrangements' sweeps, every 256 events, and between the construction's phases).
   std::optional<std::chrono::steady_clock::time_point> deadline;
@@ -59,7 +65,8 @@ struct BackprojectionStats {
 };
 
 struct Backprojection {
-  /// Strong: every trajectory consistent with the motion reaches G and terminates there.
+  /// Strong: every trajectory consistent with the motion reaches G and terminates there
+  /// (the closure of the good faces, or less by options.closure_margin).
   PolygonSet strong;
   /// Weak: some trajectory does (empty unless options.weak).
   PolygonSet weak;
