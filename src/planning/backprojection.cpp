@@ -804,7 +804,8 @@ PolygonSet Builder::withoutBadCells(const Subdivision& full, const CellGraph& gr
       continue;
     }
     const Vec2 u = (b - a) / len, n = rotateCcw90(u) * m;
-    const double taper = std::min(0.5 * len, 1e3 * m);
+    // Tapers over at most 0.4 of the edge each, so the two middle corners stay apart.
+    const double taper = std::min(0.4 * len, 1e3 * m);
     std::vector<Vec2> ring;
     const bool good_a = !to_bad[graph.vertex(va)], good_b = !to_bad[graph.vertex(vb)];
     // Counter-clockwise: along −n from a to b, back along +n.
