@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <string>
 #include <type_traits>
 
@@ -55,10 +56,7 @@ std::vector<Vec2> roundRing(const Polygon& ring, bool reverse) {
   // Start at the lexicographically smallest vertex, so that a ring's listing does not depend
   // on how the arrangement holding it was built (a set rebuilt from its own output lists
   // the same rings).
-  const auto first = std::min_element(v.begin(), v.end(), [](const Vec2& p, const Vec2& q) {
-    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-  });
-  std::rotate(v.begin(), first, v.end());
+  std::rotate(v.begin(), std::min_element(v.begin(), v.end(), lexLess), v.end());
   return v;
 }
 
@@ -315,11 +313,11 @@ std::vector<CGAL::Oriented_side> sidesOf(const cg::Set& set, const std::vector<c
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = set.oriented_side(points[i]);
     return out;
   }
-  const auto lexLess = [](const cg::Point& p, const cg::Point& q) {
+  const auto exactLess = [](const cg::Point& p, const cg::Point& q) {
     return CGAL::compare_xy(p, q) == CGAL::SMALLER;
   };
   std::vector<cg::Point> unique = points;
-  std::sort(unique.begin(), unique.end(), lexLess);
+  std::sort(unique.begin(), unique.end(), exactLess);
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
   using Arr = std::remove_cvref_t<decltype(set.arrangement())>;
   using Result = typename CGAL::Arr_point_location_result<Arr>::Type;
@@ -328,14 +326,14 @@ std::vector<CGAL::Oriented_side> sidesOf(const cg::Set& set, const std::vector<c
   CGAL::locate(set.arrangement(), unique.begin(), unique.end(), std::back_inserter(located));
   std::vector<CGAL::Oriented_side> side(unique.size(), CGAL::ON_ORIENTED_BOUNDARY);
   for (const auto& [p, r] : located) {
-    const auto at = std::lower_bound(unique.begin(), unique.end(), p, lexLess);
+    const auto at = std::lower_bound(unique.begin(), unique.end(), p, exactLess);
     VISCON_CHECK(at != unique.end() && *at == p, "batched point location returned an unknown point");
     if (const auto* f = boost::get<typename Arr::Face_const_handle>(&r))
       side[static_cast<std::size_t>(at - unique.begin())] =
           (*f)->contained() ? CGAL::ON_POSITIVE_SIDE : CGAL::ON_NEGATIVE_SIDE;
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto at = std::lower_bound(unique.begin(), unique.end(), points[i], lexLess);
+    const auto at = std::lower_bound(unique.begin(), unique.end(), points[i], exactLess);
     out[i] = side[static_cast<std::size_t>(at - unique.begin())];
   }
   return out;
@@ -430,21 +428,25 @@ std::vector<std::pair<Vec2, Vec2>> PolygonSet::clipSegment(const Vec2& a, const 
   std::vector<std::pair<Vec2, Vec2>> rounded, trial;
   for (const auto& [p, q] : exact) rounded.emplace_back(cg::toVec(p), cg::toVec(q));
   std::vector<char> done(rounded.size(), 0);
-  for (double f = 0.0; f < 0.25; f = f == 0.0 ? 1e-15 : 16.0 * f) {
+  std::vector<std::size_t> open(rounded.size());
+  std::iota(open.begin(), open.end(), std::size_t{0});
+  for (double f = 0.0; f < 0.25 && !open.empty(); f = f == 0.0 ? 1e-15 : 16.0 * f) {
     trial.clear();
-    for (const auto& [u, v] : rounded) trial.emplace_back(u + f * (v - u), v + f * (u - v));
+    for (std::size_t k : open) {
+      const auto& [u, v] = rounded[k];
+      trial.emplace_back(u + f * (v - u), v + f * (u - v));
+    }
     const std::vector<SegmentPlacement> placed = placeSegments(impl_->set, grid, trial);
-    bool open = false;
-    for (std::size_t k = 0; k < trial.size(); ++k) {
-      if (done[k]) continue;
-      if (placed[k] == SegmentPlacement::kInside && trial[k].first != trial[k].second) {
-        done[k] = 1;
-        rounded[k] = trial[k];
+    std::vector<std::size_t> still;
+    for (std::size_t i = 0; i < open.size(); ++i) {
+      if (placed[i] == SegmentPlacement::kInside && trial[i].first != trial[i].second) {
+        done[open[i]] = 1;
+        rounded[open[i]] = trial[i];
       } else {
-        open = true;
+        still.push_back(open[i]);
       }
     }
-    if (!open) break;
+    open = std::move(still);
   }
   for (std::size_t k = 0; k < rounded.size(); ++k)
     if (done[k]) out.push_back(rounded[k]);

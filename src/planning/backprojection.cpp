@@ -764,9 +764,6 @@ void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
       out.good_vertices.push_back(full.point(v));
   // In an order of their own, not the arrangement's numbering (which depends on how it
   // was built).
-  const auto lexLess = [](const Vec2& p, const Vec2& q) {
-    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-  };
   std::sort(out.boundary.begin(), out.boundary.end(), [&](const BoundaryPiece& p, const BoundaryPiece& q) {
     if (p.segment.a != q.segment.a) return lexLess(p.segment.a, q.segment.a);
     return lexLess(p.segment.b, q.segment.b);

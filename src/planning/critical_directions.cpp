@@ -38,10 +38,7 @@ std::vector<Vec2> distinctVertices(std::span<const BoundaryEdge> edges,
     v.push_back(s.a);
     v.push_back(s.b);
   }
-  const auto less = [](const Vec2& p, const Vec2& q) {
-    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-  };
-  std::sort(v.begin(), v.end(), less);
+  std::sort(v.begin(), v.end(), lexLess);
   v.erase(std::unique(v.begin(), v.end()), v.end());
   return v;
 }

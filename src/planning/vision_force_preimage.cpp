@@ -55,6 +55,21 @@ double unionLength(const std::vector<Segment>& segs) {
   return total;
 }
 
+// On [near, far] with ok(near) and not ok(far): the point `margin` before the last point
+// that is ok (bisection to 2⁻⁶⁰ of the piece). The cut is where P̂ leaves the view or the
+// image distance stops growing; its own point may fail (with the image error the servo sees
+// P̂ out of view), so the piece keeps the closure margin away from it.
+template <class Ok>
+Vec2 lastGood(const Vec2& near, const Vec2& far, const Ok& ok, double margin) {
+  double lo = 0.0, hi = 1.0;  // ok at lo (near), not at hi
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (ok(near + mid * (far - near)) ? lo : hi) = mid;
+  }
+  const double back = margin / (far - near).norm();
+  return near + std::max(0.0, lo - back) * (far - near);
+}
+
 }  // namespace
 
 std::vector<Segment> visionForceConvergence(const PlanningProblem& p) {
@@ -116,16 +131,7 @@ std::vector<Segment> visionForceConvergence(const PlanningProblem& p) {
       Vec2 end = far;
       bool cut = false;
       if (!ok(far)) {
-        double lo = 0.0, hi = 1.0;  // ok at lo (near), not at hi
-        for (int k = 0; k < 60; ++k) {
-          const double mid = 0.5 * (lo + hi);
-          (ok(near + mid * (far - near)) ? lo : hi) = mid;
-        }
-        // The cut is where P̂ leaves the view or the image distance stops growing; its own
-        // point may fail (with the image error the servo sees P̂ out of view), so the piece
-        // keeps the closure margin away from it.
-        const double back = planning_detail::kClosureMargin * scale / (far - near).norm();
-        end = near + std::max(0.0, lo - back) * (far - near);
+        end = lastGood(near, far, ok, planning_detail::kClosureMargin * scale);
         cut = true;
       }
       if ((end - near).norm() > tol) converging.push_back(Segment{near, end});

@@ -54,15 +54,12 @@ ModelWorld::ModelWorld(const CSpace& cspace)
     by_start[i] = static_cast<int>(i);
     length_[i] = (edges_[i].b - edges_[i].a).norm();
   }
-  const auto less = [](const Vec2& p, const Vec2& q) {
-    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-  };
   std::sort(by_start.begin(), by_start.end(),
-            [&](int i, int j) { return less(edges_[i].a, edges_[j].a); });
+            [&](int i, int j) { return lexLess(edges_[i].a, edges_[j].a); });
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& v = edges_[i].b;
     auto it = std::lower_bound(by_start.begin(), by_start.end(), v,
-                               [&](int j, const Vec2& p) { return less(edges_[j].a, p); });
+                               [&](int j, const Vec2& p) { return lexLess(edges_[j].a, p); });
     // The successor bounds the same free wedge: the first outgoing edge met turning
     // clockwise from the reversed incoming direction (several only at a pinch vertex).
     double best = 10.0;

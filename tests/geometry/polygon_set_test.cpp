@@ -251,6 +251,21 @@ PolygonSet checkerboardAndRing() {
       PolygonSet(Box(Vec2(20, 0), Vec2(30, 10))).difference(PolygonSet(Box(Vec2(22, 2), Vec2(28, 8)))));
 }
 
+// The parameters t in [0, len] at which a + t d (d of slope 0, ∞ or ±1, a on the
+// quarter-unit grid) meets a vertical or horizontal integer grid line, with 0 and len,
+// sorted and without repeats: all exact.
+std::vector<double> gridMeets(const Vec2& a, const Vec2& d, double len) {
+  std::vector<double> ts{0.0, len};
+  for (int k = -10; k <= 40; ++k) {
+    if (d.x() != 0.0) ts.push_back((k - a.x()) / d.x());
+    if (d.y() != 0.0) ts.push_back((k - a.y()) / d.y());
+  }
+  std::erase_if(ts, [&](double t) { return t < 0.0 || t > len; });
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  return ts;
+}
+
 // The batched queries against one-point location (CGAL's walk, a separate code path):
 // locateAll point by point, and classifySegments on segments of slope 0, ∞ or ±1 with
 // quarter-unit ends. Such a segment meets the grid lines at exact parameters, and between
@@ -277,14 +292,7 @@ TEST(PolygonSet, BatchedQueriesMatchPointLocation) {
     const Vec2 a(0.25 * coord(rng), 0.25 * (coord(rng) % 48));
     const Vec2 d = dirs[dir(rng)];
     const double len = 0.25 * length(rng);
-    std::vector<double> ts{0.0, len};
-    for (int k = -10; k <= 40; ++k) {
-      if (d.x() != 0.0) ts.push_back((k - a.x()) / d.x());
-      if (d.y() != 0.0) ts.push_back((k - a.y()) / d.y());
-    }
-    std::erase_if(ts, [&](double t) { return t < 0.0 || t > len; });
-    std::sort(ts.begin(), ts.end());
-    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    const std::vector<double> ts = gridMeets(a, d, len);
     bool in = false, out = false;
     const auto note = [&](double t) { (set.locate(a + t * d) == Containment::kOutside ? out : in) = true; };
     for (std::size_t k = 0; k < ts.size(); ++k) {
@@ -324,14 +332,7 @@ TEST(PolygonSet, ClipSegmentMatchesTheGridPieces) {
     const Vec2 a(0.25 * coord(rng), 0.25 * (coord(rng) % 48));
     const Vec2 d = dirs[dir(rng)];
     const double len = 0.25 * length(rng);
-    std::vector<double> ts{0.0, len};
-    for (int k = -10; k <= 40; ++k) {
-      if (d.x() != 0.0) ts.push_back((k - a.x()) / d.x());
-      if (d.y() != 0.0) ts.push_back((k - a.y()) / d.y());
-    }
-    std::erase_if(ts, [&](double t) { return t < 0.0 || t > len; });
-    std::sort(ts.begin(), ts.end());
-    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    const std::vector<double> ts = gridMeets(a, d, len);
     double want = 0.0;
     for (std::size_t k = 0; k + 1 < ts.size(); ++k)
       if (set.contains(a + 0.5 * (ts[k] + ts[k + 1]) * d)) want += (ts[k + 1] - ts[k]) * d.norm();

@@ -23,6 +23,11 @@ inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y(
 /// `v` rotated by +90 degrees (counter-clockwise).
 inline Vec2 rotateCcw90(const Vec2& v) { return Vec2(-v.y(), v.x()); }
 
+/// Lexicographic order of points: by x, then by y (a strict weak order for sorting).
+inline bool lexLess(const Vec2& p, const Vec2& q) {
+  return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+}
+
 /// `v` rotated by `angle` radians (counter-clockwise for angle > 0).
 inline Vec2 rotated(const Vec2& v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
