@@ -63,7 +63,11 @@ bench: build
 # time, which the sanitizers stretch to minutes before planning starts: normal build only. The
 # Slurm sweep test (app_slurm) runs the same sweep code as app_sweep, through a job array:
 # normal build only. The Python module is not built with the sanitizers (CMakeLists.txt).
-ASAN_SKIP = ^app_(demo|report_browser|plan_timeout_large_scene|slurm)$$|PreimageExact\..*/(large_uncertainty|friction|second_hole|camera_blind|fig3_two_features|camera_right|fig3_force_only|narrow_hole)(_|$$)|PlannerScenes\..*/(large_uncertainty|second_hole|fig3_two_features|friction)$$
+# intercept_tls_get_addr=0: clang 15's LeakSanitizer, walking the dynamic TLS blocks it
+# recorded through __tls_get_addr, reads a stale block of the main thread in binaries that
+# load OpenCV's image libraries and crashes its tracer ("Tracer caught signal 11") at exit;
+# without the interception it still scans every thread's static TLS and reports leaks.
+ASAN_SKIP = ^app_(demo|report_browser|plan_timeout_large_scene|slurm)$$|PreimageExact\..*/(large_uncertainty|friction|second_hole|camera_blind|fig3_two_features|camera_right|fig3_force_only|narrow_hole)(_| |$$)|PlannerScenes\..*/(large_uncertainty|second_hole|fig3_two_features|friction)( |$$)
 
 asan-configure: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
@@ -76,7 +80,7 @@ asan-build: asan-configure
 asan: asan-build
 	VISCON_PHYSICS_TRIALS=8 VISCON_MODEL_TRIALS=1000 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) --timeout 900 -E '$(ASAN_SKIP)'
 
 # Fuzzes each reader FUZZ_SECONDS (the fuzz targets of the sanitizer build).

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <numbers>
+#include <ostream>
 
 #include <string>
 
@@ -37,6 +38,9 @@ struct Case {
   PlanStatus with_vision;
   bool force_only_found;
 };
+
+// Names the case in ctest's test list (otherwise its bytes, pointer included, would be).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scene; }
 
 // Each found plan must chain: the first preimage contains the start ball, each step's
 // terminal set lies in the next step's preimage, and the last one ends in the goal.
