@@ -160,6 +160,11 @@ int main(int argc, char** argv) {
   simulate->add_option("--svg", sim_args.svg,
                        "Write the scene with the preimages and up to 100 trajectories "
                        "(successes green, failures red) as SVG");
+  simulate->add_option("--frames", sim_args.frames,
+                       "--world puma: write the camera's view at each kept trial's start and "
+                       "at every step's end as PNG files in this folder (created; the first "
+                       "100 trials), with the extracted marker, the true P-hat's image and "
+                       "the features' images drawn on them");
   simulate->add_flag("-q,--quiet", sim_args.quiet, "No progress on stderr");
 
   ServoArgs servo_args;

@@ -54,25 +54,30 @@ void checkArgs(const SimulateArgs& args) {
 
 // The PUMA world: the arm's check of the plan before any trial, then the trials.
 MonteCarloResults runPuma(const SimulateArgs& args, const Scene& scene, const Plan& plan,
-                          const Executor& executor, MonteCarloOptions& mo) {
+                          const Executor& executor, MonteCarloOptions& mo,
+                          const std::string& frames_dir) {
   const std::string what = args.plan + " against " + args.scene + " (PUMA world): ";
+  if (!frames_dir.empty() && !scene.camera)
+    throw InputError("--frames " + args.frames + ": the scene has no camera to render");
   try {
     const PumaPlaneOptions puma;
     const physics::PhysicsExecutor px(
         scene, plan, pumaExecutorOptions(scene, puma, args.inflate, args.images == "rendered"));
     setActivity("checking the plan on the PUMA");
-    const PumaPlaneWorld world(scene, puma);
+    PumaPlaneWorld world(scene, puma);
     checkPlanOnArm(world, scene, plan, executor.startRadius());
     setActivity("simulating " + scene.name + " on the PUMA");
     mo.keep_paths = std::min<std::size_t>(mo.trials, 100);
-    return runPumaMonteCarlo(px, mo, puma);
+    mo.keep_traces = true;
+    return runPumaMonteCarlo(px, mo, puma,
+                             frames_dir.empty() ? physics::StepEndHook{} : pumaFrameWriter(frames_dir));
   } catch (const InputError& e) {
     throw InputError(what + e.what());
   }
 }
 
 MonteCarloResults run(const SimulateArgs& args, const Scene& scene, const Plan& plan,
-                      MonteCarloOptions& mo) {
+                      MonteCarloOptions& mo, const std::string& frames_dir) {
   ExecutorOptions eo;
   eo.inflate = args.inflate;
   const auto against = [&](const char* world, const auto& make) {
@@ -86,7 +91,7 @@ MonteCarloResults run(const SimulateArgs& args, const Scene& scene, const Plan& 
   const StopAtChecks checks;  // a signal ends the trials at the next chunk
   mo.stop = interruptRequested;
   if (args.world == "model") return runMonteCarlo(executor, mo);
-  if (args.world == "puma") return runPuma(args, scene, plan, executor, mo);
+  if (args.world == "puma") return runPuma(args, scene, plan, executor, mo, frames_dir);
   physics::PhysicsOptions po;
   po.inflate = args.inflate;
   po.rendered = args.images == "rendered";
@@ -118,6 +123,9 @@ int runSimulate(const SimulateArgs& args) {
   OutputFiles outputs;  // checked now, written all or nothing at the end
   if (!args.json.empty()) outputs.add(args.json, "--json");
   if (!args.svg.empty()) outputs.add(args.svg, "--svg");
+  if (!args.frames.empty() && args.world != "puma")
+    throw InputError("--frames: frames are rendered in the PUMA world only; add --world puma");
+  if (!args.frames.empty()) outputs.addFolder(args.frames, "--frames");
   outputs.refuseInput(args.scene, "the scene");
   outputs.refuseInput(args.plan, "the plan");
   setActivity("reading " + args.scene + " and " + args.plan);
@@ -133,7 +141,8 @@ int runSimulate(const SimulateArgs& args) {
   mo.threads = args.threads;
   mo.progress = CountProgress("trials", args.quiet);
   setActivity("simulating " + scene.name);
-  const MonteCarloResults results = run(args, scene, plan, mo);
+  const MonteCarloResults results =
+      run(args, scene, plan, mo, args.frames.empty() ? "" : outputs.temporary(args.frames));
   if (results.interrupted || interruptRequested()) {
     std::fprintf(stderr,
                  "viscon: interrupted after %zu of %lld trials (%zu successes, %zu failures); "
@@ -149,6 +158,9 @@ int runSimulate(const SimulateArgs& args) {
   if (!args.json.empty()) std::printf("wrote %s\n", args.json.c_str());
   if (!args.svg.empty())
     std::printf("wrote %s (%zu trajectories)\n", args.svg.c_str(), results.paths.size());
+  if (!args.frames.empty())
+    std::printf("wrote %s (the start and step ends of %zu trials)\n", args.frames.c_str(),
+                results.paths.size());
   return results.failures.empty() ? kExitOk : kExitTrialsFailed;
 }
 

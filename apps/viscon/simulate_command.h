@@ -21,6 +21,7 @@ struct SimulateArgs {
   int threads = 0;       ///< 0: one per core
   std::string json;      ///< results output; empty: none
   std::string svg;       ///< picture output; empty: none
+  std::string frames;    ///< --world puma: folder of PNG frames (start and step ends); empty: none
   bool quiet = false;    ///< no progress bar
 };
 

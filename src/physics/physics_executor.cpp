@@ -89,6 +89,7 @@ bool PhysicsOptions::isValid(std::string* why) const {
   if (!(std::isfinite(servo_gain) && servo_gain > 0)) return bad("servo_gain must be > 0");
   if (!(std::isfinite(max_time) && max_time > 0)) return bad("max_time must be > 0");
   if (line_pixels < 0 || line_pixels > (1 << 24)) return bad("line_pixels must be in [0, 2^24]");
+  if (!(std::isfinite(trace_period) && trace_period > 0)) return bad("trace_period must be > 0");
   return world.isValid(why);
 }
 
@@ -255,7 +256,8 @@ const PhysicsOptions& PhysicsExecutor::options() const {
 }
 
 TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std::uint64_t trial,
-                                      bool record) const {
+                                      bool record, bool trace,
+                                      const StepEndHook* on_step_end) const {
   const Impl& m = *impl_;
   const Scene& scene = m.scene;
   const double K = m.options.inflate;
@@ -279,12 +281,23 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
   w.step(1);
   if (const PlanarTouch touch = w.touch(); touch.obstacle || touch.bounds) {
     // Not free: in the physics world the robot's body overlaps an obstacle.
+    if (trace) r.trace.push_back({w.time(), 0, start, w.sensedPosition(), touch.force});
     return r.failed(1, FailureReason::kStartNotFree, start, start,
                 "the start " + format(start) + " is not in free space (the robot touches an obstacle)");
   }
   if (record) r.path.push_back(start);
   const long record_every = std::max(1L, static_cast<long>(0.01 * m.diagonal / (speed * h)));
   long ticks = 0;
+  // The trace: ground truth beside the sensed position of the running step.
+  const long trace_every = std::max(1L, std::lround(m.options.trace_period / h));
+  int running = 0;
+  Vec2 step_error = Vec2::Zero();
+  const auto tracePoint = [&] {
+    r.trace.push_back({w.time(), running, w.position(), Vec2(w.sensedPosition() + step_error),
+                       w.touch().force});
+  };
+  if (trace) tracePoint();
+  if (on_step_end) (*on_step_end)(trial, 0, true, w);
 
   // The features' images, measured once with the robot hidden (the camera and features are
   // static), from a rendered frame; predicted from the calibrated camera otherwise.
@@ -375,6 +388,7 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
     sense();
     ++ticks;
     if (record && ticks % record_every == 0) r.path.push_back(w.position());
+    if (trace && ticks % trace_every == 0) tracePoint();
   };
 
   for (std::size_t k = 0; k < m.plan.steps.size(); ++k) {
@@ -382,6 +396,8 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
     const int number = static_cast<int>(k + 1);
     const std::string name = "step " + std::to_string(number);
     const Vec2 e = rng.inDisc(eps, 0.3);  // position sensing error of this step
+    running = number;
+    step_error = e;
     const double t0 = w.time();
     std::string seen;
     const auto report = [&](const std::string& what) {
@@ -679,8 +695,11 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
     }
     const Vec2 x = w.position();
     if (record) r.step_ends.push_back(x);
+    const bool in_set = done && m.model.inTerminalSet(static_cast<int>(k), x, m.slack);
+    if (trace) tracePoint();
+    if (on_step_end) (*on_step_end)(trial, number, in_set, w);
     if (!done) return r.failed(number, reason, x, x + e, report(why));
-    if (!m.model.inTerminalSet(static_cast<int>(k), x, m.slack)) {
+    if (!in_set) {
       return r.failed(number, FailureReason::kOutsideExpected, x, x + e,
                   report("ended at " + format(x) + ", " +
                          format(m.model.distanceToTerminalSet(static_cast<int>(k), x)) +
@@ -708,7 +727,8 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
 
 MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
                                        const MonteCarloOptions& options,
-                                       const WorldFactory& make, const std::string& world_name) {
+                                       const WorldFactory& make, const std::string& world_name,
+                                       const StepEndHook& on_step_end) {
   std::string why;
   if (!options.isValid(&why)) throw InputError("Monte Carlo options: " + why);
   MonteCarloResults r;
@@ -733,14 +753,19 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
                         [&](const tbb::blocked_range<std::size_t>& range) {
                           auto& world = worlds.local();
                           if (!world) world = make();
-                          for (std::size_t i = range.begin(); i != range.end(); ++i)
-                            results[i - first] = executor.runTrial(*world, options.seed, i,
-                                                                   i < options.keep_paths);
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                            const bool kept = i < options.keep_paths;
+                            results[i - first] = executor.runTrial(
+                                *world, options.seed, i, kept, kept && options.keep_traces,
+                                kept && on_step_end ? &on_step_end : nullptr);
+                          }
                         });
     });
     for (std::size_t i = first; i < last; ++i) {
       TrialResult& t = results[i - first];
       if (i < options.keep_paths) r.paths.push_back({i, t.success, std::move(t.path)});
+      if (i < options.keep_paths && options.keep_traces)
+        r.traces.push_back({i, t.success, std::move(t.trace)});
       if (t.success) {
         ++r.successes;
         continue;

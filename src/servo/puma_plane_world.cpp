@@ -116,10 +116,14 @@ bool PumaPlaneOptions::isValid(std::string* why) const {
   return true;
 }
 
-double pumaMarkerRadius(const Scene& scene) {
+double pumaMarkerRadius(const Scene& scene, int image_width) {
   const double diagonal = std::hypot(scene.bounds.width(), scene.bounds.height());
   if (!scene.camera) return 2e-3 * diagonal;
-  return std::clamp(1.25 * physics::defaultRobotRadius(scene), 1e-4 * diagonal, 2e-3 * diagonal);
+  // defaultRobotRadius's image is 0.9 scene-camera pixels wide at the farthest depth; the
+  // arm's marker is kPumaMarkerPixels of the cell camera's (image_width over the same width).
+  const double cell_per_scene_pixel = double(scene.camera->pixels) / image_width;
+  const double r = physics::defaultRobotRadius(scene) * (kPumaMarkerPixels / 0.9) * cell_per_scene_pixel;
+  return std::clamp(r, 1e-4 * diagonal, 2e-3 * diagonal);
 }
 
 struct PumaPlaneWorld::Impl {
@@ -261,7 +265,8 @@ PumaPlaneWorld::PumaPlaneWorld(const Scene& scene, const PumaPlaneOptions& optio
                      "robot is a polygon");
   const double diagonal = std::hypot(scene.bounds.width(), scene.bounds.height());
   m.speed = options.speed > 0 ? options.speed : 0.1 * diagonal;
-  m.marker_radius = options.marker_radius > 0 ? options.marker_radius : pumaMarkerRadius(scene);
+  m.marker_radius =
+      options.marker_radius > 0 ? options.marker_radius : pumaMarkerRadius(scene, options.world.width);
   // B of the admittance: a head-on push at |v*| (world m/s) reads push_force newtons.
   m.damping_b = options.push_force / (m.speed * m.plane.scale);
   if (scene.camera) m.camera = cellCamera(scene, m.plane, options.world.width, options.world.height);
@@ -315,6 +320,9 @@ const std::string& PumaPlaneWorld::mjcf() const {
 }
 const JointVector& PumaPlaneWorld::homeJoints() const {
   return impl_->home;
+}
+double PumaPlaneWorld::markerRadius() const {
+  return impl_->marker_radius;
 }
 const PumaTrialFigures& PumaPlaneWorld::figures() const {
   return impl_->figures;
@@ -503,6 +511,48 @@ void middleRows(const Frame& f, double scale, LineImage& line) {
 
 }  // namespace
 
+namespace {
+
+// P̂'s marker in a frame: near `predicted` first (within 40 px), else anywhere.
+vision::MarkerResult findMarker(const Frame& frame, const std::optional<Vec2>& predicted) {
+  const vision::ImageView view{frame.width, frame.height, frame.rgb.data()};
+  vision::MarkerOptions mo;
+  mo.min_pixels = 1;
+  mo.min_contrast = 15;
+  vision::MarkerResult r;
+  if (predicted) {
+    mo.predicted = predicted;
+    mo.search_radius_px = 40;
+    r = vision::extractMarker(view, mo);
+  }
+  if (!r.ok()) {
+    mo.predicted.reset();
+    mo.search_radius_px = 0;
+    r = vision::extractMarker(view, mo);
+  }
+  return r;
+}
+
+}  // namespace
+
+PumaSnapshot PumaPlaneWorld::snapshot() {
+  Impl& m = *impl_;
+  if (!m.camera) throw InputError("the PUMA world's scene has no camera to render");
+  if (!m.renderer)
+    m.renderer = std::make_unique<physics::OffscreenRenderer>(*m.sim, m.options.world.width,
+                                                              m.options.world.height);
+  PumaSnapshot out;
+  m.renderer->render(*m.sim, m.camera_id, out.frame, false);
+  if (const vision::MarkerResult r = findMarker(out.frame, m.last_marker); r.ok())
+    out.marker = r.centroid;
+  const double* p = m.sim->data()->site_xpos + 3 * m.site;
+  out.truth = m.camera->projectToPixel(Vec3(p[0], p[1], p[2]));
+  for (const SceneFeature& f : m.scene.features)
+    if (const auto px = m.camera->projectToPixel(m.plane.toWorld(f.point)))
+      out.features.push_back(*px);
+  return out;
+}
+
 // A camera exposure: render, extract P̂'s marker (near the last detection first) and the
 // middle rows; the frame reaches the controller latency_frames frames later.
 void PumaPlaneWorld::Impl::expose() {
@@ -513,21 +563,7 @@ void PumaPlaneWorld::Impl::expose() {
   Pending p;
   p.exposure = sim->time();
   middleRows(frame, plane.scale, p.line);
-  const vision::ImageView view{frame.width, frame.height, frame.rgb.data()};
-  vision::MarkerOptions mo;
-  mo.min_pixels = 1;
-  mo.min_contrast = 15;
-  vision::MarkerResult r;
-  if (last_marker) {
-    mo.predicted = last_marker;
-    mo.search_radius_px = 40;
-    r = vision::extractMarker(view, mo);
-  }
-  if (!r.ok()) {
-    mo.predicted.reset();
-    mo.search_radius_px = 0;
-    r = vision::extractMarker(view, mo);
-  }
+  const vision::MarkerResult r = findMarker(frame, last_marker);
   ++figures.frames;
   if (r.ok()) {
     p.marker = r.centroid;

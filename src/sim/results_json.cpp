@@ -21,6 +21,15 @@ double rounded(double v, double unit) {
   return std::round(v / unit) * unit;
 }
 
+// A trace as one line: its columns named once, then one array per sample.
+ordered_json traceJson(const TrialTrace& t) {
+  ordered_json points = ordered_json::array();
+  for (const TracePoint& p : t.points)
+    points.push_back({rounded(p.time, 1e-6), p.step, p.position.x(), p.position.y(), p.sensed.x(),
+                      p.sensed.y(), rounded(p.force.x(), 1e-6), rounded(p.force.y(), 1e-6)});
+  return {{"trial", t.trial}, {"success", t.success}, {"points", points}};
+}
+
 }  // namespace
 
 std::string resultsToJson(const MonteCarloResults& r) {
@@ -44,7 +53,15 @@ std::string resultsToJson(const MonteCarloResults& r) {
   j["threads"] = r.threads;
   j["seed"] = r.seed;
   j["inflate"] = r.inflate;
-  return j.dump(2);
+  if (r.traces.empty()) return j.dump(2);
+  // Traces hold thousands of samples: one line per trace, after the indented summary.
+  std::string out = j.dump(2);
+  out.resize(out.size() - 2);  // the last line's "\n}"
+  out += ",\n  \"trace_columns\": [\"t\", \"step\", \"x\", \"y\", \"sensed_x\", \"sensed_y\", "
+         "\"force_x\", \"force_y\"],\n  \"traces\": [";
+  for (std::size_t i = 0; i < r.traces.size(); ++i)
+    out += (i ? ",\n    " : "\n    ") + traceJson(r.traces[i]).dump();
+  return out + "\n  ]\n}";
 }
 
 void writeResultsFile(const MonteCarloResults& results, const std::string& path) {

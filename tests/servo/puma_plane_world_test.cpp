@@ -8,6 +8,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 #include <string>
 
 #include "common/test_trials.h"
@@ -17,6 +20,7 @@
 #include "viscon/physics/offscreen_renderer.h"
 #include "viscon/robot/puma560.h"
 #include "viscon/servo/puma_execution.h"
+#include "viscon/sim/line_image.h"
 #include "viscon/sim/monte_carlo.h"
 
 namespace viscon {
@@ -239,6 +243,38 @@ TEST(PumaScale, TheSamePlanAtScaleOneAndScaleSGivesTheSameOutcomes) {
   }
 }
 
+// A trace against its trial's path: from the start (time 0, step 0) to the trial's last
+// point, times increasing by at most one period, steps in order, and every step present.
+void expectConsistentTrace(const TrialTrace& t, const TrialPath& p, const Plan& plan,
+                           double period) {
+  EXPECT_EQ(t.trial, p.trial);
+  EXPECT_EQ(t.success, p.success);
+  ASSERT_FALSE(t.points.empty());
+  EXPECT_EQ(t.points.front().step, 0);
+  EXPECT_LT(t.points.front().time, 1e-3);
+  EXPECT_LT((t.points.front().position - p.points.front()).norm(), 1e-3);
+  EXPECT_EQ((t.points.back().position - p.points.back()).norm(), 0.0);  // the same instant
+  EXPECT_EQ(t.points.back().step, static_cast<int>(plan.steps.size()));
+  for (std::size_t k = 1; k < t.points.size(); ++k) {
+    EXPECT_GE(t.points[k].time, t.points[k - 1].time);
+    EXPECT_LE(t.points[k].time - t.points[k - 1].time, period + 1e-9);
+    EXPECT_GE(t.points[k].step, t.points[k - 1].step);
+    EXPECT_LE(t.points[k].step - t.points[k - 1].step, 1);
+    // The arm's sensed position is the wrong model's (links 2 %, offsets 1°): close, not equal.
+    EXPECT_LT((t.points[k].sensed - t.points[k].position).norm(), 0.2);
+  }
+}
+
+// Width and height from a PNG file's IHDR chunk; (0, 0) when it is not one.
+std::pair<int, int> pngSize(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  unsigned char h[24] = {};
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h) || h[1] != 'P' || h[12] != 'I')
+    return {0, 0};
+  const auto be = [&](int at) { return (h[at] << 24) | (h[at + 1] << 16) | (h[at + 2] << 8) | h[at + 3]; };
+  return {be(16), be(20)};
+}
+
 // A plan on the arm, rendered: a few trials here (50 in docs/simulation.md's benchmark).
 TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
   std::string why;
@@ -247,21 +283,36 @@ TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
   const Plan plan = readPlanFile(data("fig3_vision.json"));
   const PumaPlaneOptions po;
   const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
-  checkPlanOnArm(PumaPlaneWorld(scene, po), scene, plan, ex.model().startRadius());
+  PumaPlaneWorld check(scene, po);
+  checkPlanOnArm(check, scene, plan, ex.model().startRadius());
   MonteCarloOptions mo;
   // Three trials (about 5 s of CPU each); one in the sanitizer build, which sets
   // VISCON_PHYSICS_TRIALS (a rendered PUMA trial is ten times slower there).
   mo.trials = std::getenv("VISCON_PHYSICS_TRIALS") ? 1 : 3;
   mo.seed = 1;
   mo.keep_paths = mo.trials;
-  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
+  mo.keep_traces = true;
+  const std::filesystem::path frames =
+      std::filesystem::path(::testing::TempDir()) / "viscon_puma_frames";
+  std::filesystem::remove_all(frames);
+  std::filesystem::create_directories(frames);
+  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po, pumaFrameWriter(frames.string()));
   EXPECT_EQ(r.world, "puma");
   EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
-  for (const TrialPath& p : r.paths) {
+  ASSERT_EQ(r.traces.size(), r.paths.size());
+  for (std::size_t i = 0; i < r.paths.size(); ++i) {
+    const TrialPath& p = r.paths[i];
     // Each path starts in the start ball and ends in the goal (the hole's floor corner).
     EXPECT_LE((p.points.front() - scene.uncertainty.start_center).norm(),
               scene.uncertainty.start_radius + 1e-6);
     EXPECT_NEAR(p.points.back().y(), 0.2, 0.01);
+    expectConsistentTrace(r.traces[i], p, plan, ex.options().trace_period);
+    // A frame of the start and of every step's end, 640 × 480 PNG files.
+    for (std::size_t k = 0; k <= plan.steps.size(); ++k) {
+      const std::filesystem::path f =
+          frames / ("trial000" + std::to_string(p.trial) + "_step" + std::to_string(k) + ".png");
+      EXPECT_EQ(pngSize(f), std::make_pair(640, 480)) << f;
+    }
   }
 }
 
@@ -274,7 +325,8 @@ TEST(PumaExecution, TheLedgeWithFrictionSucceedsOnTheArmWithAWrongModel) {
   const Plan plan = readPlanFile(data("ledge_friction_release.json"));
   const PumaPlaneOptions po;
   const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
-  checkPlanOnArm(PumaPlaneWorld(scene, po), scene, plan, ex.model().startRadius());
+  PumaPlaneWorld check(scene, po);
+  checkPlanOnArm(check, scene, plan, ex.model().startRadius());
   MonteCarloOptions mo;
   mo.trials = test::physicsTrials(8);  // about 0.6 s each (no camera in this scene)
   mo.seed = 3;
@@ -288,7 +340,7 @@ TEST(PumaExecution, APlanOutOfReachIsRefusedBeforeAnyTrialNamingTheStep) {
   scene.puma = ScenePuma{};
   scene.puma->origin = Vec3(0.6, 0.0, -0.45);  // the scene's top out of reach, its centre not
   scene.puma->scale = 0.8;
-  const PumaPlaneWorld w(scene);
+  PumaPlaneWorld w(scene);
   try {
     checkPlanOnArm(w, scene, plan, 0.1);
     FAIL() << "expected a refusal";
@@ -297,6 +349,51 @@ TEST(PumaExecution, APlanOutOfReachIsRefusedBeforeAnyTrialNamingTheStep) {
     EXPECT_NE(m.find("out of the PUMA's reach"), std::string::npos) << m;
     EXPECT_TRUE(m.find("the start") != std::string::npos || m.find("plan step") != std::string::npos) << m;
   }
+}
+
+// The message of checkPlanOnArm's refusal, or "" when it accepts.
+std::string refusal(const Scene& scene, const Plan& plan, const PumaPlaneOptions& po = {}) {
+  PumaPlaneWorld w(scene, po);
+  try {
+    checkPlanOnArm(w, scene, plan, scene.uncertainty.start_radius);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A camera turned away from the feature a plan watches: the crossing of A cannot be seen.
+TEST(PumaExecution, AFeatureOutOfViewIsRefusedBeforeAnyTrialNamingTheStep) {
+  std::string why;
+  if (!physics::offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
+  Scene scene = readSceneFile(data("fig3.yaml")).scene;
+  const Plan plan = readPlanFile(data("fig3_vision.json"));
+  EXPECT_EQ(refusal(scene, plan), "");
+  // Turned 30° counter-clockwise: A (the hole's rim corner) leaves the 21.8° half-field.
+  const double a = 30.0 * std::numbers::pi / 180.0;
+  const Vec2 l = scene.camera->look;
+  scene.camera->look = Vec2(std::cos(a) * l.x() - std::sin(a) * l.y(), std::sin(a) * l.x() + std::cos(a) * l.y());
+  const Camera2D turned = sceneCamera(scene);
+  ASSERT_FALSE(turned.inFieldOfView(scene.features[0].point));  // the oracle: eq. (1)
+  const std::string m = refusal(scene, plan);
+  EXPECT_NE(m.find("plan step 1 (stopped by crossing A)"), std::string::npos) << m;
+  EXPECT_NE(m.find("outside the camera's field of view"), std::string::npos) << m;
+}
+
+// fig4's goal on the floor, 0.8 from the camera: a marker 0.7 px wide (the radius before
+// kPumaMarkerPixels) covered from 0 to 0.47 px of the image row there and was lost in 16 of
+// 50 trials; the check refuses it at the goal, and accepts the default marker.
+TEST(PumaExecution, AMarkerTooSmallToSeeAtTheGoalIsRefusedNamingTheStep) {
+  std::string why;
+  if (!physics::offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
+  const Scene scene = readSceneFile(data("fig4.yaml")).scene;
+  const Plan plan = readPlanFile(data("fig4_vision.json"));
+  EXPECT_EQ(refusal(scene, plan), "");
+  PumaPlaneOptions small;
+  small.marker_radius = pumaMarkerRadius(scene) * 0.7 / kPumaMarkerPixels;
+  const std::string m = refusal(scene, plan, small);
+  EXPECT_NE(m.find("plan step 2 (vision + force) converging on its goal"), std::string::npos) << m;
+  EXPECT_NE(m.find("under the quarter pixel"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -50,6 +51,34 @@ TEST(ResultsJson, WritesTheDesignFormat) {
   EXPECT_NEAR(j["trials_per_second"].get<double>(), 20000.0, 1.0);
   EXPECT_EQ(j["seed"], 42u);
   EXPECT_DOUBLE_EQ(j["inflate"].get<double>(), 3.0);
+}
+
+// Traces: a column header, then one line per kept trial whose samples read back exactly
+// (times to the microsecond); a results set without traces has neither key.
+TEST(ResultsJson, WritesTracesOneLineEachWithTheirColumns) {
+  EXPECT_FALSE(nlohmann::json::parse(resultsToJson(sample())).contains("traces"));
+  MonteCarloResults r = sample();
+  r.traces = {{0, true, {{0.0, 0, {0.5, 1.0}, {0.51, 1.0}, {0, 0}}, {0.25, 1, {0.125, 0.75}, {0.1, 0.7}, {-1.5, 2.0}}}},
+              {3, false, {{0.0, 0, {0.4, 1.1}, {0.4, 1.1}, {0, 0}}}}};
+  const std::string text = resultsToJson(r);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const std::vector<std::string> columns = {"t", "step", "x", "y", "sensed_x", "sensed_y", "force_x", "force_y"};
+  EXPECT_EQ(j["trace_columns"].get<std::vector<std::string>>(), columns);
+  ASSERT_EQ(j["traces"].size(), 2u);
+  EXPECT_EQ(j["traces"][1]["trial"], 3);
+  EXPECT_EQ(j["traces"][1]["success"], false);
+  const auto& p = j["traces"][0]["points"][1];
+  ASSERT_EQ(p.size(), columns.size());
+  EXPECT_DOUBLE_EQ(p[0].get<double>(), 0.25);
+  EXPECT_EQ(p[1], 1);
+  EXPECT_DOUBLE_EQ(p[2].get<double>(), 0.125);
+  EXPECT_DOUBLE_EQ(p[5].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(p[6].get<double>(), -1.5);
+  EXPECT_EQ(j["failures"].size(), 2u);  // the summary is intact
+  // One line per trace: the text grows by the columns, the key, the two traces and the
+  // closing bracket, not by the samples.
+  const std::string plain = resultsToJson(sample());
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n') - std::count(plain.begin(), plain.end(), '\n'), 5);
 }
 
 TEST(ResultsJson, WritesAFileAndReportsUnwritablePaths) {

@@ -39,8 +39,16 @@ struct PhysicsOptions {
   /// from it). False (a camera whose pose is known to about 1 cm / 1°): the goal of vision +
   /// force is located relative to the measured image of the feature nearest to it.
   bool calibrated_camera = true;
+  /// Simulated seconds between two samples of a traced trial (TrialResult::trace), > 0; the
+  /// trace also holds the instant each step ends.
+  double trace_period = 0.02;
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// Called on the trial's thread at a trial's start (step 0) and when each step ends, with
+/// the world in that state: (trial, step 1-based, whether the step ended in its terminal set
+/// (true at the start), world). For pictures (`viscon simulate --frames`).
+using StepEndHook = std::function<void(std::uint64_t, int, bool, ExecutionWorld&)>;
 
 /// A Plan prepared for trials in the physics world of its Scene. Validates the plan against
 /// the scene exactly as Executor does (same InputError messages), and rejects a release step
@@ -55,8 +63,11 @@ class PhysicsExecutor {
 
   /// Trial `trial` of the run seeded `seed` in `world` (which must be built from this
   /// executor's scene, see makeWorld()). Deterministic given (seed, trial).
+  /// `record_trace`: fill TrialResult::trace; `on_step_end`: called at the start and after
+  /// every step (may be null).
   TrialResult runTrial(ExecutionWorld& world, std::uint64_t seed, std::uint64_t trial,
-                       bool record_path = false) const;
+                       bool record_path = false, bool record_trace = false,
+                       const StepEndHook* on_step_end = nullptr) const;
   /// A world for this executor's scene and options (one per thread).
   PlanarWorld makeWorld() const;
   /// The tolerance added to the executor's checks: the point robot's sphere radius (its
@@ -80,9 +91,10 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
 /// Makes one world per worker thread.
 using WorldFactory = std::function<std::unique_ptr<ExecutionWorld>()>;
 /// The same in the worlds `make` builds (which must be of the executor's scene), results
-/// labelled `world_name`.
+/// labelled `world_name`; `on_step_end` (may be empty) is called in trials 0 … keep_paths − 1.
 MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
                                        const MonteCarloOptions& options,
-                                       const WorldFactory& make, const std::string& world_name);
+                                       const WorldFactory& make, const std::string& world_name,
+                                       const StepEndHook& on_step_end = {});
 
 }  // namespace viscon::physics

@@ -64,13 +64,22 @@ struct PumaPlaneOptions {
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// The radius of P̂'s sphere on the PUMA, in scene units: 1.25 × the slide-joint world's
-/// defaultRobotRadius (whose image is 0.9 scene-camera pixels wide at the farthest of the
-/// start, the features in view and the goal), clamped to [1e-4, 2e-3] × the bounds'
-/// diagonal. It must pass a Type II step's rim corner inside the resolution band (0.8
-/// visual_px off the corner's ray), so it cannot be larger; its image is then about 0.7
-/// pixels of the 640-pixel camera wide, found by its coverage with 8× multisampling.
-double pumaMarkerRadius(const Scene& scene);
+/// The width of P̂'s marker image on the PUMA's camera at the farthest depth the task takes
+/// it to, pixels. Measured on fig4's floor (depth 0.8, 385 positions 1.3 mm apart), the line
+/// reading's total marker coverage with the 8× multisampled 640-pixel camera: 0.70 px wide
+/// (the earlier 1.25 × the slide-joint world's sphere) was found at 159 of 385 positions
+/// (coverage 0–0.47 px), 0.8 px at 299, 1.0 px at all (coverage ≥ 0.45), 1.2 px at all
+/// (≥ 0.69): the marker must cover more than the quarter pixel the pipeline needs wherever
+/// it is, with a margin for partial occlusion at a rim corner.
+inline constexpr double kPumaMarkerPixels = 1.25;
+
+/// The radius of P̂'s sphere on the PUMA, in scene units: its image kPumaMarkerPixels wide on
+/// the `image_width`-pixel cell camera at the farthest of the start, the features in view and
+/// the goal (the depth of physics::defaultRobotRadius), clamped to [1e-4, 2e-3] × the
+/// bounds' diagonal. A Type II step's servo holds P̂'s image 0.8 visual_px off its rim
+/// corner's ray, so the sphere must stay smaller than that offset at the corner's depth
+/// (fig3: 0.30 mm against 0.71 mm).
+double pumaMarkerRadius(const Scene& scene, int image_width = 640);
 
 /// What went on out of sight of the executor during the current trial.
 struct PumaTrialFigures {
@@ -79,6 +88,14 @@ struct PumaTrialFigures {
   double min_singular = 1e9;  ///< min σ_min of the model's Jacobian
   long frames = 0;            ///< frames rendered
   long marker_lost = 0;       ///< frames without P̂'s marker
+};
+
+/// A picture of the work cell's current state (PumaPlaneWorld::snapshot).
+struct PumaSnapshot {
+  physics::Frame frame;         ///< rendered now (not the frame in flight to the controller)
+  std::optional<Vec2> marker;   ///< P̂'s marker centroid extracted from it, pixels (u, v)
+  std::optional<Vec2> truth;    ///< the true P̂'s image through the true camera, pixels
+  std::vector<Vec2> features;   ///< the scene features' images through the true camera
 };
 
 /// The PUMA work cell of one scene. Not thread-safe: one per thread.
@@ -98,6 +115,8 @@ class PumaPlaneWorld final : public physics::ExecutionWorld {
                                    double* min_singular = nullptr) const;
   /// Joints of the bounds' centre, the seed of every solve.
   const JointVector& homeJoints() const;
+  /// Radius of P̂'s sphere, scene units (PumaPlaneOptions::marker_radius or its default).
+  double markerRadius() const;
 
   /// Draws the controller's arm model and the true camera's pose error.
   void beginTrial(std::uint64_t seed) override;
@@ -125,6 +144,9 @@ class PumaPlaneWorld final : public physics::ExecutionWorld {
   const PumaTrialFigures& figures() const;
   /// The last rendered frame (for pictures).
   const physics::Frame& lastFrame() const;
+  /// Renders the current state for a picture; InputError when the scene has no camera. Does
+  /// not change what the controller has seen or will see.
+  PumaSnapshot snapshot();
 
   struct Impl;
 

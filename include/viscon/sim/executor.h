@@ -46,6 +46,15 @@ enum class FailureReason {
 std::string_view toString(FailureReason reason);
 
 /// The outcome of one trial.
+/// One sample of a physics trial's trace: ground truth beside what the executor sensed.
+struct TracePoint {
+  double time = 0.0;               ///< simulated seconds since the trial's start
+  int step = 0;                    ///< the step running, 1-based (0: the start)
+  Vec2 position = Vec2::Zero();    ///< true configuration (scene units)
+  Vec2 sensed = Vec2::Zero();      ///< sensed position: the world's reading + the step's error
+  Vec2 force = Vec2::Zero();       ///< the force sensor's in-plane reading, newtons (unfiltered)
+};
+
 struct TrialResult {
   bool success = false;
   /// On failure: the step that failed (1-based, as the plan lists it) and why.
@@ -58,6 +67,9 @@ struct TrialResult {
   /// that ran ended (the failed one included).
   std::vector<Vec2> path;
   std::vector<Vec2> step_ends;
+  /// With tracing (physics worlds): samples every PhysicsOptions::trace_period of simulated
+  /// time, one where each step ends, and the last at the trial's end (its `point`).
+  std::vector<TracePoint> trace;
 
   /// Marks the trial failed at `step` for `reason`, at the true configuration `at` sensed
   /// as `sensed_at`, with one sentence of what was sensed; returns the result so far.

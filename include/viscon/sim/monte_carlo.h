@@ -22,6 +22,8 @@ struct MonteCarloOptions {
   /// Trajectories to keep for pictures: up to half of them failures, the rest the first
   /// successes (recorded by running those trials again, which gives the same results).
   std::size_t keep_paths = 100;
+  /// Physics worlds: also keep the traces (TrialResult::trace) of trials 0 … keep_paths − 1.
+  bool keep_traces = false;
   /// Called on the calling thread with (trials done, trials in all), a few hundred times
   /// per run at most. May be empty.
   std::function<void(std::size_t, std::size_t)> progress;
@@ -50,6 +52,13 @@ struct TrialPath {
   std::vector<Vec2> points;
 };
 
+/// A kept trial's trace (physics worlds).
+struct TrialTrace {
+  std::size_t trial = 0;
+  bool success = true;
+  std::vector<TracePoint> points;
+};
+
 struct MonteCarloResults {
   std::string world = "model";
   std::string scene;
@@ -64,6 +73,7 @@ struct MonteCarloResults {
   double wall_ms = 0.0;       ///< elapsed time of the trials (all threads together)
   double ms_per_trial = 0.0;  ///< wall_ms / trials (throughput, not latency)
   std::vector<TrialPath> paths;
+  std::vector<TrialTrace> traces;  ///< in trial order; empty unless keep_traces
 
   double successRate() const { return trials ? double(successes) / double(trials) : 0.0; }
   double trialsPerSecond() const { return wall_ms > 0.0 ? 1000.0 * double(trials) / wall_ms : 0.0; }
