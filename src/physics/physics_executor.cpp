@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -28,6 +30,9 @@ namespace {
 
 // Frames in a row without P̂'s image before a servo gives up.
 constexpr int kMissingFrames = 10;
+
+// Vision + force pushes into the sensed normal at this fraction of |v*|.
+constexpr double kVisionForcePush = 0.5;
 
 // The control error of one move: a direction inside the cone, changing at switch times.
 struct ConePolicy {
@@ -90,6 +95,9 @@ bool PhysicsOptions::isValid(std::string* why) const {
   if (!(std::isfinite(max_time) && max_time > 0)) return bad("max_time must be > 0");
   if (line_pixels < 0 || line_pixels > (1 << 24)) return bad("line_pixels must be in [0, 2^24]");
   if (!(std::isfinite(trace_period) && trace_period > 0)) return bad("trace_period must be > 0");
+  if (!(std::isfinite(camera_position_error) && camera_position_error >= 0 &&
+        std::isfinite(camera_angle_error) && camera_angle_error >= 0 && camera_angle_error < 0.5))
+    return bad("camera_position_error must be >= 0 and camera_angle_error in [0, 0.5) rad");
   return world.isValid(why);
 }
 
@@ -174,19 +182,165 @@ double imageShift(const LineReading& reading, const std::vector<double>& predict
   return best;
 }
 
+// The camera model `cam` with its centre moved by (dx, dy) and its look direction turned by
+// da radians.
+Camera2D movedCamera(const Camera2D& cam, double dx, double dy, double da) {
+  return Camera2D::fromCentre(cam.centre() + Vec2(dx, dy), rotated(Vec2(-cam.axisK()), da),
+                              cam.focalLength(), cam.sensor());
+}
+
+// The pose change (dx, dy, da; da fixed at `angle` unless `unknowns` = 3) that puts
+// `points`' images from `cam` moved by it on `measured` (pixels): Gauss–Newton from the
+// model's pose. Nothing when it leaves more than 1 px of error.
+std::optional<Eigen::Vector3d> fitPose(const Camera2D& cam, const std::vector<Vec2>& points,
+                                       const std::vector<double>& measured, int unknowns,
+                                       double angle = 0.0) {
+  const auto n = static_cast<Eigen::Index>(points.size());
+  const auto residuals = [&](const Eigen::Vector3d& p) {
+    const Camera2D c = movedCamera(cam, p[0], p[1], p[2]);
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      r[i] = c.projectToPixel(points[static_cast<std::size_t>(i)]).value_or(1e9) -
+             measured[static_cast<std::size_t>(i)];
+    return r;
+  };
+  Eigen::Vector3d x(0.0, 0.0, angle);
+  const double h = 1e-7 * cam.focalLength();
+  // A pairing far from the truth can send an iterate behind or far off the camera.
+  const double far = 1e3 * cam.focalLength();
+  for (int it = 0; it < 8; ++it) {
+    if (!(x.allFinite() && x.head<2>().norm() < far && std::abs(x[2]) < 1.0)) return std::nullopt;
+    const Eigen::VectorXd r = residuals(x);
+    Eigen::MatrixXd J(n, unknowns);
+    for (int k = 0; k < unknowns; ++k) {
+      Eigen::Vector3d d = x;
+      d[k] += h;
+      J.col(k) = (residuals(d) - r) / h;
+    }
+    x.head(unknowns) -= J.colPivHouseholderQr().solve(r);
+  }
+  if (!(x.allFinite() && x.head<2>().norm() < far && std::abs(x[2]) < 1.0)) return std::nullopt;
+  if (!(residuals(x).cwiseAbs().maxCoeff() < 1.0)) return std::nullopt;
+  return x;
+}
+
+// The obstacle vertices in view matched to the measured edges of the frame without the
+// robot: every pairing of two vertices with two edges gives a pose change of the model's
+// centre (fitPose); the one that lays the most vertices within 1.5 px of an edge wins (ties:
+// the smallest change, at most 10 % of the vertices' depth). A pose known to about 1 cm / 1°
+// puts points at different depths off by different amounts (the parallax of the centre's
+// error: about 8 px between fig4's L at depth 0.65 and its floor at 0.8), which one image
+// shift cannot register. Fewer than two: nothing matched.
+void matchVertices(const Camera2D& cam, const LineReading& empty, const std::vector<Vec2>& vertices,
+                   std::vector<Vec2>& matched, std::vector<double>& measured) {
+  std::vector<Vec2> points;
+  double depth = 0.0;
+  for (const Vec2& v : vertices)
+    if (const auto px = cam.projectToPixel(v); px && *px > 0 && *px < cam.sensor().pixels) {
+      points.push_back(v);
+      depth = std::max(depth, std::abs(cam.depth(v)));
+    }
+  const auto matchesOf = [&](const Camera2D& c, std::vector<Vec2>* pts, std::vector<double>* px) {
+    int count = 0;
+    for (const Vec2& v : points)
+      if (const auto p = measureFeature(empty, c.projectToPixel(v).value_or(-1e9), 1.5)) {
+        ++count;
+        if (pts) pts->push_back(v);
+        if (px) px->push_back(*p);
+      }
+    return count;
+  };
+  int best_count = 0;
+  double best_change = 0.0;
+  std::optional<Eigen::Vector3d> best;
+  const std::size_t nv = points.size(), ne = empty.edges.size();
+  for (std::size_t i = 0; i < nv; ++i)
+    for (std::size_t j = i + 1; j < nv; ++j)
+      for (std::size_t a = 0; a < ne; ++a)
+        for (std::size_t b = 0; b < ne; ++b) {
+          if (a == b) continue;
+          const auto x = fitPose(cam, {points[i], points[j]}, {empty.edges[a].px, empty.edges[b].px}, 2);
+          if (!x || x->head<2>().norm() > 0.1 * depth) continue;
+          const int count = matchesOf(movedCamera(cam, (*x)[0], (*x)[1], 0.0), nullptr, nullptr);
+          const double change = x->head<2>().norm();
+          if (count > best_count || (count == best_count && change < best_change)) {
+            best_count = count;
+            best_change = change;
+            best = x;
+          }
+        }
+  matched.clear();
+  measured.clear();
+  if (best && best_count >= 2) matchesOf(movedCamera(cam, (*best)[0], (*best)[1], 0.0), &matched, &measured);
+}
+
+// Where the images of `targets` can be, pixels ([min, max] each), over the camera poses that
+// the model allows (its centre within `position_error`, its look within `angle_error`) and
+// that fit the matched vertices (fitPose of the centre at 21 angles across the bound):
+// two matched vertices leave one degree of freedom of the pose unobserved (with fig4's L and
+// floor corner, its distance to the floor: ±12 px at the goal for 1 cm), so the goal's image
+// is a range. Nothing when no such pose fits.
+std::optional<std::vector<std::pair<double, double>>> imageRanges(
+    const Camera2D& cam, const std::vector<Vec2>& matched, const std::vector<double>& measured,
+    const std::vector<Vec2>& targets, double position_error, double angle_error) {
+  if (matched.size() < 2) return std::nullopt;
+  std::vector<std::pair<double, double>> out(targets.size(), {1e300, -1e300});
+  bool any = false;
+  constexpr int kAngles = 21;
+  for (int k = 0; k < kAngles; ++k) {
+    const double a = angle_error * (2.0 * k / (kAngles - 1) - 1.0);
+    const auto x = fitPose(cam, matched, measured, 2, a);
+    if (!x || x->head<2>().norm() > position_error) continue;
+    const Camera2D c = movedCamera(cam, (*x)[0], (*x)[1], (*x)[2]);
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      const auto px = c.projectToPixel(targets[t]);
+      if (!px) return std::nullopt;
+      out[t] = {std::min(out[t].first, *px), std::max(out[t].second, *px)};
+    }
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
-// The goal's image for vision + force: predicted by the executor's camera model, or, when
-// that model's pose is only approximately the world's, the measured image of the feature
-// nearest to it plus the model's offset between the two (the pose error then cancels to
-// first order).
-static double goalPixel(const PhysicsExecutor::Impl& m, const Camera2D& cam, const Vec2& goal,
-                        const std::vector<double>& predicted_features,
-                        std::vector<double>& feature_px,
-                        const std::function<void()>& measure_features) {
-  const double predicted = *cam.projectToPixel(goal);
-  if (m.options.calibrated_camera || !m.options.rendered) return predicted;
-  measure_features();
+// Where vision + force must bring P̂'s image: the interval of pixels [lo, hi] whose points
+// on the goal segment `g` are in it for every camera pose the executor allows, and the
+// pixel it servoes to (its middle). The executor's camera model, when calibrated (or with
+// geometric images); else the poses within the model's error that fit the frame without
+// the robot (imageRanges), and failing that, the measured image of the feature nearest to
+// the goal plus the model's offset between the two, taken as exact.
+struct GoalImage {
+  double target = 0.0, lo = 0.0, hi = 0.0;
+};
+static GoalImage goalImage(const PhysicsExecutor::Impl& m, const Camera2D& cam, const Segment& g,
+                           const std::vector<double>& predicted_features,
+                           std::vector<double>& feature_px,
+                           const std::function<const LineReading&()>& measure_features) {
+  const Vec2 off = m.scene.robot.point;
+  const Vec2 centre = 0.5 * (g.a + g.b) + off;
+  const auto exact = [&](double shift) {
+    const double a = *cam.projectToPixel(g.a + off) + shift, b = *cam.projectToPixel(g.b + off) + shift;
+    return GoalImage{*cam.projectToPixel(centre) + shift, std::min(a, b), std::max(a, b)};
+  };
+  if (m.options.calibrated_camera || !m.options.rendered) return exact(0.0);
+  const LineReading& empty = measure_features();
+  std::vector<Vec2> vertices, matched;
+  std::vector<double> measured;
+  for (const SceneObstacle& o : m.scene.obstacles)
+    vertices.insert(vertices.end(), o.polygon.begin(), o.polygon.end());
+  matchVertices(cam, empty, vertices, matched, measured);
+  if (const auto r = imageRanges(cam, matched, measured, {g.a + off, g.b + off}, m.options.camera_position_error,
+                                 m.options.camera_angle_error)) {
+    const std::pair<double, double>& a = (*r)[0];
+    const std::pair<double, double>& b = (*r)[1];
+    // The goal's ends' images keep their order across the allowed poses (they are far apart).
+    const double lo = a.first < b.first ? a.second : b.second;
+    const double hi = a.first < b.first ? b.first : a.first;
+    return GoalImage{0.5 * (lo + hi), lo, hi};
+  }
+  const double predicted = *cam.projectToPixel(centre);
   const std::vector<double>& pf = predicted_features;
   int best = -1;
   for (std::size_t f = 0; f < pf.size(); ++f)
@@ -194,9 +348,9 @@ static double goalPixel(const PhysicsExecutor::Impl& m, const Camera2D& cam, con
         (best < 0 || std::abs(pf[f] - predicted) <
                          std::abs(pf[static_cast<std::size_t>(best)] - predicted)))
       best = static_cast<int>(f);
-  if (best < 0) return predicted;
+  if (best < 0) return exact(0.0);
   const auto b = static_cast<std::size_t>(best);
-  return feature_px[b] + (predicted - pf[b]);
+  return exact(feature_px[b] - pf[b]);
 }
 
 PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const PhysicsOptions& options) {
@@ -318,9 +472,10 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
     return readLineImage(*model_camera, image);
   };
   bool features_measured = false;
-  const auto measureFeatures = [&] {
-    if (!rendered || features_measured) return;
-    const LineReading empty = measure(false);
+  LineReading empty;  // the frame without the robot
+  const auto measureFeatures = [&]() -> const LineReading& {
+    if (!rendered || features_measured) return empty;
+    empty = measure(false);
     std::vector<double> vertices;
     if (!m.options.calibrated_camera)
       for (const SceneObstacle& o : scene.obstacles)
@@ -337,6 +492,7 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
       feature_px[f] = measureFeature(empty, feature_px[f] + shift).value_or(feature_px[f] + shift);
     }
     features_measured = true;
+    return empty;
   };
   // P̂'s image in a camera frame: rendered and extracted, or predicted from the true P̂ plus
   // an image error η. A frame without P̂ (occluded at the end of a line, or a sub-threshold
@@ -635,13 +791,21 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
       // Goal-driven vision + force (paper §5): push into the sensed normal, slide along the
       // tangent toward the goal's image, stop (stick) where the image error vanishes.
       const Camera2D& cam = *model_camera;
-      const Vec2 goal = 0.5 * (s.expected_segments.front().a + s.expected_segments.front().b);
-      const double goal_px = goalPixel(m, cam, goal + scene.robot.point, predicted_features, feature_px,
-                                     measureFeatures);
+      // Done once P̂'s image is inside the goal's image interval (the pixels on the goal
+      // segment for every allowed camera pose) by the image's error bound, visual_px in this
+      // image's pixels; when that interval is empty, within a quarter pixel of its target.
+      // The servo need not null the error: with friction μ its command stalls where
+      // gain × distance < μ |v_n| (9 mm short with the arm's gain of 4 /s).
+      const GoalImage goal_image = goalImage(m, cam, s.expected_segments.front(), predicted_features,
+                                             feature_px, measureFeatures);
+      const double goal_px = goal_image.target;
+      const double margin = visual_px * m.pixel_ratio;
+      const double tolerance = std::max(0.25, 0.5 * (goal_image.hi - goal_image.lo) - margin);
       const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
       const double tilt = std::abs(rng.symmetric(theta, 0.3));
       double tangential = 0.0;
       int lost = 0;
+      Vec2 normal = filteredForce().norm() > 0 ? Vec2(filteredForce().normalized()) : Vec2(0, 1);
       MarkerTrack track;
       bool converged = false;  // the last image error measured is below a quarter pixel
       while (!done) {
@@ -651,8 +815,11 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
           break;
         }
         const Vec2 f = filteredForce();
+        // Contact lost for longer than the force filter's window, once the world has had its
+        // response time to settle on this step's push (an arm landing at |v*| rebounds
+        // off the surface for up to tens of milliseconds as the push begins).
         if (f.norm() <= f_contact) {
-          if (++lost > window) {
+          if (++lost > window && w.time() - t0 >= w.responseTime()) {
             reason = FailureReason::kLostContact;
             why = "lost the contact at " + format(w.position());
             break;
@@ -660,7 +827,10 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
         } else {
           lost = 0;
         }
-        const Vec2 n = f.norm() > 0 ? Vec2(f.normalized()) : Vec2(0, 1);
+        // The last normal sensed in contact: a force under the contact threshold is noise, and
+        // pushing "into" it would throw the tool off the surface.
+        if (f.norm() > f_contact) normal = f.normalized();
+        const Vec2 n = normal;
         const Vec2 t = rotateCcw90(n);
         if (ticks % frame_steps == 0) {
           if (!readMarker(track, eta)) {
@@ -677,13 +847,13 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
             tangential = std::abs(dj) > 1e-12
                              ? std::clamp(m.options.servo_gain * err / dj, -speed, speed)
                              : 0.0;
-            converged = std::abs(*track.px - goal_px) < 0.25;
+            converged = std::abs(*track.px - goal_px) < tolerance;
             if (converged) tangential = 0.0;
           }
         }
         // The force controller pushes into the contact, tilted by the control error.
         const Vec2 push = -rotated(n, tangential >= 0 ? -tilt : tilt);
-        w.command(0.5 * speed * push + tangential * t);
+        w.command(kVisionForcePush * speed * push + tangential * t);
         advance();
         if (bounds) {
           reason = FailureReason::kBounds;

@@ -25,6 +25,8 @@ physics::PhysicsOptions pumaExecutorOptions(const Scene& scene, const PumaPlaneO
   o.servo_gain = 4.0;
   o.line_pixels = puma.world.width;
   o.calibrated_camera = false;
+  o.camera_position_error = puma.model_error.camera_position / scene.puma.value_or(ScenePuma{}).scale;
+  o.camera_angle_error = puma.model_error.camera_angle;
   o.world.timestep = puma.world.timestep;
   o.world.speed = puma.speed;
   o.world.robot_radius =

@@ -39,6 +39,11 @@ struct PhysicsOptions {
   /// from it). False (a camera whose pose is known to about 1 cm / 1°): the goal of vision +
   /// force is located relative to the measured image of the feature nearest to it.
   bool calibrated_camera = true;
+  /// With calibrated_camera false: the bounds of the model's pose error seen in the plane,
+  /// its centre's (scene units, ≥ 0) and its look direction's (radians, ≥ 0). The goal of
+  /// vision + force is then known only to the set of poses within them that fit the frame.
+  double camera_position_error = 0.0;
+  double camera_angle_error = 0.0;
   /// Simulated seconds between two samples of a traced trial (TrialResult::trace), > 0; the
   /// trace also holds the instant each step ends.
   double trace_period = 0.02;
