@@ -303,6 +303,35 @@ std::optional<std::vector<std::pair<double, double>>> imageRanges(
   return out;
 }
 
+// A frictionless contact's force lies along its edge's normal: where a contact step ends
+// with the sensed force (the filtered, 10 ms mean) within 3° of the normal of one of the
+// step's terminal edges (the side facing the force; 3°: about the most the arm's 1° joint
+// offsets turn its tool frame in the plane), the angle between the two is the force sensor
+// frame's error, and the world turns its readings back by it (a force further off is a
+// corner's, between its edges' normals). On the arm the wrist
+// force reaches the world frame through the wrong model's tool orientation, 0.3°–0.8° off
+// in start_above_hole's failed trials: the admittance's answer B⁻¹F then had a tangential
+// part as large as the sliding command's (0.87 % of |v*|, the planner's 0.5° margin), and
+// the tool stuck on the block's top.
+void calibrateOnContact(ExecutionWorld& w, const PlanStep& s, const Vec2& force, double f_contact) {
+  if (!(force.norm() > f_contact)) return;
+  const Vec2 f = force.normalized();
+  double best = 3.0 * std::numbers::pi / 180.0;
+  std::optional<double> turn;
+  for (const Segment& e : s.expected_segments) {
+    const Vec2 d = e.b - e.a;
+    if (d.norm() == 0.0) continue;
+    Vec2 n = rotateCcw90(Vec2(d.normalized()));
+    if (n.dot(f) < 0) n = -n;
+    const double angle = std::atan2(cross2(n, f), n.dot(f));
+    if (std::abs(angle) < best) {
+      best = std::abs(angle);
+      turn = angle;
+    }
+  }
+  if (turn) w.calibrateForceFrame(*turn);
+}
+
 }  // namespace
 
 // Where vision + force must bring P̂'s image: the interval of pixels [lo, hi] whose points
@@ -863,6 +892,8 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
         if (converged && inContact() && stuck()) done = true;
       }
     }
+    if (done && s.action == PlanStep::Action::kMove && s.stop == StopOn::kContact && u.friction == 0.0)
+      calibrateOnContact(w, s, filteredForce(), f_contact);
     const Vec2 x = w.position();
     if (record) r.step_ends.push_back(x);
     const bool in_set = done && m.model.inTerminalSet(static_cast<int>(k), x, m.slack);

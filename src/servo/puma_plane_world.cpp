@@ -153,6 +153,7 @@ struct PumaPlaneWorld::Impl {
   Mat3 hold = Mat3::Identity();  // the model's tool orientation to hold
   Vec3 plane_correction = Vec3::Zero();
   Vec3 force_filtered = Vec3::Zero();
+  double force_turn = 0.0;  // the executor's correction of the force frame, radians
   std::deque<Pending> in_flight;
   Pending delivered;
   double next_frame = 0;
@@ -354,6 +355,7 @@ std::optional<JointVector> PumaPlaneWorld::solve(const Vec2& q, const JointVecto
 
 void PumaPlaneWorld::beginTrial(std::uint64_t seed) {
   Impl& m = *impl_;
+  m.force_turn = 0.0;
   std::mt19937_64 rng(seed);
   const bool exact = seed == 0;
   m.model = exact ? m.arm : perturbArm(m.arm, m.options.model_error, rng);
@@ -462,7 +464,13 @@ Vec3 PumaPlaneWorld::Impl::sensedForce() const {
   const Mat3 R = model.pointKinematics(q, point_in_tool, ws).tool.rotation;
   // The sensor reads the force of the tool on the flange; the obstacles' force on the tool
   // is its opposite when the (nearly massless) tool is in equilibrium.
-  return -(R * Vec3(f[0], f[1], f[2]));
+  const Vec3 world = -(R * Vec3(f[0], f[1], f[2]));
+  if (force_turn == 0.0) return world;
+  return Eigen::AngleAxisd(-force_turn, plane.normal()).toRotationMatrix() * world;
+}
+
+void PumaPlaneWorld::calibrateForceFrame(double angle) {
+  impl_->force_turn += angle;
 }
 
 physics::PlanarTouch PumaPlaneWorld::touch() const {

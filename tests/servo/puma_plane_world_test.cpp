@@ -336,6 +336,23 @@ TEST(PumaExecution, Fig4SucceedsOnTheArmWithAWrongCamera) {
   EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
 }
 
+// start_above_hole's second step slides along the block's top at 0.87 % of |v*| (the
+// planner's 0.5° margin) into the hole: the wrist force reaches the world frame through the
+// wrong model's tool orientation, and uncorrected its admittance answer stopped the tool on
+// the top (trial 6 of seed 1 among 5 of 50); the force frame calibrated on the first
+// contact's known normal lets it slide.
+TEST(PumaExecution, AFrictionlessSlideAtThePlannersMarginSucceedsOnTheArm) {
+  const Scene scene = readSceneFile(data("start_above_hole.yaml")).scene;
+  const Plan plan = readPlanFile(data("start_above_hole_force.json"));
+  const PumaPlaneOptions po;
+  const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
+  MonteCarloOptions mo;
+  mo.trials = test::physicsTrials(8);  // about 3 s each
+  mo.seed = 1;
+  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
+  EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
+}
+
 // A force-only plan with friction on the arm: it lands on the ledge at |v*|, slides along
 // its top (μ = 0.3), loses the contact at its corner (the release predicate), drops on to the
 // ledge's side and sticks on the floor. With a 2 N admittance and a 200 N·m/rad servo the tool

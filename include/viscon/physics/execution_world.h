@@ -47,6 +47,12 @@ class ExecutionWorld {
   virtual double timestep() const = 0;
   /// The force sensor (and the bounds' limit switch).
   virtual PlanarTouch touch() const = 0;
+  /// Turns the force sensor's readings (touch().force, and whatever the world's own force
+  /// control reads) by −`angle` radians in the plane from now on, on top of the turns so far:
+  /// the executor's estimate of the sensor frame's error from a contact with a known
+  /// frictionless edge (the force lies along its normal). Until the next beginTrial. Nothing
+  /// in a world whose sensor frame is exact (the slide-joint world).
+  virtual void calibrateForceFrame(double /*angle*/) {}
   /// The damper's gain B: a head-on push at speed v reads about B v newtons.
   virtual double gain() const = 0;
   /// Seconds the robot's velocity takes to settle on a new commanded velocity (within a

@@ -129,6 +129,9 @@ class PumaPlaneWorld final : public physics::ExecutionWorld {
   double time() const override;
   double timestep() const override;
   physics::PlanarTouch touch() const override;
+  /// The wrist force, in the plane, turned by −angle about the plane's normal (both the
+  /// readings and the admittance's force).
+  void calibrateForceFrame(double angle) override;
   double gain() const override;
   /// 5 command_filter + 50 ms: the command filter to within 1 % (4.6 time constants) and the
   /// force loop and joint servo behind it.
