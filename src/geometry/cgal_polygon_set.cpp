@@ -153,6 +153,27 @@ PolygonSet PolygonSet::difference(const PolygonSet& other) const {
   return wrap(std::move(set));
 }
 
+PolygonSet PolygonSet::roundedToDoubles() const {
+  std::vector<cg::Polygon> outers, holes;
+  for (const PolygonWithHoles& p : polygons()) {
+    outers.push_back(cg::toCgal(p.outer()));
+    for (const Polygon& h : p.holes()) holes.push_back(cg::toCgal(h));
+  }
+  for (std::vector<cg::Polygon>* rings : {&outers, &holes})
+    for (cg::Polygon& r : *rings) {
+      if (!r.is_simple()) return *this;
+      if (r.orientation() == CGAL::CLOCKWISE) r.reverse_orientation();
+    }
+  cg::Set set;
+  set.join(outers.begin(), outers.end());
+  if (!holes.empty()) {
+    cg::Set cut;
+    cut.join(holes.begin(), holes.end());
+    set.difference(cut);
+  }
+  return wrap(std::move(set));
+}
+
 PolygonSet PolygonSet::complement(const Box& bounds) const {
   return PolygonSet(bounds).difference(*this);
 }

@@ -45,6 +45,7 @@ struct Piece {
   double xlo, xhi, ylo, yhi;  // bounding box, outward
   std::uint32_t va, vb;       // base vertices at the ends (kNoVertex: a ray's far end)
   Vec2 direction{0.0, 0.0};   // a ray's exact direction (zero for a base edge)
+  const cg::Point* far = nullptr;  // a ray's exact far end
 };
 
 // One certified proper crossing of pieces p and q at parameters tp, tq (intervals in
@@ -66,9 +67,61 @@ bool sharesVertex(const Piece& p, const Piece& q) {
          (p.vb != kNoVertex && (p.vb == q.va || p.vb == q.vb));
 }
 
-// The pair's crossing, if any. False where the filter cannot decide.
-bool crossPair(const std::vector<Piece>& pieces, std::uint32_t i, std::uint32_t j,
-               std::vector<Crossing>& out) {
+// The exact end points of a piece.
+std::pair<const cg::Point*, const cg::Point*> exactEnds(const Subdivision::Impl& base,
+                                                        const Piece& s) {
+  return {&base.exactPoint(s.va), s.far ? s.far : &base.exactPoint(s.vb)};
+}
+
+// The exact parameter along p (0 at a, 1 at b) of its proper crossing with q:
+// orient(q, p.a) / (orient(q, p.a) − orient(q, p.b)).
+mpq_class exactParameter(const Subdivision::Impl& base, const Piece& p, const Piece& q) {
+  const auto [pa, pb] = exactEnds(base, p);
+  const auto [qa, qb] = exactEnds(base, q);
+  const auto& a = CGAL::exact(*qa);
+  const auto& b = CGAL::exact(*qb);
+  const auto orient = [&](const cg::Point& c) {
+    const auto& e = CGAL::exact(c);
+    return mpq_class((b.x() - a.x()) * (e.y() - a.y()) - (b.y() - a.y()) * (e.x() - a.x()));
+  };
+  const mpq_class o3 = orient(*pa), o4 = orient(*pb);
+  return o3 / (o3 - o4);
+}
+
+// Do two rays of one direction lie on one line, exactly?
+bool collinearExactly(const Subdivision::Impl& base, const Piece& p, const Piece& q) {
+  CGAL::Protect_FPU_rounding<false> nearest;  // the exact kernel rounds to nearest
+  const cg::Point& a = base.exactPoint(p.va);
+  return CGAL::orientation(a, *p.far, base.exactPoint(q.va)) == CGAL::COLLINEAR;
+}
+
+// The pair's crossing decided in exact arithmetic, where the interval filter could not
+// (end points a few units of the last place beside the other piece's line: vertices of
+// one arrangement that nearly coincide). False where the pieces touch or overlap exactly
+// (a degenerate meet that the caller's exact sweep handles).
+bool crossPairExactly(const Subdivision::Impl& base, const std::vector<Piece>& pieces,
+                      std::uint32_t i, std::uint32_t j, std::vector<Crossing>& out) {
+  CGAL::Protect_FPU_rounding<false> nearest;  // the exact kernel rounds to nearest
+  const auto [pa, pb] = exactEnds(base, pieces[i]);
+  const auto [qa, qb] = exactEnds(base, pieces[j]);
+  const auto sign = [](const cg::Point& a, const cg::Point& b, const cg::Point& c) {
+    return static_cast<int>(CGAL::orientation(a, b, c));
+  };
+  const int s1 = sign(*pa, *pb, *qa), s2 = sign(*pa, *pb, *qb);
+  if (s1 != 0 && s1 == s2) return true;
+  const int s3 = sign(*qa, *qb, *pa), s4 = sign(*qa, *qb, *pb);
+  if (s3 != 0 && s3 == s4) return true;
+  if (s1 == 0 || s2 == 0 || s3 == 0 || s4 == 0) return false;
+  const auto tp = CGAL::to_interval(exactParameter(base, pieces[i], pieces[j]));
+  const auto tq = CGAL::to_interval(exactParameter(base, pieces[j], pieces[i]));
+  out.push_back({i, j, tp.first, tp.second, tq.first, tq.second, s2});
+  return true;
+}
+
+// The pair's crossing, if any. False where neither the filter nor exact arithmetic can
+// decide it.
+bool crossPair(const Subdivision::Impl& base, const std::vector<Piece>& pieces, std::uint32_t i,
+               std::uint32_t j, std::vector<Crossing>& out) {
   const Piece& p = pieces[i];
   const Piece& q = pieces[j];
   if (p.xhi < q.xlo || q.xhi < p.xlo || p.yhi < q.ylo || q.yhi < p.ylo) return true;
@@ -79,13 +132,13 @@ bool crossPair(const std::vector<Piece>& pieces, std::uint32_t i, std::uint32_t 
   // side of one's start with respect to the other's line excludes.
   if (p.direction != Vec2::Zero() && p.direction == q.direction) {
     const IPoint far{p.a.x + Interval(p.direction.x()), p.a.y + Interval(p.direction.y())};
-    return certainSign(orient(p.a, far, q.a)) != 0;
+    return certainSign(orient(p.a, far, q.a)) != 0 || !collinearExactly(base, p, q);
   }
   if (s1 != 0 && s1 == s2) return true;
   const Interval o3 = orient(q.a, q.b, p.a), o4 = orient(q.a, q.b, p.b);
   const int s3 = certainSign(o3), s4 = certainSign(o4);
   if (s3 != 0 && s3 == s4) return true;
-  if (s1 == 0 || s2 == 0 || s3 == 0 || s4 == 0) return false;
+  if (s1 == 0 || s2 == 0 || s3 == 0 || s4 == 0) return crossPairExactly(base, pieces, i, j, out);
   const Interval tp = o3 / (o3 - o4), tq = o1 / (o1 - o2);
   out.push_back({i, j, tp.inf(), tp.sup(), tq.inf(), tq.sup(), s2});
   return true;
@@ -124,14 +177,14 @@ struct Grid {
 
 // Every crossing of a ray (pieces first_ray..) with a base edge or another ray. False where
 // the filter cannot decide one. Runs with the FPU rounding upward.
-bool crossings(const std::vector<Piece>& pieces, std::uint32_t first_ray,
-               std::vector<Crossing>& out) {
+bool crossings(const Subdivision::Impl& base, const std::vector<Piece>& pieces,
+               std::uint32_t first_ray, std::vector<Crossing>& out) {
   const auto n = static_cast<std::uint32_t>(pieces.size());
   const std::uint64_t rays = n - first_ray;
   if (rays * n <= 40000) {
     for (std::uint32_t i = first_ray; i < n; ++i)
       for (std::uint32_t j = 0; j < n; ++j)
-        if ((j < first_ray || j > i) && !crossPair(pieces, i, j, out)) return false;
+        if ((j < first_ray || j > i) && !crossPair(base, pieces, i, j, out)) return false;
     return true;
   }
   double xlo = pieces[0].xlo, xhi = pieces[0].xhi, ylo = pieces[0].ylo, yhi = pieces[0].yhi;
@@ -158,7 +211,7 @@ bool crossings(const std::vector<Piece>& pieces, std::uint32_t first_ray,
     std::sort(near.begin(), near.end());
     near.erase(std::unique(near.begin(), near.end()), near.end());
     for (const std::uint32_t j : near)
-      if (!crossPair(pieces, i, j, out)) return false;
+      if (!crossPair(base, pieces, i, j, out)) return false;
   }
   return true;
 }
@@ -228,16 +281,40 @@ struct Layout {
   std::vector<std::uint32_t> source, target;  // per sub-edge
 };
 
-bool layOut(const Subdivision::Impl& base, std::span<const VertexRay> rays, std::size_t E,
-            const std::vector<Crossing>& cross, Layout& out) {
+struct Mark {
+  double lo, hi;
+  std::uint32_t slot;  // 2c (on piece p of crossing c) or 2c + 1 (on q)
+};
+
+// Orders the crossings on piece i by their exact parameters, where their intervals
+// overlap (crossings a few units of the last place apart, near a cluster of nearly
+// coincident vertices). False where two coincide exactly.
+bool orderExactly(const Subdivision::Impl& base, const std::vector<Piece>& pieces,
+                  const std::vector<Crossing>& cross, std::vector<Mark>::iterator b,
+                  std::vector<Mark>::iterator e) {
+  CGAL::Protect_FPU_rounding<false> nearest;
+  std::vector<std::pair<mpq_class, Mark>> exact;
+  for (auto m = b; m != e; ++m) {
+    const Crossing& c = cross[m->slot / 2];
+    const bool on_p = m->slot % 2 == 0;
+    exact.emplace_back(exactParameter(base, pieces[on_p ? c.p : c.q], pieces[on_p ? c.q : c.p]), *m);
+  }
+  std::sort(exact.begin(), exact.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t k = 0; k + 1 < exact.size(); ++k)
+    if (exact[k].first == exact[k + 1].first) return false;
+  for (std::size_t k = 0; k < exact.size(); ++k)
+    *(b + static_cast<std::ptrdiff_t>(k)) = exact[k].second;
+  return true;
+}
+
+bool layOut(const Subdivision::Impl& base, const std::vector<Piece>& pieces,
+            std::span<const VertexRay> rays, std::size_t E, const std::vector<Crossing>& cross,
+            Layout& out) {
   const std::size_t P = E + rays.size(), V = base.vertexCount(), C = cross.size();
   std::vector<std::uint32_t> start(P + 1, 0);
   for (const Crossing& c : cross) ++start[c.p + 1], ++start[c.q + 1];
   std::partial_sum(start.begin(), start.end(), start.begin());
-  struct Mark {
-    double lo, hi;
-    std::uint32_t slot;  // 2c or 2c + 1
-  };
   std::vector<Mark> marks(start.back());
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
@@ -253,8 +330,9 @@ bool layOut(const Subdivision::Impl& base, std::span<const VertexRay> rays, std:
   for (std::size_t i = 0; i < P; ++i) {
     auto b = marks.begin() + start[i], e = marks.begin() + start[i + 1];
     std::sort(b, e, [](const Mark& x, const Mark& y) { return x.lo < y.lo; });
-    for (auto m = b; m + 1 < e; ++m)
-      if (!(m->hi < (m + 1)->lo)) return false;
+    bool ordered = true;
+    for (auto m = b; m + 1 < e; ++m) ordered = ordered && m->hi < (m + 1)->lo;
+    if (!ordered && !orderExactly(base, pieces, cross, b, e)) return false;
     std::uint32_t prev = i < E ? base.he_source[2 * i] : static_cast<std::uint32_t>(rays[i - E].vertex);
     for (auto m = b; m != e; ++m) {
       const auto vertex = static_cast<std::uint32_t>(V + m->slot / 2);
@@ -438,9 +516,10 @@ void cellData(Subdivision::Impl& out, const Subdivision::Impl& base,
 }
 
 bool assemble(Subdivision::Impl& out, const Subdivision::Impl& base,
-              std::span<const VertexRay> rays, std::size_t E, const std::vector<Crossing>& cross) {
+              const std::vector<Piece>& pieces, std::span<const VertexRay> rays, std::size_t E,
+              const std::vector<Crossing>& cross) {
   Layout lay;
-  if (!layOut(base, rays, E, cross, lay)) return false;
+  if (!layOut(base, pieces, rays, E, cross, lay)) return false;
   const std::size_t En = lay.source.size();
   out.he_source.assign(2 * En, 0);
   out.he_target.assign(2 * En, 0);
@@ -488,11 +567,12 @@ bool Subdivision::Impl::insertRays(const Impl& base, std::span<const VertexRay> 
       const IPoint end{p.x + len * Interval(r.direction.x()), p.y + len * Interval(r.direction.y())};
       pieces.push_back(makePiece(p, end, static_cast<std::uint32_t>(r.vertex), kNoVertex));
       pieces.back().direction = r.direction;
+      pieces.back().far = &curves[base.curves.size() + (&r - rays.data())].b;
     }
-    if (!crossings(pieces, static_cast<std::uint32_t>(E), cross)) return false;
+    if (!crossings(base, pieces, static_cast<std::uint32_t>(E), cross)) return false;
   }
   if (deadline && std::chrono::steady_clock::now() > *deadline) throw SubdivisionCancelled();
-  return assemble(*this, base, rays, E, cross);
+  return assemble(*this, base, pieces, rays, E, cross);
 }
 
 }  // namespace viscon

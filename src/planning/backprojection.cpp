@@ -208,9 +208,9 @@ class Builder {
   void releaseArcs(const Subdivision& s, CellGraph& g) const;
   void boundaryCells(const Subdivision& full, const CellGraph& graph,
                      const std::vector<char>& to_bad, Backprojection& out) const;
-  PolygonSet withoutBadCells(const Subdivision& full, const CellGraph& graph,
-                             const std::vector<char>& to_bad, const std::vector<char>& strong,
-                             const PolygonSet& closure) const;
+  std::vector<Polygon> closureCuts(const Subdivision& full, const CellGraph& graph,
+                                   const std::vector<char>& to_bad,
+                                   const std::vector<char>& strong) const;
   // Does contact with an edge of free-space tangent `t` end a kContact motion?
   enum class Fires { kNever, kMaybe, kCertain };
   Fires contactFires(const Vec2& t) const {
@@ -778,9 +778,9 @@ void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
 // a bad edge by the band of half-width m along it, tapered to a point at an end that is a
 // good vertex (the taper's half-angle is about 1e-3 rad), so that a good corner stays in the
 // set, reached through the set's wedge there.
-PolygonSet Builder::withoutBadCells(const Subdivision& full, const CellGraph& graph,
-                                    const std::vector<char>& to_bad, const std::vector<char>& strong,
-                                    const PolygonSet& closure) const {
+std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGraph& graph,
+                                         const std::vector<char>& to_bad,
+                                         const std::vector<char>& strong) const {
   const double m = options_.closure_margin;
   std::vector<Polygon> cuts;
   const auto square = [&](const Vec2& c, double h) {
@@ -819,8 +819,7 @@ PolygonSet Builder::withoutBadCells(const Subdivision& full, const CellGraph& gr
   }
   for (std::size_t v = 0; v < full.vertexCount(); ++v)
     if (to_bad[graph.vertex(v)] && onClosure(v)) square(full.point(v), m);
-  if (cuts.empty()) return closure;
-  return closure.difference(PolygonSet::unionOf(cuts));
+  return cuts;
 }
 
 void Builder::prepare(BackprojectionSetup::Impl& setup) {
@@ -884,8 +883,13 @@ Backprojection Builder::run(const BackprojectionSetup::Impl& setup) {
     strong[f] = !to_bad[graph.face(f)];
   }
   out.strong = full.unionOfFaces(strong);
-  if (options_.closure_margin > 0.0 && !out.strong.empty())
-    out.strong = withoutBadCells(full, graph, to_bad, strong, out.strong);
+  if (options_.closure_margin > 0.0 && !out.strong.empty()) {
+    out.closure_cuts = closureCuts(full, graph, to_bad, strong);
+    if (!options_.defer_closure_cut) {
+      out.strong = withoutClosureCuts(out.strong, out.closure_cuts);
+      out.closure_cuts.clear();
+    }
+  }
   if (options_.weak) {
     const std::vector<char> to_good = graph.reaching(graph.good());
     std::vector<char> weak(full.faceCount(), 0);
@@ -919,6 +923,11 @@ BackprojectionSetup::BackprojectionSetup(const CSpace& cspace, const Termination
 
 Backprojection BackprojectionSetup::backproject(const MotionModel& motion) const {
   return Builder(*impl_->cspace, motion, impl_->term, impl_->goal, impl_->options).run(*impl_);
+}
+
+PolygonSet withoutClosureCuts(const PolygonSet& closure, std::span<const Polygon> cuts) {
+  if (cuts.empty() || closure.empty()) return closure;
+  return closure.difference(PolygonSet::unionOf(cuts));
 }
 
 Backprojection backproject(const CSpace& cspace, const MotionModel& motion,

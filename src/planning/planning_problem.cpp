@@ -34,6 +34,22 @@ void withSegmentEnds(std::vector<Vec2>& poly, const Segment& segment, double tol
     if (best < poly.size()) poly.insert(poly.begin() + static_cast<std::ptrdiff_t>(best + 1), q);
   }
 }
+// How far before a blocking obstacle a surface segment ends, relative to the workspace
+// diagonal: far above rounding (1e-16), far below any length that matters.
+constexpr double kEndPullBack = 4e-9;
+
+// The segment split at the feature's configuration q when q lies strictly between its ends
+// (the segment's line passes within rounding of it), so that q is exactly a vertex.
+std::vector<Segment> throughFeature(const Segment& s, const Vec2& q, double diag) {
+  const Vec2 d = s.b - s.a;
+  const double len = d.norm();
+  if (len == 0.0) return {s};
+  const double t = (q - s.a).dot(d) / (len * len);
+  const double off = std::abs(cross2(d, q - s.a)) / len;
+  if (off > 1e-12 * diag || t * len <= 1e-9 * diag || (1.0 - t) * len <= 1e-9 * diag) return {s};
+  return {Segment{s.a, q}, Segment{q, s.b}};
+}
+
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
@@ -116,12 +132,20 @@ CSpaceSurface surfaceOf(const Scene& scene, const Camera2D& camera, const SceneF
   } else {
     s.segment = Segment{a + t0 * d, a + t1 * d};
   }
+  // Where an obstacle blocks the line of sight, the inserted pieces end a little before it
+  // (the rounded end would otherwise lie a unit of the last place beside the obstacle's
+  // edge, and the band's end edge with it); the band reaches as far past it, so that every
+  // configuration where a crossing can be seen stays in the band.
+  const double pull = kEndPullBack * diag;
+  const bool pulled = !empty && t1 == 1.0 && (s.segment.b - s.segment.a).norm() > 4.0 * pull;
+  s.pieces = throughFeature(Segment{s.segment.a, pulled ? Vec2(s.segment.b - pull * dir) : s.segment.b},
+                            f.point + off, diag);
   // Band: the wedge of image half-width visual_px pixels, over the same depths.
   if (u.visual_px > 0.0 && s.in_view) {
     const double sigma = ws.sigma();
     const auto lambdaAt = [&](double dist) { return (sa - dist) / (sigma * sa); };
     const double d0 = (s.segment.a - off - camera.centre()).norm();
-    const double d1 = (s.segment.b - off - camera.centre()).norm();
+    const double d1 = (s.segment.b - off - camera.centre()).norm() + (pulled ? pull : 0.0);
     const double lmax = std::min(lambdaAt(d0), 0.999 / sigma);
     const double lmin = lambdaAt(d1);
     if (lmax > lmin) {

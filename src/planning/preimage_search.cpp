@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -34,6 +35,16 @@ struct Node {
   // Contact vertices from which this step succeeds (a release may end at a single point).
   std::vector<Vec2> good_vertices;
   std::optional<Box> box;  // of the 2-D preimage (kMove)
+  // A backprojection whose closure does not contain the start: its closure cut, band cut,
+  // rounding and good cells are applied only when the level is kept (finish), since at the
+  // level that finds a plan no other node is ever used.
+  struct Pending {
+    std::vector<Polygon> cuts;
+    std::vector<PolygonSet> bands;
+    std::vector<BoundaryPiece> boundary;
+    std::vector<Vec2> good_vertices;
+  };
+  std::shared_ptr<const Pending> pending;
 };
 
 // A region prepared for convexInsideAll: its bounding box grown a little (the set's
@@ -104,8 +115,17 @@ class Search {
   void backprojectOne(int parent, int depth, const BackprojectionSetup& prepared,
                       const BackprojectionOptions& bo, const PlanStep& proto, const Vec2& d,
                       std::vector<Node>& out);
-  void goodCells(const Backprojection& b, const std::vector<EarlyFiringZone>& bands, Node& n) const;
-  void expand(int index, std::vector<Node>& out);
+  void goodCells(const Node::Pending& b, Node& n) const;
+  bool finish(Node& n) const;
+  void finishAll(std::vector<Node>& level) const;
+  // A level is expanded in two passes over its nodes: first the steps that end on a visual
+  // constraint surface (a crossing, or Type II along one), then the force and position
+  // steps. The set of steps tried is the same; a level that finds a plan stops at its first
+  // preimage containing the start, and crossings, whose preimages are wide (a surface is
+  // passable and recognized from either side), usually find it soonest.
+  enum class Phase { kVisual, kOther };
+  void expand(int index, Phase phase, std::vector<Node>& out);
+  void expandOther(int index, std::vector<Node>& out);
   void releaseNodes(int index, std::vector<Node>& out);
   void positionNodes(int parent, int depth, const PositionSubgoal& q, std::vector<Node>& out);
   void forceNodes(int index, std::vector<Node>& out);
@@ -208,6 +228,7 @@ std::optional<BackprojectionSetup> Search::setup(const Termination& term, const 
   // Reported preimages are closed sets of points that all succeed (DESIGN: plans are
   // checked point by point), so the bad cells on the good faces' closure are left out.
   opts.closure_margin = kClosureMargin * scale_;
+  opts.defer_closure_cut = true;  // applied by finish()
   opts.deadline = t0_ + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(o_.timeout_s));
   try {
@@ -247,34 +268,68 @@ void Search::backprojectOne(int parent, int depth, const BackprojectionSetup& pr
   n.step = proto;
   n.step.velocity = d;
   n.step.preimage = b.strong;
+  auto pending = std::make_shared<Node::Pending>();
+  pending->cuts = std::move(b.closure_cuts);
   // A crossing step cannot start inside the resolution band: with the image error placing
   // the firing line behind the robot, it would never see the crossing.
-  static const std::vector<EarlyFiringZone> kNoBands;
-  const std::vector<EarlyFiringZone>& bands = proto.stop == StopOn::kCrossing ? bo.early_firing : kNoBands;
-  for (const EarlyFiringZone& z : bands) {
-    const auto grown = grown_bands_.find(&z.zone.impl());
-    n.step.preimage = n.step.preimage.difference(grown != grown_bands_.end() ? grown->second : z.zone);
+  if (proto.stop == StopOn::kCrossing)
+    for (const EarlyFiringZone& z : bo.early_firing) pending->bands.push_back(z.zone);
+  pending->boundary = std::move(b.boundary);
+  pending->good_vertices = std::move(b.good_vertices);
+  n.pending = std::move(pending);
+  // The closure contains the reported preimage: where it misses the start, so does the
+  // preimage, and the rest waits until the level is kept.
+  if (containsStart(n.step.preimage)) {
+    if (!finish(n)) return;
+    if (containsStart(n.step.preimage)) found_ = true;
   }
-  if (n.step.preimage.empty()) return;
-  n.size = n.step.preimage.area();
-  if (n.size <= 1e-12 * scale_ * scale_) return;
-  n.box = n.step.preimage.boundingBox();
-  goodCells(b, bands, n);
-  if (containsStart(n.step.preimage)) found_ = true;
   out.push_back(std::move(n));
+}
+
+// The reported preimage of a node from backprojectOne: the closure less the margin's cuts
+// and the grown bands, in doubles, with its good cells. False where nothing is left.
+bool Search::finish(Node& n) const {
+  if (!n.pending) return true;
+  const Node::Pending& p = *n.pending;
+  PolygonSet pre = withoutClosureCuts(n.step.preimage, p.cuts);
+  for (const PolygonSet& z : p.bands) {
+    const auto grown = grown_bands_.find(&z.impl());
+    pre = pre.difference(grown != grown_bands_.end() ? grown->second : z);
+  }
+  if (pre.empty()) return false;
+  // The preimage as the plan reports it (vertices in doubles): what is checked, chained
+  // and backprojected next.
+  n.step.preimage = pre.roundedToDoubles();
+  if (n.step.preimage.empty()) return false;
+  n.size = n.step.preimage.area();
+  if (n.size <= 1e-12 * scale_ * scale_) return false;
+  n.box = n.step.preimage.boundingBox();
+  goodCells(p, n);
+  n.pending.reset();
+  return true;
+}
+
+void Search::finishAll(std::vector<Node>& level) const {
+  std::vector<Node> kept;
+  kept.reserve(level.size());
+  for (Node& n : level) {
+    if (timedOut()) break;
+    if (finish(n)) kept.push_back(std::move(n));
+  }
+  level = std::move(kept);
 }
 
 // Where a previous step may end in contact: the good pieces and vertices of the
 // backprojection that lie outside the bands and in the node's (closed) reported preimage,
 // so that a terminal set made of them lies in it.
-void Search::goodCells(const Backprojection& b, const std::vector<EarlyFiringZone>& bands,
-                       Node& n) const {
+void Search::goodCells(const Node::Pending& b, Node& n) const {
+  const std::vector<PolygonSet>& bands = b.bands;
   std::vector<Segment> good;
   std::vector<std::pair<Vec2, Vec2>> ends;
   for (const BoundaryPiece& piece : b.boundary) {
     if (!piece.good || (piece.segment.b - piece.segment.a).norm() <= 1e-9 * scale_) continue;
-    const bool outside = std::all_of(bands.begin(), bands.end(), [&](const EarlyFiringZone& z) {
-      return z.zone.classifySegment(piece.segment.a, piece.segment.b) == SegmentPlacement::kOutside;
+    const bool outside = std::all_of(bands.begin(), bands.end(), [&](const PolygonSet& z) {
+      return z.classifySegment(piece.segment.a, piece.segment.b) == SegmentPlacement::kOutside;
     });
     if (!outside) continue;
     good.push_back(piece.segment);
@@ -309,8 +364,8 @@ void Search::goodCells(const Backprojection& b, const std::vector<EarlyFiringZon
     if (placed[i] == SegmentPlacement::kInside) n.good_contacts.push_back(good[i]);
   std::vector<Vec2> vertices;
   for (const Vec2& v : b.good_vertices)
-    if (std::all_of(bands.begin(), bands.end(), [&](const EarlyFiringZone& z) {
-          return z.zone.locate(v) == Containment::kOutside;
+    if (std::all_of(bands.begin(), bands.end(), [&](const PolygonSet& z) {
+          return z.locate(v) == Containment::kOutside;
         }))
       vertices.push_back(v);
   const std::vector<Containment> where = n.step.preimage.locateAll(vertices);
@@ -388,9 +443,14 @@ std::vector<Segment> Search::alongSurface(std::size_t i, bool toward,
       keep = std::move(both);
     }
   }
+  // The preimage lies along the pieces the crossing arrangements insert, which end a little
+  // before a blocking obstacle (planning_problem.cpp): a subset, as a preimage may be.
+  const double t_end = (s.pieces.back().b - a).dot(d) / d.squaredNorm();
   std::vector<Segment> out;
-  for (const auto& [t0, t1] : keep)
+  for (auto [t0, t1] : keep) {
+    t1 = std::min(t1, t_end);
     if ((t1 - t0) * d.norm() > 1e-9 * scale_) out.push_back(Segment{a + t0 * d, a + t1 * d});
+  }
   return out;
 }
 
@@ -420,16 +480,20 @@ void Search::alongSurfaceNodes(int parent, int depth, const std::vector<Segment>
   }
 }
 
-void Search::expand(int index, std::vector<Node>& out) {
+void Search::expand(int index, Phase phase, std::vector<Node>& out) {
   const Node parent = nodes_[static_cast<std::size_t>(index)];
   const int depth = parent.depth + 1;
+  if (phase == Phase::kOther) {
+    expandOther(index, out);
+    return;
+  }
   if (parent.step.action == PlanStep::Action::kAlongSurface) {
     // Reach the surface at its 1-D preimage: a guarded move terminated by the crossing.
     const CSpaceSurface& s = p_.surfaces[static_cast<std::size_t>(parent.surface)];
     if (!fresh(key("cross1d", parent.surface, parent.step.preimage_segments, 0.0))) return;
     Termination term;
     term.on = StopOn::kCrossing;
-    term.crossings = {s.segment};
+    term.crossings = s.pieces;
     Goal goal;
     goal.segments = parent.step.preimage_segments;
     BackprojectionOptions bo;
@@ -450,13 +514,14 @@ void Search::expand(int index, std::vector<Node>& out) {
       if (!s.in_view) continue;
       const PolygonSet inner = s.band_half_width > 0.0 ? pre.eroded(2.0 * s.band_half_width) : pre;
       std::vector<Segment> pieces;
-      for (const auto& [a, b] : inner.clipSegment(s.segment.a, s.segment.b))
-        if ((b - a).norm() > 1e-9 * scale_) pieces.push_back({a, b});
+      for (const Segment& piece : s.pieces)
+        for (const auto& [a, b] : inner.clipSegment(piece.a, piece.b))
+          if ((b - a).norm() > 1e-9 * scale_) pieces.push_back({a, b});
       if (pieces.empty()) continue;
       if (!fresh(key("cross", static_cast<int>(i), pieces, 0.0))) continue;
       Termination term;
       term.on = StopOn::kCrossing;
-      term.crossings = {s.segment};
+      term.crossings = s.pieces;
       Goal goal;
       goal.segments = pieces;
       BackprojectionOptions bo;
@@ -472,6 +537,13 @@ void Search::expand(int index, std::vector<Node>& out) {
     // (d) Type II along a surface into a contact this step succeeds from.
     if (force_) alongSurfaceNodes(index, depth, parent.good_contacts, out);
   }
+}
+
+void Search::expandOther(int index, std::vector<Node>& out) {
+  const Node& parent = nodes_[static_cast<std::size_t>(index)];
+  if (parent.step.action == PlanStep::Action::kAlongSurface) return;
+  const PolygonSet& pre = parent.step.preimage;
+  const int depth = parent.depth + 1;
   if (force_) forceNodes(index, out);
   if (force_) releaseNodes(index, out);
   // (c) Position: Q = P ⊖ ε is watched; the predicate is certain to fire in Q ⊖ ε.
@@ -806,7 +878,7 @@ void Search::firstLevel(std::vector<Node>& level) {
 const Node* Search::best(const std::vector<Node>& level) const {
   const Node* best = nullptr;
   for (const Node& n : level)
-    if (n.step.action == PlanStep::Action::kMove && containsStart(n.step.preimage) &&
+    if (n.step.action == PlanStep::Action::kMove && !n.pending && containsStart(n.step.preimage) &&
         (!best || n.size > best->size))
       best = &n;
   return best;
@@ -871,7 +943,10 @@ Plan Search::run(const std::string& name) {
       return finish(PlanStatus::kFound, "");
     }
     if (cut_short) return timeout();
-    if (depth < max_steps_) level = keep(std::move(level));
+    if (depth < max_steps_) {
+      finishAll(level);
+      level = keep(std::move(level));
+    }
     if (timedOut()) return timeout();
     if (level.empty() || depth >= max_steps_) {
       if (pruned_) return finish(PlanStatus::kPruned, "no plan found, and nothing is proven: " + prunedMessage());
@@ -888,10 +963,11 @@ Plan Search::run(const std::string& name) {
     for (Node& n : level) nodes_.push_back(std::move(n));
     level.clear();
     found_ = false;
-    for (std::size_t i = first; i < nodes_.size() && !found_; ++i) {
-      expand(static_cast<int>(i), level);
-      if (timedOut()) return timeout();
-    }
+    for (const Phase phase : {Phase::kVisual, Phase::kOther})
+      for (std::size_t i = first; i < nodes_.size() && !found_; ++i) {
+        expand(static_cast<int>(i), phase, level);
+        if (timedOut()) return timeout();
+      }
   }
 }
 

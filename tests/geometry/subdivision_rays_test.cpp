@@ -41,6 +41,13 @@ Signature signatureOf(const Subdivision& s) {
     std::vector<int> sides;
     for (std::size_t r = 0; r < s.regionCount(); ++r)
       sides.push_back(h == 2 * e ? s.regionSide(e, r) : -s.regionSide(e, r));
+    // An edge shorter than rounding (both ends round to one point) has no canonical
+    // direction: its sides are listed in the larger of their two orders.
+    if (key(s.point(s.target(h))) == key(s.point(s.source(h)))) {
+      std::vector<int> flipped;
+      for (const int x : sides) flipped.push_back(-x);
+      sides = std::max(sides, flipped);
+    }
     const auto l = s.labels(e);
     out.edges.emplace_back(key(s.point(s.source(h))), key(s.point(s.target(h))),
                            std::vector<int>(l.begin(), l.end()), sides);
@@ -136,12 +143,12 @@ TEST(SubdivisionRays, InsertionMatchesTheSweepInGeneralPosition) {
 
 TEST(SubdivisionRays, DegenerateRaysFallBackToTheSweep) {
   const PolygonSet box(Box(Vec2(-1.0, -1.0), Vec2(1.0, 1.0)));
-  // Two squares on one diagonal: the 45° ray from a corner of the lower one passes exactly
-  // through a corner of the upper one.
+  // Two squares on one diagonal: the ray along (1, 1) from a corner of the lower one passes
+  // exactly through a corner of the upper one.
   const PolygonSet diagonal = box.difference(PolygonSet::unionOf(std::vector<Polygon>{
       Polygon({{-0.5, -0.5}, {-0.25, -0.5}, {-0.25, -0.25}, {-0.5, -0.25}}),
       Polygon({{0.0, 0.0}, {0.25, 0.0}, {0.25, 0.25}, {0.0, 0.25}})}));
-  EXPECT_FALSE(expectSameCells({diagonal}, {}, {direction(45.0), direction(100.0)}, "through a vertex"));
+  EXPECT_FALSE(expectSameCells({diagonal}, {}, {Vec2(1.0, 1.0), direction(100.0)}, "through a vertex"));
   // A vertical ray from the lower square's corner runs along the upper one's edge.
   const PolygonSet stacked = box.difference(PolygonSet::unionOf(std::vector<Polygon>{
       Polygon({{-0.5, -0.5}, {0.0, -0.5}, {0.0, -0.25}, {-0.5, -0.25}}),
@@ -151,6 +158,31 @@ TEST(SubdivisionRays, DegenerateRaysFallBackToTheSweep) {
   const PolygonSet hole = box.difference(PolygonSet(Box(Vec2(-0.5, -0.5), Vec2(0.5, 0.5))));
   const PolygonSet inside(Box(Vec2(-0.2, -0.2), Vec2(0.2, 0.2)));
   EXPECT_FALSE(expectSameCells({hole, inside}, {}, {direction(80.0), direction(100.0)}, "a lone component"));
+}
+
+// Rays that pass a unit of the last place beside vertices, and crossings a few units apart
+// along one ray: the interval filter cannot decide them, exact arithmetic on the end points
+// does, and the insertion must still agree with the sweep everywhere.
+TEST(SubdivisionRays, NearlyDegenerateRaysAreDecidedExactly) {
+  const PolygonSet box(Box(Vec2(-1.0, -1.0), Vec2(1.0, 1.0)));
+  // cos 45° and sin 45° differ by one unit in the last place: the ray from (−0.25, −0.25)
+  // passes beside the upper square's corner (0, 0), not through it.
+  const PolygonSet diagonal = box.difference(PolygonSet::unionOf(std::vector<Polygon>{
+      Polygon({{-0.5, -0.5}, {-0.25, -0.5}, {-0.25, -0.25}, {-0.5, -0.25}}),
+      Polygon({{0.0, 0.0}, {0.25, 0.0}, {0.25, 0.25}, {0.0, 0.25}})}));
+  EXPECT_TRUE(expectSameCells({diagonal}, {}, {direction(45.0), direction(100.0)}, "beside a vertex"));
+  // A segment through a corner to within rounding (as a visual surface through a feature
+  // at an obstacle's corner is): its crossings with the two edges there are units of the
+  // last place apart along every ray that meets them.
+  const Vec2 c(0.1, 0.3), far(-0.9, 0.9);
+  const Vec2 u = (c - far).normalized();
+  const std::vector<LabeledSegment> through{{Segment{far, c + 0.6 * u}, 1}};
+  const PolygonSet corner = box.difference(PolygonSet(Box(Vec2(0.1, -0.6), Vec2(0.7, 0.3))));
+  int inserted = 0;
+  for (const double a : {-80.0, -60.0, -45.0, -30.0, 200.0, 225.0})
+    inserted += expectSameCells({corner}, through, {direction(a), direction(a + 7.0)},
+                                "through a corner, rays at " + std::to_string(a));
+  EXPECT_GE(inserted, 5);
 }
 
 }  // namespace

@@ -51,6 +51,12 @@ class PolygonSet {
   PolygonSet difference(const PolygonSet& other) const;
   /// `bounds` minus this set.
   PolygonSet complement(const Box& bounds) const;
+  /// The set that polygons() lists: every vertex rounded to the nearest doubles (points
+  /// move by at most half a unit of the last place), rebuilt as the union of the outer
+  /// rings minus the union of the holes. Where a rounded ring is not simple (vertices of a
+  /// sliver that round onto each other), this set unchanged. Later exact operations on
+  /// the rounded set are much cheaper: its vertices are inputs, not constructions.
+  PolygonSet roundedToDoubles() const;
 
   /// Dilation by the disc of radius `r` > 0 (this ⊕ D_r), with the disc replaced by the
   /// regular `sides`-gon (sides ≥ 3) circumscribing it, so the result CONTAINS the exact

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <span>
 #include <vector>
 
 #include "viscon/geometry/cspace.h"
@@ -36,6 +37,10 @@ struct BackprojectionOptions {
   /// point of the closed set reported succeeds (the union of the good faces alone has such
   /// cells on its boundary). 0: `strong` is the closure of the good faces.
   double closure_margin = 0.0;
+  /// With closure_margin > 0: leave `strong` the closure of the good faces and return the
+  /// polygons that the margin takes out of it in `closure_cuts` instead, for a caller that
+  /// needs the cut set of only some backprojections (withoutClosureCuts applies them).
+  bool defer_closure_cut = false;
   /// Stop with BackprojectionCancelled once this time has passed (checked inside both
   /// arrangements' sweeps, every 256 events, and between the construction's phases).
   std::optional<std::chrono::steady_clock::time_point> deadline;
@@ -77,8 +82,13 @@ struct Backprojection {
   /// motion reaches G: where a previous step may end in contact at a single point
   /// (lexicographic order).
   std::vector<Vec2> good_vertices;
+  /// With options.defer_closure_cut: what closure_margin takes out of `strong`.
+  std::vector<Polygon> closure_cuts;
   BackprojectionStats stats;
 };
+
+/// `closure` less the union of `cuts` (a deferred closure cut, Backprojection::closure_cuts).
+PolygonSet withoutClosureCuts(const PolygonSet& closure, std::span<const Polygon> cuts);
 
 /// The part of a backprojection that does not depend on the commanded direction: the goal
 /// validated, and the first arrangement (the free-space boundary, the goal and watched

@@ -19,6 +19,11 @@ namespace viscon {
 struct CSpaceSurface {
   std::string name;           ///< the feature's name
   Segment segment;            ///< from the end near the camera to the far end
+  /// The segment as the planner inserts it: through the feature's configuration exactly
+  /// (two pieces meeting there when it lies between the ends, so that a surface through an
+  /// obstacle corner shares that vertex instead of passing a unit of the last place beside
+  /// it), else the segment itself.
+  std::vector<Segment> pieces;
   Vec2 toward_camera = Vec2::UnitX();  ///< unit direction along the ray toward the camera
   PolygonSet band;            ///< the resolution band (visual_px) in configuration space
   double band_half_width = 0; ///< largest half-width of the band along the segment
