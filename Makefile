@@ -67,7 +67,7 @@ bench: build
 # recorded through __tls_get_addr, reads a stale block of the main thread in binaries that
 # load OpenCV's image libraries and crashes its tracer ("Tracer caught signal 11") at exit;
 # without the interception it still scans every thread's static TLS and reports leaks.
-ASAN_SKIP = ^app_(demo|report_browser|plan_timeout_large_scene|slurm)$$|PreimageExact\..*/(large_uncertainty|friction|second_hole|camera_blind|fig3_two_features|camera_right|fig3_force_only|narrow_hole)(_| |$$)|PlannerScenes\..*/(large_uncertainty|second_hole|fig3_two_features|friction)( |$$)
+ASAN_SKIP = ^app_(demo|report_browser|plan_timeout_large_scene|plan_timeout_while_reading|slurm)$$|PreimageExact\..*/(large_uncertainty|friction|second_hole|camera_blind|fig3_two_features|camera_right|fig3_force_only|narrow_hole)(_| |$$)|PlannerScenes\..*/(large_uncertainty|second_hole|fig3_two_features|friction)( |$$)
 
 asan-configure: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \

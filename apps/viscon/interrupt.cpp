@@ -4,6 +4,7 @@
 #include <signal.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -79,6 +80,37 @@ bool interruptRequested() { return g_interrupted.load(); }
 void setActivity(const std::string& activity) {
   const std::lock_guard lock(g_mutex);
   g_activity = activity;
+}
+
+struct Deadline::State {
+  std::mutex mutex;
+  std::condition_variable cancelled_cv;
+  bool cancelled = false;
+};
+
+Deadline::Deadline(std::chrono::steady_clock::time_point deadline, int status, std::string why)
+    : state_(std::make_shared<State>()) {
+  thread_ = std::thread([state = state_, deadline, status, why = std::move(why)] {
+    std::unique_lock lock(state->mutex);
+    if (state->cancelled_cv.wait_until(lock, deadline, [&] { return state->cancelled; })) return;
+    const bool written = OutputFiles::discardAll() > 0;
+    {
+      const std::lock_guard activity_lock(g_mutex);
+      std::fprintf(stderr, "viscon: %s while %s; %s\n", why.c_str(), g_activity.c_str(),
+                   written ? "the outputs had been written" : "no output written");
+    }
+    std::fflush(stderr);
+    std::_Exit(status);
+  });
+}
+
+Deadline::~Deadline() {
+  {
+    const std::lock_guard lock(state_->mutex);
+    state_->cancelled = true;
+  }
+  state_->cancelled_cv.notify_all();
+  thread_.join();
 }
 
 StopAtChecks::StopAtChecks() { ++g_checks; }

@@ -9,7 +9,10 @@
 // did and returns 130. A second signal always ends the process at once.
 #pragma once
 
+#include <chrono>
+#include <memory>
 #include <string>
+#include <thread>
 
 namespace viscon::app {
 
@@ -23,6 +26,23 @@ bool interruptRequested();
 /// What the command is doing, for the line printed when a signal ends it at once
 /// ("planning fig3: level 2, 140 backprojections so far"). Thread-safe.
 void setActivity(const std::string& activity);
+
+/// While alive, ends the process once `deadline` passes — the pending output files
+/// removed, a line "viscon: <why> while <activity>; no output written", exit status
+/// `status` — for work that has no stopping point of its own (reading a scene, building
+/// its configuration space). Destroying it first cancels it.
+class Deadline {
+ public:
+  Deadline(std::chrono::steady_clock::time_point deadline, int status, std::string why);
+  ~Deadline();
+  Deadline(const Deadline&) = delete;
+  Deadline& operator=(const Deadline&) = delete;
+
+ private:
+  struct State;
+  std::shared_ptr<State> state_;
+  std::thread thread_;
+};
 
 /// While alive, a first signal only sets interruptRequested().
 class StopAtChecks {

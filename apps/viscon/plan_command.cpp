@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "exit_codes.h"
@@ -112,6 +113,12 @@ int runPlan(const PlanArgs& args) {
   if (!args.svg.empty()) outputs.add(args.svg, "--svg");
   if (!args.png.empty()) outputs.add(args.png, "--png");
   outputs.refuseInput(args.scene, "the scene");
+  // Reading the scene and building its configuration space have no stopping point of
+  // their own: past the budget, the process ends with the timeout status.
+  auto budget = std::make_optional<Deadline>(
+      start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(args.timeout_s)),
+      kExitNoPlan, "timeout: the planning time budget ran out");
   setActivity("reading " + args.scene);
   const SceneReadResult read = readSceneFile(args.scene);
   for (const std::string& w : read.warnings) std::fprintf(stderr, "viscon: warning: %s\n", w.c_str());
@@ -129,6 +136,7 @@ int runPlan(const PlanArgs& args) {
   };
   const PlanningProblem problem =
       checkedProblem(scene, args.scene, options.sensing.value_or(scene.planner.sensing));
+  budget.reset();  // the planner keeps to the rest of the budget itself
   setActivity("planning " + scene.name + " (the first level)");
   // The budget covers reading the scene and building the configuration space as well.
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -4,6 +4,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -549,6 +550,27 @@ std::vector<cg::Point> convexRing(const Polygon& polygon) {
 
 }  // namespace
 
+// Is p inside the set? The parity of the boundary edges crossed by the ray from p toward +x
+// (exact predicates; each edge counts over the half-open range of y from its lower end).
+// Nullopt where p lies on an edge, which the caller decides otherwise.
+std::optional<bool> insideByParity(const EdgeGrid& grid, const CGAL::Bbox_2& all, const cg::Point& p) {
+  const CGAL::Bbox_2 pb = p.bbox();
+  const CGAL::Bbox_2 ray(pb.xmin(), pb.ymin(), std::max(all.xmax(), pb.xmax()), pb.ymax());
+  bool inside = false, on_edge = false;
+  grid.forEachNear(ray, [&](const RingEdge& e) {
+    const bool a_above = CGAL::compare_y(e.a, p) == CGAL::LARGER;
+    const bool b_above = CGAL::compare_y(e.b, p) == CGAL::LARGER;
+    if (a_above == b_above) return;
+    const cg::Point& lo = a_above ? e.b : e.a;
+    const cg::Point& hi = a_above ? e.a : e.b;
+    const CGAL::Orientation o = CGAL::orientation(lo, hi, p);
+    if (o == CGAL::COLLINEAR) on_edge = true;
+    if (o == CGAL::LEFT_TURN) inside = !inside;  // the edge crosses the ray right of p
+  });
+  if (on_edge) return std::nullopt;
+  return inside;
+}
+
 std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> convex) const {
   std::vector<char> out(convex.size(), 0);
   if (convex.empty() || impl_->set.is_empty()) return out;
@@ -566,6 +588,26 @@ std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> con
     if (met) continue;
     unmet.push_back(i);
     probes.push_back(interiorPoint(w));
+  }
+  // Each probe by the parity of the edges right of it (about √n of the n edges each), or
+  // all in one batched location (a sweep, O((n + m) log(n + m)) with a large constant),
+  // whichever is cheaper.
+  const double n = static_cast<double>(grid.edges().size()), m = static_cast<double>(probes.size());
+  if (m > 0 && m * (std::sqrt(n) + 4.0) <= 16.0 * (n + m)) {
+    CGAL::Bbox_2 all = grid.edges().front().box;
+    for (const RingEdge& e : grid.edges()) all += e.box;
+    std::vector<cg::Point> rest;
+    std::vector<std::size_t> rest_of;
+    for (std::size_t k = 0; k < unmet.size(); ++k) {
+      if (const std::optional<bool> in = insideByParity(grid, all, probes[k])) {
+        out[unmet[k]] = *in;
+      } else {
+        rest.push_back(probes[k]);
+        rest_of.push_back(unmet[k]);
+      }
+    }
+    unmet = std::move(rest_of);
+    probes = std::move(rest);
   }
   const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, probes);
   for (std::size_t k = 0; k < unmet.size(); ++k) out[unmet[k]] = sides[k] == CGAL::ON_POSITIVE_SIDE;

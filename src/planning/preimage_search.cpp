@@ -185,6 +185,11 @@ class Search {
   bool found_ = false;  // a preimage of the level being built contains the start
 };
 
+void appendBytes(std::string& key, const Vec2& v) {
+  const double xy[2] = {v.x() + 0.0, v.y() + 0.0};  // + 0.0: −0 and 0 give one key
+  key.append(reinterpret_cast<const char*>(xy), sizeof xy);
+}
+
 std::string key(const char* kind, int surface, const std::vector<Segment>& segs, double area) {
   std::ostringstream k;
   k.precision(9);
@@ -679,11 +684,9 @@ std::vector<Search::ReleaseCandidate> Search::releaseCandidates(const Node& pare
     std::vector<Vec2> pts{piece.a};
     if (!vertex) pts.push_back(piece.b);
     ReleaseCandidate c{k, piece, vertex, releaseWidening(pts, dirs[k], theta, travel), {}};
-    std::ostringstream key;
-    key.precision(17);
-    for (const Vec2& q : pts) key << q.x() << ',' << q.y() << ';';
-    key << dirs[k].x() << ',' << dirs[k].y();
-    c.key = key.str();
+    // The key: the exact bytes of the points and the direction (no text formatting).
+    for (const Vec2& q : pts) appendBytes(c.key, q);
+    appendBytes(c.key, dirs[k]);
     out.push_back(std::move(c));
   };
   for (std::size_t k = 0; k < dirs.size(); ++k) {

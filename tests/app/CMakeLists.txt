@@ -269,6 +269,14 @@ add_test(NAME app_plan_timeout_large_scene
          ${CMAKE_CURRENT_BINARY_DIR}/timeout 3 1)
 set_tests_properties(app_plan_timeout_large_scene PROPERTIES TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "within the budget")
+# A budget shorter than reading that scene and building its configuration space (about
+# 1.5 s): the command still ends within it (apps/viscon/interrupt.h, Deadline), with the
+# timeout status and nothing written.
+add_test(NAME app_plan_timeout_while_reading
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_timeout.sh ${viscon_exe}
+         ${CMAKE_CURRENT_BINARY_DIR}/timeout_reading 0.4 1)
+set_tests_properties(app_plan_timeout_while_reading PROPERTIES TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "within the budget")
 # `viscon sweep` and `viscon sweep merge`: shards against the unsharded run, resume, SIGINT,
 # a record against `viscon plan` + `viscon simulate`, and bad input.
 add_test(NAME app_sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh ${viscon_exe}

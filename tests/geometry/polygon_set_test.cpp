@@ -439,6 +439,59 @@ TEST(PolygonSet, ContainsConvexMatchesDifference) {
   EXPECT_THROW(set.containsConvex({&bad, 1}), InputError);
 }
 
+// containsConvex decides a polygon that no boundary edge meets by one interior point:
+// alone, by the parity of the edges right of it; in a large batch, by one batched point
+// location. Both against each other and against the difference, on an annulus of two
+// 300-gons (600 edges) with small triangles everywhere, some across its boundary.
+TEST(PolygonSet, ContainsConvexByParityMatchesTheBatchedLocation) {
+  const PolygonSet ring = PolygonSet(Polygon::regular(Vec2(0.1, 0.2), 1.0, 300))
+                              .difference(PolygonSet(Polygon::regular(Vec2(0.1, 0.2), 0.6, 300)));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> at(-1.2, 1.4), size(0.002, 0.05);
+  std::vector<Polygon> tris;
+  for (int i = 0; i < 1200; ++i) {
+    const Vec2 c(at(rng), at(rng));
+    const double r = size(rng);
+    tris.push_back(Polygon({c, c + Vec2(r, 0.1 * r), c + Vec2(0.3 * r, r)}));
+  }
+  std::vector<const Polygon*> ptrs;
+  for (const Polygon& t : tris) ptrs.push_back(&t);
+  const std::vector<char> batched = ring.containsConvex(ptrs);
+  int inside = 0;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const std::vector<char> alone = ring.containsConvex({ptrs.data() + i, 1});
+    EXPECT_EQ(alone.front(), batched[i]) << "triangle " << i;
+    inside += batched[i];
+    if (i % 12 == 0) {
+      EXPECT_EQ(batched[i] != 0, PolygonSet(tris[i]).difference(ring).empty()) << "triangle " << i;
+    }
+  }
+  EXPECT_GT(inside, 200);  // both answers are exercised
+  EXPECT_LT(inside, 1000);
+}
+
+TEST(PolygonSet, RoundedToDoublesListsTheSameRings) {
+  // Vertices constructed as intersections of slanted edges (not doubles).
+  const PolygonSet a = PolygonSet(Polygon::regular(Vec2(0.0, 0.0), 1.0, 7))
+                           .difference(PolygonSet(Polygon::regular(Vec2(0.3, 0.1), 0.4, 5)))
+                           .unionWith(PolygonSet(Polygon::regular(Vec2(1.1, 0.3), 0.5, 9)));
+  const PolygonSet r = a.roundedToDoubles();
+  const auto rings = [](const PolygonSet& s) {
+    std::vector<std::vector<Vec2>> out;
+    for (const PolygonWithHoles& p : s.polygons()) {
+      out.push_back(p.outer().vertices());
+      for (const Polygon& h : p.holes()) out.push_back(h.vertices());
+    }
+    std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return lexLess(x.front(), y.front()); });
+    return out;
+  };
+  EXPECT_EQ(rings(r), rings(a));  // the set the plan lists is the set that is used
+  EXPECT_EQ(r.roundedToDoubles().polygons().size(), r.polygons().size());
+  EXPECT_NEAR(r.area(), a.area(), 1e-14);
+  EXPECT_LT(r.difference(a).area() + a.difference(r).area(), 1e-14);
+  EXPECT_TRUE(PolygonSet().roundedToDoubles().empty());
+}
+
 TEST(PolygonWithHoles, AreaContainmentAndValidation) {
   const Polygon outer = Polygon::rectangle(Box({0, 0}, {4, 4}));
   const Polygon hole = Polygon::rectangle(Box({1, 1}, {2, 2}));
