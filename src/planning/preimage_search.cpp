@@ -517,6 +517,11 @@ void Search::expand(int index, Phase phase, std::vector<Node>& out) {
     for (std::size_t i = 0; i < p_.surfaces.size(); ++i) {
       const CSpaceSurface& s = p_.surfaces[i];
       if (!s.in_view) continue;
+      // The erosion below is the expensive part: skipped where the surface misses P.
+      if (std::none_of(s.pieces.begin(), s.pieces.end(), [&](const Segment& piece) {
+            return pre.classifySegment(piece.a, piece.b) != SegmentPlacement::kOutside;
+          }))
+        continue;
       const PolygonSet inner = s.band_half_width > 0.0 ? pre.eroded(2.0 * s.band_half_width) : pre;
       std::vector<Segment> pieces;
       for (const Segment& piece : s.pieces)
