@@ -60,7 +60,7 @@ MonteCarloResults runPuma(const SimulateArgs& args, const Scene& scene, const Pl
   if (!frames_dir.empty() && !scene.camera)
     throw InputError("--frames " + args.frames + ": the scene has no camera to render");
   try {
-    const PumaPlaneOptions puma;
+    const PumaPlaneOptions puma = pumaOptionsFor(scene, plan);
     const physics::PhysicsExecutor px(
         scene, plan, pumaExecutorOptions(scene, puma, args.inflate, args.images == "rendered"));
     setActivity("checking the plan on the PUMA");

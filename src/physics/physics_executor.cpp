@@ -899,9 +899,11 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
     const bool in_set = done && m.model.inTerminalSet(static_cast<int>(k), x, m.slack);
     if (trace) tracePoint();
     if (on_step_end) (*on_step_end)(trial, number, in_set, w);
-    if (!done) return r.failed(number, reason, x, x + e, report(why));
+    // What the executor sensed: the world's own reading (the arm's model) plus the step's error.
+    const Vec2 sensed = w.sensedPosition() + e;
+    if (!done) return r.failed(number, reason, x, sensed, report(why));
     if (!in_set) {
-      return r.failed(number, FailureReason::kOutsideExpected, x, x + e,
+      return r.failed(number, FailureReason::kOutsideExpected, x, sensed,
                   report("ended at " + format(x) + ", " +
                          format(m.model.distanceToTerminalSet(static_cast<int>(k), x)) +
                          " from its expected set"));

@@ -126,6 +126,29 @@ double pumaMarkerRadius(const Scene& scene, int image_width) {
   return std::clamp(r, 1e-4 * diagonal, 2e-3 * diagonal);
 }
 
+double pumaMarkerRadius(const Scene& scene, const Plan& plan, int image_width) {
+  double r = pumaMarkerRadius(scene, image_width);
+  if (!scene.camera) return r;
+  const Camera2D cam = sceneCamera(scene);
+  const double pixel = scene.camera->width / scene.camera->pixels;
+  for (const PlanStep& s : plan.steps) {
+    if (s.action != PlanStep::Action::kAlongSurface) continue;
+    for (const SceneFeature& f : scene.features)
+      if (f.name == s.surface) {
+        const double offset = 0.8 * scene.uncertainty.visual_px * pixel *
+                              std::abs(cam.depth(f.point)) / cam.focalLength();
+        r = std::min(r, 0.8 * offset);
+      }
+  }
+  return r;
+}
+
+PumaPlaneOptions pumaOptionsFor(const Scene& scene, const Plan& plan) {
+  PumaPlaneOptions o;
+  o.marker_radius = pumaMarkerRadius(scene, plan, o.world.width);
+  return o;
+}
+
 struct PumaPlaneWorld::Impl {
   Scene scene;
   ScenePuma plane;

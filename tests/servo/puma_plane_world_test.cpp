@@ -281,7 +281,7 @@ TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
   if (!physics::offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
   const Scene scene = readSceneFile(data("fig3.yaml")).scene;
   const Plan plan = readPlanFile(data("fig3_vision.json"));
-  const PumaPlaneOptions po;
+  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
   const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
   PumaPlaneWorld check(scene, po);
   checkPlanOnArm(check, scene, plan, ex.model().startRadius());
@@ -325,7 +325,7 @@ TEST(PumaExecution, Fig4SucceedsOnTheArmWithAWrongCamera) {
   if (!physics::offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
   const Scene scene = readSceneFile(data("fig4.yaml")).scene;
   const Plan plan = readPlanFile(data("fig4_vision.json"));
-  const PumaPlaneOptions po;
+  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
   const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
   PumaPlaneWorld check(scene, po);
   checkPlanOnArm(check, scene, plan, ex.model().startRadius());
@@ -344,7 +344,7 @@ TEST(PumaExecution, Fig4SucceedsOnTheArmWithAWrongCamera) {
 TEST(PumaExecution, AFrictionlessSlideAtThePlannersMarginSucceedsOnTheArm) {
   const Scene scene = readSceneFile(data("start_above_hole.yaml")).scene;
   const Plan plan = readPlanFile(data("start_above_hole_force.json"));
-  const PumaPlaneOptions po;
+  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
   const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
   MonteCarloOptions mo;
   mo.trials = test::physicsTrials(8);  // about 3 s each
@@ -360,7 +360,7 @@ TEST(PumaExecution, AFrictionlessSlideAtThePlannersMarginSucceedsOnTheArm) {
 TEST(PumaExecution, TheLedgeWithFrictionSucceedsOnTheArmWithAWrongModel) {
   const Scene scene = readSceneFile(data("ledge_friction.yaml")).scene;
   const Plan plan = readPlanFile(data("ledge_friction_release.json"));
-  const PumaPlaneOptions po;
+  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
   const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
   PumaPlaneWorld check(scene, po);
   checkPlanOnArm(check, scene, plan, ex.model().startRadius());
@@ -388,8 +388,26 @@ TEST(PumaExecution, APlanOutOfReachIsRefusedBeforeAnyTrialNamingTheStep) {
   }
 }
 
+// The marker: 1.25 px of the 640-pixel camera at fig4's goal (the farthest point, on the
+// floor 0.8 below the camera), and in fig3, whose plan runs Type II along A, 0.8 of the
+// band offset 0.8 visual_px at A's depth (eq. 1 by hand: depth along the look direction).
+TEST(PumaPlaneWorld, TheMarkerIsSeenAndPassesATypeIIStepsCorner) {
+  const Scene fig4 = readSceneFile(data("fig4.yaml")).scene;
+  const double f_px = 640 * fig4.camera->focal_length / fig4.camera->width;  // 800
+  EXPECT_NEAR(2 * pumaMarkerRadius(fig4) * f_px / 0.8, kPumaMarkerPixels, 1e-9);
+  EXPECT_EQ(pumaMarkerRadius(fig4, readPlanFile(data("fig4_vision.json"))), pumaMarkerRadius(fig4));
+  const Scene fig3 = readSceneFile(data("fig3.yaml")).scene;
+  const Vec2 look = fig3.camera->look.normalized();
+  const double depth_a = (fig3.features[0].point - fig3.camera->center).dot(look);
+  const double offset = 0.8 * fig3.uncertainty.visual_px * fig3.camera->width / fig3.camera->pixels *
+                        depth_a / fig3.camera->focal_length;
+  const double r = pumaMarkerRadius(fig3, readPlanFile(data("fig3_vision.json")));
+  EXPECT_NEAR(r, 0.8 * offset, 1e-12);
+  EXPECT_LT(r, pumaMarkerRadius(fig3));
+}
+
 // The message of checkPlanOnArm's refusal, or "" when it accepts.
-std::string refusal(const Scene& scene, const Plan& plan, const PumaPlaneOptions& po = {}) {
+std::string refusal(const Scene& scene, const Plan& plan, const PumaPlaneOptions& po) {
   PumaPlaneWorld w(scene, po);
   try {
     checkPlanOnArm(w, scene, plan, scene.uncertainty.start_radius);
@@ -397,6 +415,10 @@ std::string refusal(const Scene& scene, const Plan& plan, const PumaPlaneOptions
     return e.what();
   }
   return "";
+}
+
+std::string refusal(const Scene& scene, const Plan& plan) {
+  return refusal(scene, plan, pumaOptionsFor(scene, plan));
 }
 
 // A camera turned away from the feature a plan watches: the crossing of A cannot be seen.

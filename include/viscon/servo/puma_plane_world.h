@@ -14,6 +14,7 @@
 #include "viscon/physics/execution_world.h"
 #include "viscon/physics/puma_world.h"
 #include "viscon/robot/damped_least_squares.h"
+#include "viscon/planning/plan.h"
 #include "viscon/scene/scene.h"
 
 namespace viscon {
@@ -76,10 +77,19 @@ inline constexpr double kPumaMarkerPixels = 1.25;
 /// The radius of P̂'s sphere on the PUMA, in scene units: its image kPumaMarkerPixels wide on
 /// the `image_width`-pixel cell camera at the farthest of the start, the features in view and
 /// the goal (the depth of physics::defaultRobotRadius), clamped to [1e-4, 2e-3] × the
-/// bounds' diagonal. A Type II step's servo holds P̂'s image 0.8 visual_px off its rim
-/// corner's ray, so the sphere must stay smaller than that offset at the corner's depth
-/// (fig3: 0.30 mm against 0.71 mm).
+/// bounds' diagonal.
 double pumaMarkerRadius(const Scene& scene, int image_width = 640);
+
+/// The same for running `plan`: no larger than 0.8 of the offset at which a Type II step's
+/// servo holds P̂'s image off its feature's ray (0.8 visual_px, at the feature's depth), so
+/// that the sphere passes the rim corner and its image stays on the clear side of the
+/// corner's ray (fig3: 0.82 of the offset was the sphere of the earlier measurements, 50 of
+/// 50; the 1.25 px sphere is 1.4 times the offset, larger than the corner's clearance).
+double pumaMarkerRadius(const Scene& scene, const Plan& plan, int image_width = 640);
+
+/// PumaPlaneOptions for running `plan`: the defaults with marker_radius from
+/// pumaMarkerRadius(scene, plan).
+PumaPlaneOptions pumaOptionsFor(const Scene& scene, const Plan& plan);
 
 /// What went on out of sight of the executor during the current trial.
 struct PumaTrialFigures {
