@@ -122,6 +122,12 @@ add_test(NAME app_simulate_physics COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
          -DEXPECT_RC=0 "-DEXPECT_MESSAGE=6 successes (100.00 %)"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 viscon_simulate_error(bad_inflate "--inflate" ${fig3_args} --trials 10 --inflate 0)
+# --frames: PUMA frames only, and only of a scene with a camera.
+viscon_simulate_error(frames_other_world "--frames: frames are rendered in the PUMA world only"
+                      ${fig3_args} --trials 1 --frames ${CMAKE_CURRENT_BINARY_DIR}/simulate_frames)
+viscon_simulate_error(frames_no_camera "the scene has no camera to render"
+                      ${sim_data}/ledge_friction.yaml --plan ${sim_data}/ledge_friction_release.json
+                      --seed 1 --trials 1 --world puma -q --frames ${CMAKE_CURRENT_BINARY_DIR}/simulate_frames)
 viscon_simulate_error(no_plan_option "--plan" ${sim_data}/fig3.yaml --trials 10 --seed 1)
 # `viscon servo`: an example task with its report, PNG frames, bad input (2), failure (5).
 add_test(NAME app_servo COMMAND ${CMAKE_COMMAND} -DEXE=${viscon_exe}
