@@ -36,8 +36,9 @@ struct Node {
   std::vector<Vec2> good_vertices;
   std::optional<Box> box;  // of the 2-D preimage (kMove)
   // A backprojection whose closure does not contain the start: its closure cut, band cut,
-  // rounding and good cells are applied only when the level is kept (finish), since at the
-  // level that finds a plan no other node is ever used.
+  // rounding and good cells are applied only when keep() keeps it (finish), since at the
+  // level that finds a plan no other node is ever used, and a node dominated by its
+  // closure is dropped without them.
   struct Pending {
     std::vector<Polygon> cuts;
     std::vector<PolygonSet> bands;
@@ -116,8 +117,8 @@ class Search {
                       const BackprojectionOptions& bo, const PlanStep& proto, const Vec2& d,
                       std::vector<Node>& out);
   void goodCells(const Node::Pending& b, Node& n) const;
+  std::vector<Segment> candidateContacts(const Node::Pending& b) const;
   bool finish(Node& n) const;
-  void finishAll(std::vector<Node>& level) const;
   // A level is expanded in two passes over its nodes: first the steps that end on a visual
   // constraint surface (a crossing, or Type II along one), then the force and position
   // steps. The set of steps tried is the same; a level that finds a plan stops at its first
@@ -314,32 +315,28 @@ bool Search::finish(Node& n) const {
   return true;
 }
 
-void Search::finishAll(std::vector<Node>& level) const {
-  std::vector<Node> kept;
-  kept.reserve(level.size());
-  for (Node& n : level) {
-    if (timedOut()) break;
-    if (finish(n)) kept.push_back(std::move(n));
-  }
-  level = std::move(kept);
-}
-
 // Where a previous step may end in contact: the good pieces and vertices of the
 // backprojection that lie outside the bands and in the node's (closed) reported preimage,
 // so that a terminal set made of them lies in it.
-void Search::goodCells(const Node::Pending& b, Node& n) const {
-  const std::vector<PolygonSet>& bands = b.bands;
+// The good contact pieces of a backprojection outside its bands: the node's good contacts
+// are these, or pieces of them, that lie in its reported preimage.
+std::vector<Segment> Search::candidateContacts(const Node::Pending& b) const {
   std::vector<Segment> good;
-  std::vector<std::pair<Vec2, Vec2>> ends;
   for (const BoundaryPiece& piece : b.boundary) {
     if (!piece.good || (piece.segment.b - piece.segment.a).norm() <= 1e-9 * scale_) continue;
-    const bool outside = std::all_of(bands.begin(), bands.end(), [&](const PolygonSet& z) {
+    const bool outside = std::all_of(b.bands.begin(), b.bands.end(), [&](const PolygonSet& z) {
       return z.classifySegment(piece.segment.a, piece.segment.b) == SegmentPlacement::kOutside;
     });
-    if (!outside) continue;
-    good.push_back(piece.segment);
-    ends.emplace_back(piece.segment.a, piece.segment.b);
+    if (outside) good.push_back(piece.segment);
   }
+  return good;
+}
+
+void Search::goodCells(const Node::Pending& b, Node& n) const {
+  const std::vector<PolygonSet>& bands = b.bands;
+  std::vector<Segment> good = candidateContacts(b);
+  std::vector<std::pair<Vec2, Vec2>> ends;
+  for (const Segment& g : good) ends.emplace_back(g.a, g.b);
   // The preimage leaves out the points near bad cells (closure_margin), so a good piece that
   // ends at a bad vertex, or beside a bad edge at an acute corner, reaches out of it: such a
   // piece is kept shortened at both ends, by growing multiples of the margin.
@@ -797,12 +794,19 @@ bool boxInside(const Box& a, const Box& b, double tol) {
 bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
   if (n.step.action != PlanStep::Action::kMove) return false;  // 1-D nodes: by key only
   const double tol = 1e-9 * scale_;
+  // A node not yet finished is tested with what contains its finished form: its closure
+  // (and the closure's box and area), all its candidate contact pieces and good vertices;
+  // what covers these covers the finished node too (sound).
+  std::vector<Segment> candidates;
+  if (n.pending) candidates = candidateContacts(*n.pending);
+  const std::vector<Segment>& contacts = n.pending ? candidates : n.good_contacts;
+  const std::vector<Vec2>& vertices = n.pending ? n.pending->good_vertices : n.good_vertices;
   const auto covers = [&](const Node& o) {
     if (o.step.action != PlanStep::Action::kMove || o.size < n.size) return false;
     if (!n.box || !o.box || !boxInside(*n.box, *o.box, tol)) return false;
-    for (const Segment& c : n.good_contacts)
+    for (const Segment& c : contacts)
       if (!segmentCovered(c, o.good_contacts, tol)) return false;
-    for (const Vec2& v : n.good_vertices)
+    for (const Vec2& v : vertices)
       if (std::none_of(o.good_vertices.begin(), o.good_vertices.end(),
                        [&](const Vec2& w) { return (v - w).norm() <= tol; }))
         return false;
@@ -897,6 +901,12 @@ const Node* Search::best(const std::vector<Node>& level) const {
 // preimage and its contact cells: whatever a previous step could achieve with it, it
 // achieves with the other, at the same or a smaller depth (sound, not a pruning).
 std::vector<Node> Search::keep(std::vector<Node> level) {
+  // A node not yet finished is ordered by its closure's area and box.
+  for (Node& n : level)
+    if (n.pending && n.step.action == PlanStep::Action::kMove && !n.step.preimage.empty()) {
+      n.size = n.step.preimage.area();
+      n.box = n.step.preimage.boundingBox();
+    }
   std::stable_sort(level.begin(), level.end(),
                    [](const Node& a, const Node& b) { return a.size > b.size; });
   const std::size_t cap = static_cast<std::size_t>(
@@ -905,6 +915,7 @@ std::vector<Node> Search::keep(std::vector<Node> level) {
   for (Node& n : level) {
     if (timedOut()) break;
     if (dominated(n, kept)) continue;
+    if (n.pending && (!finish(n) || dominated(n, kept))) continue;
     if (kept.size() >= cap) {
       pruned_ = true;
       break;
@@ -952,8 +963,7 @@ Plan Search::run(const std::string& name) {
     }
     if (cut_short) return timeout();
     if (depth < max_steps_) {
-      finishAll(level);
-      level = keep(std::move(level));
+      level = keep(std::move(level));  // finishes the nodes it keeps
     }
     if (timedOut()) return timeout();
     if (level.empty() || depth >= max_steps_) {
