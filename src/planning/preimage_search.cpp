@@ -120,11 +120,23 @@ class Search {
   std::vector<Segment> candidateContacts(const Node::Pending& b) const;
   bool finish(Node& n) const;
   // A level is expanded in two passes over its nodes: first the steps that end on a visual
-  // constraint surface (a crossing, or Type II along one), then the force and position
-  // steps. The set of steps tried is the same; a level that finds a plan stops at its first
-  // preimage containing the start, and crossings, whose preimages are wide (a surface is
-  // passable and recognized from either side), usually find it soonest.
+  // constraint surface (a crossing, or Type II along one; the crossings' directions round
+  // robin over all the level's crossing subgoals), then the force and position steps. The
+  // set of steps tried is the same; a level that finds a plan stops at its first preimage
+  // containing the start, and crossings, whose preimages are wide (a surface is passable
+  // and recognized from either side), usually find it soonest.
   enum class Phase { kVisual, kOther };
+  // A subgoal whose directions are tried later (the visual pass, round robin).
+  struct Subgoal {
+    int parent, depth;
+    Termination term;
+    Goal goal;
+    BackprojectionOptions bo;
+    PlanStep proto;
+    std::optional<BackprojectionSetup> prepared;
+  };
+  std::vector<Subgoal>* deferred_ = nullptr;  // set: backprojectAll defers to it
+  void backprojectRoundRobin(std::vector<Subgoal>& subgoals, std::vector<Node>& out);
   void expand(int index, Phase phase, std::vector<Node>& out);
   void expandOther(int index, std::vector<Node>& out);
   void releaseNodes(int index, std::vector<Node>& out);
@@ -247,12 +259,117 @@ std::optional<BackprojectionSetup> Search::setup(const Termination& term, const 
 void Search::backprojectAll(int parent, int depth, const Termination& term, const Goal& goal,
                             const BackprojectionOptions& bo, PlanStep proto,
                             std::vector<Node>& out) {
+  if (deferred_) {
+    deferred_->push_back({parent, depth, term, goal, bo, std::move(proto), std::nullopt});
+    return;
+  }
   std::optional<BackprojectionSetup> prepared;
   for (const Vec2& d : directions(goal.segments, centre(goal))) {
     if (timedOut() || found_) return;
     if (!prepared && !(prepared = setup(term, goal, bo))) return;
     backprojectOne(parent, depth, *prepared, bo, proto, d, out);
   }
+}
+
+// The t-interval of the line a + t·d (t in [0, 1]) within distance rho of the segment
+// [e0, e1]: the distance is convex in t, so its sublevel set is the hull of the parts near
+// either end point and beside the segment.
+std::optional<std::pair<double, double>> nearInterval(const Vec2& a, const Vec2& d, const Vec2& e0,
+                                                      const Vec2& e1, double rho) {
+  double lo = 2.0, hi = -1.0;
+  const auto add = [&](double t0, double t1) {
+    t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
+    if (t0 <= t1) lo = std::min(lo, t0), hi = std::max(hi, t1);
+  };
+  const double dd = d.squaredNorm();
+  for (const Vec2& c : {e0, e1}) {  // |a + t d − c| ≤ rho
+    const Vec2 w = a - c;
+    const double b = w.dot(d) / dd, disc = b * b - (w.squaredNorm() - rho * rho) / dd;
+    if (disc >= 0.0) add(-b - std::sqrt(disc), -b + std::sqrt(disc));
+  }
+  const Vec2 e = e1 - e0;
+  const double len = e.norm();
+  if (len > 0.0) {  // beside the segment: 0 ≤ projection ≤ len and |offset| ≤ rho
+    const Vec2 u = e / len, n(-u.y(), u.x());
+    const double o0 = (a - e0).dot(n), o1 = d.dot(n), p0 = (a - e0).dot(u), p1 = d.dot(u);
+    double t0 = 0.0, t1 = 1.0;
+    const auto within = [&](double c0, double c1, double from, double to) {
+      if (c1 == 0.0) {
+        if (c0 < from || c0 > to) t0 = 1.0, t1 = 0.0;
+        return;
+      }
+      double x = (from - c0) / c1, y = (to - c0) / c1;
+      if (x > y) std::swap(x, y);
+      t0 = std::max(t0, x), t1 = std::min(t1, y);
+    };
+    within(o0, o1, -rho, rho);
+    within(p0, p1, 0.0, len);
+    add(t0, t1);
+  }
+  if (lo > hi) return std::nullopt;
+  return std::make_pair(lo, hi);
+}
+
+// The parts of `piece` in P ⊖ r (the points whose disc of radius r lies in P): its exact
+// clip to P less the parts within r + slack of P's boundary (P's vertices are doubles, as
+// a reported preimage's are; slack covers the rounding of this arithmetic). Much cheaper
+// than the Minkowski erosion.
+std::vector<Segment> inErosion(const PolygonSet& pre, const Segment& piece, double r, double slack) {
+  const Vec2 a = piece.a, d = piece.b - piece.a;
+  const double dd = d.squaredNorm();
+  std::vector<Segment> out;
+  if (dd == 0.0) return out;
+  std::vector<std::pair<double, double>> near;
+  if (r > 0.0)
+    for (const PolygonWithHoles& p : pre.polygons())
+      for (const Polygon* ring : [&] {
+             std::vector<const Polygon*> rs{&p.outer()};
+             for (const Polygon& h : p.holes()) rs.push_back(&h);
+             return rs;
+           }())
+        for (std::size_t k = 0; k < ring->size(); ++k)
+          if (auto iv = nearInterval(a, d, ring->vertex(k), ring->vertex(k + 1), r + slack))
+            near.push_back(*iv);
+  std::sort(near.begin(), near.end());
+  for (const auto& [qa, qb] : pre.clipSegment(piece.a, piece.b)) {
+    double t = (qa - a).dot(d) / dd;
+    const double end = (qb - a).dot(d) / dd;
+    Vec2 from = qa;  // the clip's own ends where nothing near the boundary is cut off
+    for (const auto& [lo, hi] : near) {
+      if (hi <= t) continue;
+      if (lo >= end) break;
+      if (lo > t) out.push_back({from, a + lo * d});
+      if (hi > t) t = hi, from = a + hi * d;
+    }
+    if (t < end) out.push_back({from, qb});
+  }
+  return out;
+}
+
+// The deferred subgoals' directions round robin: every subgoal's best direction (nearest
+// the bearing from the start) first, then every second best, and so on, so that a level
+// stops at the first preimage containing the start after trying few directions of each
+// subgoal rather than all directions of the first ones. The same backprojections when none
+// contains the start.
+void Search::backprojectRoundRobin(std::vector<Subgoal>& subgoals, std::vector<Node>& out) {
+  std::vector<std::vector<Vec2>> dirs;
+  std::size_t most = 0;
+  for (const Subgoal& g : subgoals) {
+    dirs.push_back(directions(g.goal.segments, centre(g.goal)));
+    most = std::max(most, dirs.back().size());
+  }
+  std::vector<char> failed(subgoals.size(), 0);  // its setup ran out of time
+  for (std::size_t k = 0; k < most; ++k)
+    for (std::size_t j = 0; j < subgoals.size(); ++j) {
+      if (timedOut() || found_) return;
+      Subgoal& g = subgoals[j];
+      if (k >= dirs[j].size() || failed[j]) continue;
+      if (!g.prepared && !(g.prepared = setup(g.term, g.goal, g.bo))) {
+        failed[j] = 1;
+        continue;
+      }
+      backprojectOne(g.parent, g.depth, *g.prepared, g.bo, g.proto, dirs[j][k], out);
+    }
 }
 
 void Search::backprojectOne(int parent, int depth, const BackprojectionSetup& prepared,
@@ -514,16 +631,10 @@ void Search::expand(int index, Phase phase, std::vector<Node>& out) {
     for (std::size_t i = 0; i < p_.surfaces.size(); ++i) {
       const CSpaceSurface& s = p_.surfaces[i];
       if (!s.in_view) continue;
-      // The erosion below is the expensive part: skipped where the surface misses P.
-      if (std::none_of(s.pieces.begin(), s.pieces.end(), [&](const Segment& piece) {
-            return pre.classifySegment(piece.a, piece.b) != SegmentPlacement::kOutside;
-          }))
-        continue;
-      const PolygonSet inner = s.band_half_width > 0.0 ? pre.eroded(2.0 * s.band_half_width) : pre;
       std::vector<Segment> pieces;
       for (const Segment& piece : s.pieces)
-        for (const auto& [a, b] : inner.clipSegment(piece.a, piece.b))
-          if ((b - a).norm() > 1e-9 * scale_) pieces.push_back({a, b});
+        for (const Segment& q : inErosion(pre, piece, 2.0 * s.band_half_width, 1e-9 * scale_))
+          if ((q.b - q.a).norm() > 1e-9 * scale_) pieces.push_back(q);
       if (pieces.empty()) continue;
       if (!fresh(key("cross", static_cast<int>(i), pieces, 0.0))) continue;
       Termination term;
@@ -981,11 +1092,17 @@ Plan Search::run(const std::string& name) {
     for (Node& n : level) nodes_.push_back(std::move(n));
     level.clear();
     found_ = false;
-    for (const Phase phase : {Phase::kVisual, Phase::kOther})
-      for (std::size_t i = first; i < nodes_.size() && !found_; ++i) {
-        expand(static_cast<int>(i), phase, level);
-        if (timedOut()) return timeout();
-      }
+    std::vector<Subgoal> crossings;
+    deferred_ = &crossings;
+    for (std::size_t i = first; i < nodes_.size() && !found_ && !timedOut(); ++i)
+      expand(static_cast<int>(i), Phase::kVisual, level);
+    deferred_ = nullptr;
+    backprojectRoundRobin(crossings, level);
+    for (std::size_t i = first; i < nodes_.size() && !found_; ++i) {
+      if (timedOut()) return timeout();
+      expand(static_cast<int>(i), Phase::kOther, level);
+    }
+    if (timedOut()) return timeout();
   }
 }
 
