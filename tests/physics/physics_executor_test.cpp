@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
+#include <ostream>
 
 #include "common/test_trials.h"
 #include "viscon/common/error.h"
@@ -53,6 +54,8 @@ struct Case {
   const char* scene;
   const char* plan;
 };
+// Names the case in ctest's test list (otherwise its bytes, pointers included, would be).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << " " << c.plan; }
 const Case kPlans[] = {{"fig3.yaml", "fig3_vision.json"},
                        {"fig4.yaml", "fig4_vision.json"},
                        {"wide_hole.yaml", "wide_hole_force.json"},
