@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -275,6 +276,25 @@ std::pair<int, int> pngSize(const std::filesystem::path& f) {
   return {be(16), be(20)};
 }
 
+// Runs the plan's trials on the arm (after the pre-trial check, where `check_first`) and
+// expects every one to succeed.
+void expectEveryTrialSucceeds(const char* scene_file, const char* plan_file, std::size_t trials,
+                              std::uint64_t seed, bool check_first) {
+  const Scene scene = readSceneFile(data(scene_file)).scene;
+  const Plan plan = readPlanFile(data(plan_file));
+  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
+  const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
+  if (check_first) {
+    PumaPlaneWorld check(scene, po);
+    checkPlanOnArm(check, scene, plan, ex.model().startRadius());
+  }
+  MonteCarloOptions mo;
+  mo.trials = trials;
+  mo.seed = seed;
+  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
+  EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
+}
+
 // A plan on the arm, rendered: a few trials here (50 in docs/simulation.md's benchmark).
 TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
   std::string why;
@@ -323,17 +343,8 @@ TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
 TEST(PumaExecution, Fig4SucceedsOnTheArmWithAWrongCamera) {
   std::string why;
   if (!physics::offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
-  const Scene scene = readSceneFile(data("fig4.yaml")).scene;
-  const Plan plan = readPlanFile(data("fig4_vision.json"));
-  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
-  const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
-  PumaPlaneWorld check(scene, po);
-  checkPlanOnArm(check, scene, plan, ex.model().startRadius());
-  MonteCarloOptions mo;
-  mo.trials = test::physicsTrials(6);  // about 1 s each
-  mo.seed = 1;
-  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
-  EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
+  // About 1 s each.
+  expectEveryTrialSucceeds("fig4.yaml", "fig4_vision.json", test::physicsTrials(6), 1, true);
 }
 
 // start_above_hole's second step slides along the block's top at 0.87 % of |v*| (the
@@ -342,15 +353,8 @@ TEST(PumaExecution, Fig4SucceedsOnTheArmWithAWrongCamera) {
 // the top (trial 6 of seed 1 among 5 of 50); the force frame calibrated on the first
 // contact's known normal lets it slide.
 TEST(PumaExecution, AFrictionlessSlideAtThePlannersMarginSucceedsOnTheArm) {
-  const Scene scene = readSceneFile(data("start_above_hole.yaml")).scene;
-  const Plan plan = readPlanFile(data("start_above_hole_force.json"));
-  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
-  const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
-  MonteCarloOptions mo;
-  mo.trials = test::physicsTrials(8);  // about 3 s each
-  mo.seed = 1;
-  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
-  EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
+  expectEveryTrialSucceeds("start_above_hole.yaml", "start_above_hole_force.json",
+                           test::physicsTrials(8), 1, false);  // ~3 s each
 }
 
 // A force-only plan with friction on the arm: it lands on the ledge at |v*|, slides along
@@ -358,17 +362,9 @@ TEST(PumaExecution, AFrictionlessSlideAtThePlannersMarginSucceedsOnTheArm) {
 // ledge's side and sticks on the floor. With a 2 N admittance and a 200 N·m/rad servo the tool
 // bounced off at every landing and the release fired mid-face (0 of 10).
 TEST(PumaExecution, TheLedgeWithFrictionSucceedsOnTheArmWithAWrongModel) {
-  const Scene scene = readSceneFile(data("ledge_friction.yaml")).scene;
-  const Plan plan = readPlanFile(data("ledge_friction_release.json"));
-  const PumaPlaneOptions po = pumaOptionsFor(scene, plan);
-  const physics::PhysicsExecutor ex(scene, plan, pumaExecutorOptions(scene, po, 1.0, true));
-  PumaPlaneWorld check(scene, po);
-  checkPlanOnArm(check, scene, plan, ex.model().startRadius());
-  MonteCarloOptions mo;
-  mo.trials = test::physicsTrials(8);  // about 0.6 s each (no camera in this scene)
-  mo.seed = 3;
-  const MonteCarloResults r = runPumaMonteCarlo(ex, mo, po);
-  EXPECT_EQ(r.successes, r.trials) << (r.failures.empty() ? "" : r.failures[0].detail);
+  // About 0.6 s each (no camera in this scene).
+  expectEveryTrialSucceeds("ledge_friction.yaml", "ledge_friction_release.json",
+                           test::physicsTrials(8), 3, true);
 }
 
 TEST(PumaExecution, APlanOutOfReachIsRefusedBeforeAnyTrialNamingTheStep) {
