@@ -320,16 +320,15 @@ std::vector<Segment> inErosion(const PolygonSet& pre, const Segment& piece, doub
   std::vector<Segment> out;
   if (dd == 0.0) return out;
   std::vector<std::pair<double, double>> near;
+  const auto nearRing = [&](const Polygon& ring) {
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      if (auto iv = nearInterval(a, d, ring.vertex(k), ring.vertex(k + 1), r + slack)) near.push_back(*iv);
+  };
   if (r > 0.0)
-    for (const PolygonWithHoles& p : pre.polygons())
-      for (const Polygon* ring : [&] {
-             std::vector<const Polygon*> rs{&p.outer()};
-             for (const Polygon& h : p.holes()) rs.push_back(&h);
-             return rs;
-           }())
-        for (std::size_t k = 0; k < ring->size(); ++k)
-          if (auto iv = nearInterval(a, d, ring->vertex(k), ring->vertex(k + 1), r + slack))
-            near.push_back(*iv);
+    for (const PolygonWithHoles& p : pre.polygons()) {
+      nearRing(p.outer());
+      for (const Polygon& h : p.holes()) nearRing(h);
+    }
   std::sort(near.begin(), near.end());
   for (const auto& [qa, qb] : pre.clipSegment(piece.a, piece.b)) {
     double t = (qa - a).dot(d) / dd;
