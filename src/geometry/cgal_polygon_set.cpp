@@ -270,6 +270,7 @@ class EdgeGrid {
     if (edges_.empty()) return;
     CGAL::Bbox_2 all = edges_.front().box;
     for (const RingEdge& e : edges_) all += e.box;
+    bounds_ = all;
     x0_ = all.xmin();
     y0_ = all.ymin();
     const int side = std::clamp(static_cast<int>(std::sqrt(0.5 * static_cast<double>(edges_.size()))), 1, 1024);
@@ -285,6 +286,7 @@ class EdgeGrid {
   }
 
   const std::vector<RingEdge>& edges() const { return edges_; }
+  const CGAL::Bbox_2& bounds() const { return bounds_; }  // of all the edges' boxes
 
   // Calls f(edge) once for every edge whose box overlaps `box`.
   template <class F>
@@ -318,6 +320,7 @@ class EdgeGrid {
   }
 
   std::vector<RingEdge> edges_;
+  CGAL::Bbox_2 bounds_;
   double x0_ = 0.0, y0_ = 0.0, w_ = 1.0, h_ = 1.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<std::uint32_t>> cells_;
@@ -553,9 +556,9 @@ std::vector<cg::Point> convexRing(const Polygon& polygon) {
 // Is p inside the set? The parity of the boundary edges crossed by the ray from p toward +x
 // (exact predicates; each edge counts over the half-open range of y from its lower end).
 // Nullopt where p lies on an edge, which the caller decides otherwise.
-std::optional<bool> insideByParity(const EdgeGrid& grid, const CGAL::Bbox_2& all, const cg::Point& p) {
+std::optional<bool> insideByParity(const EdgeGrid& grid, const cg::Point& p) {
   const CGAL::Bbox_2 pb = p.bbox();
-  const CGAL::Bbox_2 ray(pb.xmin(), pb.ymin(), std::max(all.xmax(), pb.xmax()), pb.ymax());
+  const CGAL::Bbox_2 ray(pb.xmin(), pb.ymin(), std::max(grid.bounds().xmax(), pb.xmax()), pb.ymax());
   bool inside = false, on_edge = false;
   grid.forEachNear(ray, [&](const RingEdge& e) {
     const bool a_above = CGAL::compare_y(e.a, p) == CGAL::LARGER;
@@ -594,12 +597,10 @@ std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> con
   // whichever is cheaper.
   const double n = static_cast<double>(grid.edges().size()), m = static_cast<double>(probes.size());
   if (m > 0 && m * (std::sqrt(n) + 4.0) <= 16.0 * (n + m)) {
-    CGAL::Bbox_2 all = grid.edges().front().box;
-    for (const RingEdge& e : grid.edges()) all += e.box;
     std::vector<cg::Point> rest;
     std::vector<std::size_t> rest_of;
     for (std::size_t k = 0; k < unmet.size(); ++k) {
-      if (const std::optional<bool> in = insideByParity(grid, all, probes[k])) {
+      if (const std::optional<bool> in = insideByParity(grid, probes[k])) {
         out[unmet[k]] = *in;
       } else {
         rest.push_back(probes[k]);
