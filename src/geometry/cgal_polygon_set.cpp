@@ -555,12 +555,18 @@ std::vector<cg::Point> convexRing(const Polygon& polygon) {
 
 // Is p inside the set? The parity of the boundary edges crossed by the ray from p toward +x
 // (exact predicates; each edge counts over the half-open range of y from its lower end).
-// Nullopt where p lies on an edge, which the caller decides otherwise.
+// Nullopt where p lies on an edge (its end points included), which the caller decides
+// otherwise.
 std::optional<bool> insideByParity(const EdgeGrid& grid, const cg::Point& p) {
   const CGAL::Bbox_2 pb = p.bbox();
   const CGAL::Bbox_2 ray(pb.xmin(), pb.ymin(), std::max(grid.bounds().xmax(), pb.xmax()), pb.ymax());
   bool inside = false, on_edge = false;
   grid.forEachNear(ray, [&](const RingEdge& e) {
+    if (CGAL::do_overlap(pb, e.box) && CGAL::collinear(e.a, e.b, p) &&
+        CGAL::collinear_are_ordered_along_line(e.a, p, e.b)) {
+      on_edge = true;  // also a horizontal edge, or an end point, that the count skips
+      return;
+    }
     const bool a_above = CGAL::compare_y(e.a, p) == CGAL::LARGER;
     const bool b_above = CGAL::compare_y(e.b, p) == CGAL::LARGER;
     if (a_above == b_above) return;
@@ -618,12 +624,12 @@ std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> con
 bool PolygonSet::containsSet(const PolygonSet& other) const {
   if (other.impl_->set.is_empty()) return true;
   if (impl_->set.is_empty()) return false;
-  // A vertex of `other` strictly outside this set answers no without the difference.
-  std::vector<cg::Point> vertices;
+  // A vertex of `other` strictly outside this set answers no without the difference: each
+  // by the exact parity of this set's edges right of it (a vertex on an edge says nothing).
+  const EdgeGrid grid(ringEdges(impl_->set));
   for (const cg::PolygonWithHoles& p : pieces(other.impl_->set))
-    vertices.insert(vertices.end(), p.outer_boundary().vertices_begin(), p.outer_boundary().vertices_end());
-  for (CGAL::Oriented_side s : sidesOf(impl_->set, vertices))
-    if (s == CGAL::ON_NEGATIVE_SIDE) return false;
+    for (auto v = p.outer_boundary().vertices_begin(); v != p.outer_boundary().vertices_end(); ++v)
+      if (insideByParity(grid, *v) == std::optional<bool>(false)) return false;
   cg::Set rest = other.impl_->set;
   rest.difference(impl_->set);
   return rest.is_empty();

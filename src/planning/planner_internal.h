@@ -28,6 +28,9 @@ struct PositionSubgoal {
   PolygonSet watched, goal, terminal;
 };
 PositionSubgoal positionSubgoal(const PolygonSet& region, double epsilon);
+/// positionSubgoal(region, ε).goal alone, by one erosion (what the search backprojects; the
+/// watched and terminal sets are needed only for the steps of a plan).
+PolygonSet positionGoal(const PolygonSet& region, double epsilon);
 
 /// The set a physical robot may reach from lift-off points `pts` (one point or a segment's
 /// two ends) within `travel`, moving in the cone of half-angle θ about the unit direction

@@ -35,8 +35,11 @@ struct Node {
   // Contact vertices from which this step succeeds (a release may end at a single point).
   std::vector<Vec2> good_vertices;
   std::optional<Box> box;  // of the 2-D preimage (kMove)
+  // kRelease: the widened lift-off sets whose union is the step's terminal region (made
+  // by planStep, for a plan's steps only).
+  std::vector<Polygon> release_widenings;
   // A backprojection whose closure does not contain the start: its closure cut, band cut,
-  // rounding and good cells are applied only when keep() keeps it (finish), since at the
+  // rounding and good cells are applied only when keepNext() keeps it (finish), since at the
   // level that finds a plan no other node is ever used, and a node dominated by its
   // closure is dropped without them.
   struct Pending {
@@ -140,7 +143,8 @@ class Search {
   void expand(int index, Phase phase, std::vector<Node>& out);
   void expandOther(int index, std::vector<Node>& out);
   void releaseNodes(int index, std::vector<Node>& out);
-  void positionNodes(int parent, int depth, const PositionSubgoal& q, std::vector<Node>& out);
+  void positionNodes(int parent, int depth, const PolygonSet& region_goal, std::vector<Node>& out);
+  PlanStep planStep(const Node& n) const;
   void forceNodes(int index, std::vector<Node>& out);
   std::vector<Segment> alongSurface(std::size_t i, bool toward,
                                    const std::vector<Segment>& contacts) const;
@@ -175,11 +179,21 @@ class Search {
   // Release widenings: whether a lift-off set's widening along a direction is free.
   std::optional<RegionProbe> free_probe_;
   std::unordered_map<std::string, bool> free_widening_;
-  bool dominated(const Node& n, const std::vector<Node>& kept) const;
+  bool dominated(const Node& n) const;
   std::optional<std::pair<PlanStatus, std::string>> invalidStartOrGoal() const;
   void firstLevel(std::vector<Node>& level);
   const Node* best(const std::vector<Node>& level) const;
-  std::vector<Node> keep(std::vector<Node> level);
+  // A level's nodes, kept lazily: the expansion keeps (dominance, finishing) each as it
+  // reaches it, in order, so at the level that finds a plan the nodes after the one that
+  // finds it are never finished. What is kept is the same as keeping them all first.
+  struct Candidates {
+    std::vector<Node> nodes;  // largest (closure) first
+    std::size_t next = 0;     // the first not yet considered
+    std::size_t first = 0;    // nodes_ index of the level's first kept node
+  };
+  static std::vector<Node> ordered(std::vector<Node> level);
+  bool keepNext(Candidates& c);
+  void expandLevel(Phase phase, Candidates& c, std::vector<Node>& out);
   std::string prunedMessage() const;
 
   const PlanningProblem& p_;
@@ -665,9 +679,8 @@ void Search::expandOther(int index, std::vector<Node>& out) {
   if (force_) releaseNodes(index, out);
   // (c) Position: Q = P ⊖ ε is watched; the predicate is certain to fire in Q ⊖ ε.
   if (position_) {
-    const PositionSubgoal q = positionSubgoal(pre, p_.position_sensing);
-    if (!q.goal.empty() && fresh(key("region", -1, {}, q.goal.area())))
-      positionNodes(index, depth, q, out);
+    const PolygonSet goal = positionGoal(pre, p_.position_sensing);
+    if (!goal.empty() && fresh(key("region", -1, {}, goal.area()))) positionNodes(index, depth, goal, out);
   }
 }
 
@@ -779,9 +792,10 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
     PlanStep proto;
     proto.stop = StopOn::kRelease;
     proto.stop_travel = kReleaseTravelFraction * scale_;
-    proto.expected_region = PolygonSet::unionOf(widened);
+    const std::size_t before = out.size();
     if (const std::optional<BackprojectionSetup> prepared = setup(term, goal, {}))
       backprojectOne(index, parent.depth + 1, *prepared, {}, proto, dirs[k], out);
+    if (out.size() > before) out.back().release_widenings = std::move(widened);
   }
 }
 
@@ -901,7 +915,7 @@ bool boxInside(const Box& a, const Box& b, double tol) {
 
 }  // namespace
 
-bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
+bool Search::dominated(const Node& n) const {
   if (n.step.action != PlanStep::Action::kMove) return false;  // 1-D nodes: by key only
   const double tol = 1e-9 * scale_;
   // A node not yet finished is tested with what contains its finished form: its closure
@@ -922,11 +936,7 @@ bool Search::dominated(const Node& n, const std::vector<Node>& kept) const {
         return false;
     return o.step.preimage.containsSet(n.step.preimage);
   };
-  for (const Node& o : nodes_)
-    if (covers(o)) return true;
-  for (const Node& o : kept)
-    if (covers(o)) return true;
-  return false;
+  return std::any_of(nodes_.begin(), nodes_.end(), covers);
 }
 
 std::optional<std::pair<PlanStatus, std::string>> Search::invalidStartOrGoal() const {
@@ -941,28 +951,44 @@ std::optional<std::pair<PlanStatus, std::string>> Search::invalidStartOrGoal() c
     return R{PlanStatus::kInvalidGoal, "a goal region can only be recognized with position sensing"};
   if (!p_.goal_is_region && !force_)
     return R{PlanStatus::kInvalidGoal, "a goal edge can only be recognized with force sensing"};
-  if (p_.goal_is_region && positionSubgoal(p_.goal.region, p_.position_sensing).goal.empty())
+  if (p_.goal_is_region && positionGoal(p_.goal.region, p_.position_sensing).empty())
     return R{PlanStatus::kInvalidGoal, "the goal region is narrower than 4ε"};
   return std::nullopt;
 }
 
-// A guarded move until the sensed position is in the subgoal's watched region.
-void Search::positionNodes(int parent, int depth, const PositionSubgoal& q, std::vector<Node>& out) {
+// A guarded move until the sensed position is in the subgoal's watched region (set, with
+// the terminal region, by planStep: only a plan's steps need them).
+void Search::positionNodes(int parent, int depth, const PolygonSet& region_goal, std::vector<Node>& out) {
   Termination term;
   term.on = StopOn::kRegion;
   Goal goal;
-  goal.region = q.goal;
+  goal.region = region_goal;
   PlanStep proto;
   proto.stop = StopOn::kRegion;
-  proto.stop_region = q.watched;
-  proto.expected_region = q.terminal;
   backprojectAll(parent, depth, term, goal, {}, proto, out);
+}
+
+// A node's step as the plan lists it: a position-region step gets its watched and terminal
+// regions, from the region it leads into (the next step's preimage, or the goal region), and
+// a release its terminal region.
+PlanStep Search::planStep(const Node& n) const {
+  PlanStep step = n.step;
+  if (step.stop == StopOn::kRegion && step.stop_region.empty()) {
+    const PolygonSet& next =
+        n.parent >= 0 ? nodes_[static_cast<std::size_t>(n.parent)].step.preimage : p_.goal.region;
+    const PositionSubgoal q = positionSubgoal(next, p_.position_sensing);
+    step.stop_region = q.watched;
+    step.expected_region = q.terminal;
+  }
+  if (step.stop == StopOn::kRelease && step.expected_region.empty())
+    step.expected_region = PolygonSet::unionOf(n.release_widenings);
+  return step;
 }
 
 // Level 1: the final step into the goal.
 void Search::firstLevel(std::vector<Node>& level) {
   if (p_.goal_is_region) {
-    positionNodes(-1, 1, positionSubgoal(p_.goal.region, p_.position_sensing), level);
+    positionNodes(-1, 1, positionGoal(p_.goal.region, p_.position_sensing), level);
     return;
   }
   for (const StopOn on : {StopOn::kStick, StopOn::kContact}) {
@@ -1010,7 +1036,7 @@ const Node* Search::best(const std::vector<Node>& level) const {
 // the per-level cap. A node is dominated when an explored step's preimage contains its
 // preimage and its contact cells: whatever a previous step could achieve with it, it
 // achieves with the other, at the same or a smaller depth (sound, not a pruning).
-std::vector<Node> Search::keep(std::vector<Node> level) {
+std::vector<Node> Search::ordered(std::vector<Node> level) {
   // A node not yet finished is ordered by its closure's area and box.
   for (Node& n : level)
     if (n.pending && n.step.action == PlanStep::Action::kMove && !n.step.preimage.empty()) {
@@ -1019,20 +1045,32 @@ std::vector<Node> Search::keep(std::vector<Node> level) {
     }
   std::stable_sort(level.begin(), level.end(),
                    [](const Node& a, const Node& b) { return a.size > b.size; });
+  return level;
+}
+
+bool Search::keepNext(Candidates& c) {
   const std::size_t cap = static_cast<std::size_t>(
       o_.beam > 0 ? std::min(o_.beam, o_.max_level_nodes) : o_.max_level_nodes);
-  std::vector<Node> kept;
-  for (Node& n : level) {
-    if (timedOut()) break;
-    if (dominated(n, kept)) continue;
-    if (n.pending && (!finish(n) || dominated(n, kept))) continue;
-    if (kept.size() >= cap) {
+  while (c.next < c.nodes.size() && !timedOut()) {
+    Node& n = c.nodes[c.next++];
+    if (dominated(n)) continue;
+    if (n.pending && (!finish(n) || dominated(n))) continue;
+    if (nodes_.size() - c.first >= cap) {
       pruned_ = true;
-      break;
+      c.next = c.nodes.size();
+      return false;
     }
-    kept.push_back(std::move(n));
+    nodes_.push_back(std::move(n));
+    return true;
   }
-  return kept;
+  return false;
+}
+
+void Search::expandLevel(Phase phase, Candidates& c, std::vector<Node>& out) {
+  for (std::size_t i = c.first; !found_ && !timedOut(); ++i) {
+    if (i == nodes_.size() && !keepNext(c)) return;
+    expand(static_cast<int>(i), phase, out);
+  }
 }
 
 std::string Search::prunedMessage() const {
@@ -1055,6 +1093,12 @@ Plan Search::run(const std::string& name) {
   };
   if (const auto bad = invalidStartOrGoal()) return finish(bad->first, bad->second);
   const auto timeout = [&] { return finish(PlanStatus::kTimeout, "the planning time budget ran out"); };
+  const auto infeasible = [&](int depth) {
+    return finish(PlanStatus::kInfeasible,
+                  "every new preimage is contained in one already explored: no plan exists "
+                  "within the action set and candidate directions up to " +
+                      std::to_string(depth) + " step(s)");
+  };
   std::vector<Node> level;
   try {
     firstLevel(level);
@@ -1066,42 +1110,35 @@ Plan Search::run(const std::string& name) {
     if (o_.progress) o_.progress(depth, level.size(), backprojections_);
     const bool cut_short = timedOut();  // a level cut short by the time budget proves nothing
     if (const Node* b = best(level)) {
-      plan.steps.push_back(b->step);
+      plan.steps.push_back(planStep(*b));
       for (int k = b->parent; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent)
-        plan.steps.push_back(nodes_[static_cast<std::size_t>(k)].step);
+        plan.steps.push_back(planStep(nodes_[static_cast<std::size_t>(k)]));
       return finish(PlanStatus::kFound, "");
     }
     if (cut_short) return timeout();
-    if (depth < max_steps_) {
-      level = keep(std::move(level));  // finishes the nodes it keeps
-    }
-    if (timedOut()) return timeout();
-    if (level.empty() || depth >= max_steps_) {
+    if (depth >= max_steps_) {
       if (pruned_) return finish(PlanStatus::kPruned, "no plan found, and nothing is proven: " + prunedMessage());
-      if (level.empty())
-        return finish(PlanStatus::kInfeasible,
-                      "every new preimage is contained in one already explored: no plan exists "
-                      "within the action set and candidate directions up to " +
-                          std::to_string(depth) + " step(s)");
+      if (level.empty()) return infeasible(depth);
       return finish(PlanStatus::kStepLimit, "no plan within " + std::to_string(max_steps_) +
                                                 " steps (proven for the action set and candidate "
                                                 "directions)");
     }
-    const std::size_t first = nodes_.size();
-    for (Node& n : level) nodes_.push_back(std::move(n));
+    Candidates c{ordered(std::move(level)), 0, nodes_.size()};
     level.clear();
     found_ = false;
-    std::vector<Subgoal> crossings;
-    deferred_ = &crossings;
-    for (std::size_t i = first; i < nodes_.size() && !found_ && !timedOut(); ++i)
-      expand(static_cast<int>(i), Phase::kVisual, level);
-    deferred_ = nullptr;
-    backprojectRoundRobin(crossings, level);
-    for (std::size_t i = first; i < nodes_.size() && !found_; ++i) {
-      if (timedOut()) return timeout();
-      expand(static_cast<int>(i), Phase::kOther, level);
+    if (vision_) {
+      std::vector<Subgoal> crossings;
+      deferred_ = &crossings;
+      expandLevel(Phase::kVisual, c, level);
+      deferred_ = nullptr;
+      backprojectRoundRobin(crossings, level);
     }
+    expandLevel(Phase::kOther, c, level);
     if (timedOut()) return timeout();
+    if (nodes_.size() == c.first) {  // nothing kept
+      if (pruned_) return finish(PlanStatus::kPruned, "no plan found, and nothing is proven: " + prunedMessage());
+      return infeasible(depth);
+    }
   }
 }
 

@@ -26,23 +26,43 @@ PolygonSet thicken(const std::vector<Segment>& segments, double half_width) {
   return PolygonSet::unionOf(rects);
 }
 
+namespace {
+
+// Exact sensing: the predicate watches Q = P ⊖ δ (δ = 1e-7 of P's box diagonal), not P
+// itself. A motion can first meet the closed set P at a boundary point from which the next
+// step fails (on the workspace bounds, at a convex corner); Q's points all lie inside P.
+PolygonSet exactSensingRegion(const PolygonSet& region) {
+  if (region.empty()) return region;
+  const Box box = region.boundingBox();
+  return region.eroded(1e-7 * (box.hi() - box.lo()).norm(), 4);
+}
+
+// The watched region's erosion radius: the 32-gon that erodes P circumscribes the disc of
+// radius ε / cos(π/32).
+double watchedRadius(double epsilon) { return epsilon / std::cos(std::numbers::pi / 32); }
+
+}  // namespace
+
 PositionSubgoal positionSubgoal(const PolygonSet& region, double epsilon) {
   if (epsilon <= 0.0) {
-    // Exact sensing: the predicate watches Q = P ⊖ δ (δ = 1e-7 of P's box diagonal), not P
-    // itself. A motion can first meet the closed set P at a boundary point from which the
-    // next step fails (on the workspace bounds, at a convex corner); Q's points all lie
-    // inside P.
-    if (region.empty()) return {region, region, region};
-    const Box box = region.boundingBox();
-    const PolygonSet q = region.eroded(1e-7 * (box.hi() - box.lo()).norm(), 4);
+    const PolygonSet q = exactSensingRegion(region);
     return {q, q, q};
   }
   PositionSubgoal q;
-  q.watched = region.eroded(epsilon / std::cos(std::numbers::pi / 32));
+  q.watched = region.eroded(watchedRadius(epsilon));
   if (q.watched.empty()) return q;
-  q.goal = q.watched.eroded(epsilon);
+  q.goal = positionGoal(region, epsilon);
   q.terminal = q.watched.dilated(epsilon);
   return q;
+}
+
+// (P ⊖ A) ⊖ D = P ⊖ (A ⊕ D). A (the watched region's 32-gon, inradius ε' = watchedRadius)
+// ⊕ the disc of radius ε lies in the aligned 32-gon of inradius ε' + ε, so eroding P once by
+// that polygon (inflated by 1e-12 against the rounding of its vertices) gives a set every
+// point of which has its whole ε-disc of sensed positions in the watched region.
+PolygonSet positionGoal(const PolygonSet& region, double epsilon) {
+  if (epsilon <= 0.0) return exactSensingRegion(region);
+  return region.eroded((watchedRadius(epsilon) + epsilon) * (1.0 + 1e-12));
 }
 
 Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double theta,
