@@ -31,7 +31,13 @@ void BM_RenderLineFrameMujoco(benchmark::State& state) {
     state.SkipWithError(("offscreen rendering unavailable: " + why).c_str());
     return;
   }
-  physics::PlanarWorld w(fig3());
+  // Arguments: rendered rows (the middle one is read), multisamples, sub-pixels per pixel.
+  physics::PlanarWorldOptions o;
+  o.image_rows = static_cast<int>(state.range(0));
+  o.samples = static_cast<int>(state.range(1));
+  o.supersample = static_cast<int>(state.range(2));
+  o.render_window = state.range(3) != 0;
+  physics::PlanarWorld w(fig3(), o);
   w.place(Vec2(0.3, 0.9));
   LineImage image;
   for (auto _ : state) {
@@ -39,7 +45,18 @@ void BM_RenderLineFrameMujoco(benchmark::State& state) {
     benchmark::DoNotOptimize(image.depth.data());
   }
 }
-BENCHMARK(BM_RenderLineFrameMujoco)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderLineFrameMujoco)
+    ->ArgNames({"rows", "samples", "supersample", "window"})
+    ->Args({9, 8, 1, 0})  // the earlier default: 9 whole rows, 8× multisampling
+    ->Args({1, 8, 1, 0})
+    ->Args({1, 4, 1, 0})
+    ->Args({1, 0, 1, 0})
+    ->Args({1, 0, 3, 0})
+    ->Args({1, 0, 5, 0})
+    ->Args({1, 0, 9, 0})
+    ->Args({1, 0, 5, 1})  // the default: the robot's columns over the static frame
+    ->Args({9, 8, 1, 1})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_RenderLineFrameModel(benchmark::State& state) {
   const LineRenderer r(fig3(), physics::defaultRobotRadius(fig3()));
@@ -60,7 +77,8 @@ void BM_ReadLineImage(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadLineImage)->Unit(benchmark::kMicrosecond);
 
-void physicsTrial(benchmark::State& state, const char* scene, const char* plan, bool rendered) {
+void physicsTrial(benchmark::State& state, const char* scene, const char* plan, bool rendered,
+                  const physics::PlanarWorldOptions& world = {}) {
   std::string why;
   if (rendered && !physics::offscreenAvailable(&why)) {
     state.SkipWithError(("offscreen rendering unavailable: " + why).c_str());
@@ -70,6 +88,7 @@ void physicsTrial(benchmark::State& state, const char* scene, const char* plan, 
   const Plan p = readPlanFile(data(plan));
   physics::PhysicsOptions o;
   o.rendered = rendered;
+  o.world = world;
   const physics::PhysicsExecutor ex(s, p, o);
   physics::PlanarWorld w = ex.makeWorld();
   std::uint64_t trial = 0;
@@ -81,6 +100,15 @@ void physicsTrial(benchmark::State& state, const char* scene, const char* plan, 
 void BM_PhysicsTrialFig3Rendered(benchmark::State& s) {
   physicsTrial(s, "fig3.yaml", "fig3_vision.json", true);
 }
+// The earlier rendering, as the baseline: 9 whole rows, 8× multisampling, every frame.
+void BM_PhysicsTrialFig3RenderedWholeFrames(benchmark::State& s) {
+  physics::PlanarWorldOptions w;
+  w.image_rows = 9;
+  w.samples = 8;
+  w.supersample = 1;
+  w.render_window = false;
+  physicsTrial(s, "fig3.yaml", "fig3_vision.json", true, w);
+}
 void BM_PhysicsTrialFig3Geometric(benchmark::State& s) {
   physicsTrial(s, "fig3.yaml", "fig3_vision.json", false);
 }
@@ -88,8 +116,50 @@ void BM_PhysicsTrialFig4Rendered(benchmark::State& s) {
   physicsTrial(s, "fig4.yaml", "fig4_vision.json", true);
 }
 BENCHMARK(BM_PhysicsTrialFig3Rendered)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_PhysicsTrialFig3RenderedWholeFrames)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_PhysicsTrialFig3Geometric)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_PhysicsTrialFig4Rendered)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+// Monte Carlo throughput of rendered fig3 trials (runPhysicsMonteCarlo: one world and EGL
+// context per TBB thread): 40 trials per iteration on `threads` threads, trials/s counted.
+// Argument 1: 1 = the default rendering, 0 = the earlier one (9 whole rows, 8× MSAA).
+void BM_PhysicsMonteCarloFig3Rendered(benchmark::State& state) {
+  std::string why;
+  if (!physics::offscreenAvailable(&why)) {
+    state.SkipWithError(("offscreen rendering unavailable: " + why).c_str());
+    return;
+  }
+  const Scene s = readSceneFile(data("fig3.yaml")).scene;
+  const Plan p = readPlanFile(data("fig3_vision.json"));
+  physics::PhysicsOptions o;
+  if (state.range(1) == 0) {
+    o.world.image_rows = 9;
+    o.world.render_window = false;
+  }
+  const physics::PhysicsExecutor ex(s, p, o);
+  MonteCarloOptions mc;
+  mc.trials = 40;
+  mc.threads = static_cast<int>(state.range(0));
+  mc.keep_paths = 0;
+  std::size_t trials = 0, ok = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    mc.seed = seed++;
+    const MonteCarloResults r = physics::runPhysicsMonteCarlo(ex, mc);
+    trials += r.trials;
+    ok += r.successes;
+  }
+  state.counters["trials_per_s"] = benchmark::Counter(double(trials), benchmark::Counter::kIsRate);
+  state.counters["success"] = benchmark::Counter(double(ok) / double(std::max<std::size_t>(trials, 1)));
+}
+BENCHMARK(BM_PhysicsMonteCarloFig3Rendered)
+    ->ArgNames({"threads", "window"})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({2, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

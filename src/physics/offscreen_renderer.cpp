@@ -58,6 +58,12 @@ const EglDisplay& eglDisplay() {
   static EglDisplay d;
   static std::once_flag once;
   std::call_once(once, [] {
+    // Mesa's llvmpipe rasterises on the thread that renders unless told otherwise (the
+    // user's LP_NUM_THREADS is kept): its own rasteriser threads save nothing on the
+    // physics worlds' small frames (a 640×480 frame takes as long on two cores) and compete
+    // with the Monte Carlo's worker threads, each of which renders its own world. Read when
+    // the display is initialised, once.
+    setenv("LP_NUM_THREADS", "0", 0);
     const char* extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     const std::string ext = extensions ? extensions : "";
     auto get_platform = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -105,10 +111,15 @@ void makeCurrent(EGLContext context) {
                      eglErrorText() + ")");
 }
 
-// MuJoCo loads its OpenGL entry points into process-wide pointers whenever it makes a
-// render context, so no thread may call through them meanwhile: every use of MuJoCo's
-// renderer (make, render, read back, free) holds this lock. Rendering is serialised across
-// threads; Mesa's rasteriser is itself multi-threaded, and physics stepping stays parallel.
+// One lock for every use of a render context (make, render, read back, free). MuJoCo 2.2
+// itself would allow renderers on several threads: it loads its OpenGL entry points into
+// process-wide pointers once per process (mjGladLoadGL keeps the result in a function-local
+// static) and keeps every other piece of state in the mjrContext and mjvScene it is given.
+// Mesa 22.3's llvmpipe does not: two threads resolving multisampled frames at once
+// (mjr_readPixels) crash inside the driver now and then (a segmentation fault in 2 of 12
+// Monte Carlo runs of 200 trials on two threads), and it rasterises one scene at a time
+// for all contexts of a screen anyway. Frames are small (the planar world renders only the
+// robot's columns), so rendering takes turns; converting the pixels does not hold it.
 std::mutex& contextMutex() {
   static std::mutex m;
   return m;
@@ -207,37 +218,57 @@ OffscreenRenderer::~OffscreenRenderer() {
 
 void OffscreenRenderer::render(const Simulation& sim, int camera, Frame& frame, bool with_depth,
                                int rows) {
+  renderColumns(sim, camera, 0, width_, frame, with_depth, rows);
+}
+
+void OffscreenRenderer::renderColumns(const Simulation& sim, int camera, int first, int count,
+                                      Frame& frame, bool with_depth, int rows) {
   const mjModel* m = sim.model();
+  if (first < 0 || count < 1 || first + count > width_)
+    throw InputError("columns " + std::to_string(first) + " to " +
+                     std::to_string(first + count - 1) + ": expected a window of 0 to " +
+                     std::to_string(width_ - 1));
   if (camera < 0 || camera >= m->ncam)
     throw InputError("camera id " + std::to_string(camera) + " is not a camera of the model (" +
                      std::to_string(m->ncam) + " cameras)");
   if (rows < 0 || rows > height_)
     throw InputError("rows " + std::to_string(rows) + ": expected 0 to " +
                      std::to_string(height_));
-  std::lock_guard<std::mutex> lock(contextMutex());
+  std::unique_lock<std::mutex> lock(contextMutex());
   makeCurrent(impl_->context);
   impl_->camera.type = mjCAMERA_FIXED;
   impl_->camera.fixedcamid = camera;
   mjv_updateScene(m, const_cast<mjData*>(sim.data()), &impl_->option, nullptr, &impl_->camera,
                   mjCAT_ALL, &impl_->scene);
-  const mjrRect viewport{0, 0, width_, height_};
+  // A window of columns is the full frame's frustum cut down to them: MuJoCo sets the
+  // frustum's half-width from the viewport's aspect ratio about frustum_center, so with the
+  // same height a viewport `count` columns wide and its centre moved to the window's gives
+  // the full frame's pixel grid, the same pixels.
+  if (count != width_)
+    for (mjvGLCamera& c : impl_->scene.camera) {
+      const float pixel = (c.frustum_top - c.frustum_bottom) / static_cast<float>(height_);
+      c.frustum_center += pixel * (static_cast<float>(first) + 0.5f * static_cast<float>(count) -
+                                   0.5f * static_cast<float>(width_));
+    }
+  const mjrRect viewport{0, 0, count, height_};
   mjr_render(viewport, &impl_->scene, &impl_->render);
   const int n = rows > 0 ? rows : height_;
   const int bottom = (height_ - n) / 2;  // OpenGL rows count from the bottom
-  const mjrRect read{0, bottom, width_, n};
-  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(n);
+  const mjrRect read{0, bottom, count, n};
+  const std::size_t pixels = static_cast<std::size_t>(count) * static_cast<std::size_t>(n);
   impl_->rgb_raw.resize(3 * pixels);
   if (with_depth) impl_->depth_raw.resize(pixels);
   mjr_readPixels(impl_->rgb_raw.data(), with_depth ? impl_->depth_raw.data() : nullptr, read,
                  &impl_->render);
-  frame.width = width_;
+  frame.width = count;
   frame.height = n;
   frame.rgb.resize(3 * pixels);
-  const std::size_t row_bytes = 3 * static_cast<std::size_t>(width_);
+  const std::size_t row_bytes = 3 * static_cast<std::size_t>(count);
   for (int v = 0; v < n; ++v)  // flip: OpenGL's first row is the bottom one
     std::copy_n(impl_->rgb_raw.data() + static_cast<std::size_t>(n - 1 - v) * row_bytes,
                 row_bytes, frame.rgb.data() + static_cast<std::size_t>(v) * row_bytes);
   releaseCurrent();
+  lock.unlock();
   frame.depth.clear();
   if (with_depth) {
     // Window depth d ∈ [0, 1] of a perspective projection with near/far planes n, f.
@@ -245,13 +276,13 @@ void OffscreenRenderer::render(const Simulation& sim, int camera, Frame& frame, 
     const double zf = m->vis.map.zfar * m->stat.extent;
     frame.depth.resize(pixels);
     for (int v = 0; v < n; ++v)
-      for (int u = 0; u < width_; ++u) {
+      for (int u = 0; u < count; ++u) {
         const double d =
-            impl_->depth_raw[static_cast<std::size_t>(n - 1 - v) * static_cast<std::size_t>(width_) +
+            impl_->depth_raw[static_cast<std::size_t>(n - 1 - v) * static_cast<std::size_t>(count) +
                              static_cast<std::size_t>(u)];
         const double z = d >= 1.0 ? std::numeric_limits<double>::infinity()
                                   : zn * zf / (zf - d * (zf - zn));
-        frame.depth[static_cast<std::size_t>(v) * static_cast<std::size_t>(width_) +
+        frame.depth[static_cast<std::size_t>(v) * static_cast<std::size_t>(count) +
                     static_cast<std::size_t>(u)] = static_cast<float>(z);
       }
   }

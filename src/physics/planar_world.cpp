@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -105,6 +106,8 @@ bool PlanarWorldOptions::isValid(std::string* why) const {
   if (!(contact_time >= 2 * timestep)) return bad("contact_time must be >= 2 timesteps");
   if (image_rows < 1 || image_rows % 2 == 0) return bad("image_rows must be odd and >= 1");
   if (samples < 0 || samples > 16) return bad("samples must be in [0, 16]");
+  if (supersample < 1 || supersample > 15 || supersample % 2 == 0)
+    return bad("supersample must be odd and in [1, 15]");
   return true;
 }
 
@@ -118,7 +121,17 @@ struct PlanarWorld::Impl {
   int robot_body = -1, camera = -1;
   std::vector<char> is_bound;  // per geom
   int pixels = 0;
+  int supersample = 1;  // sub-pixels per pixel along the row (options' value, capped)
   bool has_camera = false;
+  std::optional<Camera2D> camera2d;  // the scene's camera, as the MuJoCo camera renders it
+  // The robot's outline relative to its reference point (its shape's vertices, or P̂), and
+  // the radius about them that its geoms reach (P̂'s marker).
+  std::vector<Vec2> robot_outline;
+  double robot_reach = 0.0;
+  // The frame without the robot (nothing else moves): rendered once, then only the columns
+  // that the robot's image may cover are rendered and laid over it.
+  std::optional<LineImage> background;
+  std::vector<int> hidden_groups;  // the robot's geoms' groups while it is hidden
   std::optional<Simulation::State> saved;
 };
 
@@ -137,6 +150,14 @@ PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
   const double h = 0.1 * diagonal;  // half-height of the extrusion
   const double mu = scene.uncertainty.friction;
   const double kv = 1.0 / m.options.actuator_time;  // mass 1 kg
+  // The rendered frame: `supersample` sub-pixels per pixel, within OpenGL's smallest
+  // guaranteed renderbuffer width (16384).
+  if (scene.camera) {
+    constexpr int kMaxWidth = 16384;
+    m.supersample = std::max(1, std::min(m.options.supersample, kMaxWidth / std::max(scene.camera->pixels, 1)));
+    if (m.supersample % 2 == 0) --m.supersample;
+  }
+  const int rendered_width = scene.camera ? scene.camera->pixels * m.supersample : 16;
 
   std::ostringstream x;
   x.precision(17);
@@ -147,8 +168,8 @@ PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
     << "  <option timestep=\"" << m.options.timestep
     << "\" gravity=\"0 0 0\" cone=\"elliptic\" integrator=\"Euler\"/>\n"
     << "  <visual>\n"
-    << "    <global offwidth=\"" << (scene.camera ? std::max(scene.camera->pixels, 16) : 16)
-    << "\" offheight=\"" << std::max(m.options.image_rows, 16) << "\"/>\n"
+    << "    <global offwidth=\"" << std::max(rendered_width, 16)
+    << "\" offheight=\"" << m.options.image_rows << "\"/>\n"
     << "    <quality offsamples=\"" << m.options.samples << "\" shadowsize=\"0\"/>\n"
     << "    <headlight ambient=\"0.2 0.2 0.2\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "    <map znear=\"0.02\" zfar=\"20\"/>\n"
@@ -207,7 +228,7 @@ PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
     const double s = (-I.y() * look.x() + I.x() * look.y()) > 0 ? 1.0 : -1.0;
     const double half = 0.5 * cam.sensor().width() / cam.focalLength();  // tan of half FOV
     const double fovy =
-        2.0 * std::atan(half * m.options.image_rows / cam.sensor().pixels) * 180.0 / std::numbers::pi;
+        2.0 * std::atan(half * m.options.image_rows / rendered_width) * 180.0 / std::numbers::pi;
     x << "    <camera name=\"camera\" pos=\"" << cam.centre().x() << ' ' << cam.centre().y()
       << " 0\" xyaxes=\"" << I.x() << ' ' << I.y() << " 0 0 0 " << s << "\" fovy=\"" << fovy
       << "\"/>\n";
@@ -218,6 +239,7 @@ PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
       << "specular=\"0 0 0\" castshadow=\"false\"/>\n";
     m.pixels = cam.sensor().pixels;
     m.has_camera = true;
+    m.camera2d = cam;
   }
   for (const std::string& g : obstacle_geoms)
     x << "    <geom name=\"" << g << "\" type=\"mesh\" mesh=\"" << g
@@ -236,6 +258,9 @@ PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
   wall("bounds_top", Vec2(c.x(), hi.y() + t), Vec2(half.x() + 2 * t, t));
   const double r = m.options.robot_radius;
   const Vec2 p_hat = scene.robot.point;
+  m.robot_outline = scene.robot.isPoint() ? std::vector<Vec2>{p_hat} : scene.robot.shape;
+  if (!scene.robot.isPoint()) m.robot_outline.push_back(p_hat);
+  m.robot_reach = r;
   x << "    <body name=\"robot\" pos=\"0 0 0\">\n"
     << "      <inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1e-3 1e-3 1e-3\"/>\n"
     << "      <joint name=\"x\" type=\"slide\" axis=\"1 0 0\" damping=\"0\"/>\n"
@@ -340,34 +365,90 @@ PlanarTouch PlanarWorld::touch() const {
   return t;
 }
 
+namespace {
+
+// Pixels of `frame` (its columns `first`…, `n` sub-pixels per pixel) into image pixels from
+// `pixel`: the mean of each pixel's sub-pixels' marker coverage and grey level (the marker
+// is pure emissive red), and its middle sub-pixel's depth.
+void toLine(const Frame& frame, int n, int pixel, int count, LineImage& image) {
+  for (int k = 0; k < count; ++k) {
+    double marker = 0.0, grey = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const std::uint8_t* p = frame.pixel(k * n + j, 0);
+      const double red = p[0] / 255.0, green = p[1] / 255.0, blue = p[2] / 255.0;
+      marker += std::clamp(red - std::max(green, blue), 0.0, 1.0);
+      grey += (red + green + blue) / 3.0;
+    }
+    const auto i = static_cast<std::size_t>(pixel + k);
+    image.marker[i] = static_cast<float>(marker / n);
+    image.intensity[i] = static_cast<float>(grey / n);
+    image.depth[i] = frame.depthAt(k * n + n / 2, 0);
+  }
+}
+
+}  // namespace
+
+void PlanarWorld::hideRobot(bool hidden) {
+  Impl& m = *impl_;
+  mjModel* model = m.sim->model();
+  if (hidden) {
+    m.hidden_groups.clear();
+    for (int g = 0; g < model->ngeom; ++g)
+      if (model->geom_bodyid[g] == m.robot_body) {
+        m.hidden_groups.push_back(model->geom_group[g]);
+        model->geom_group[g] = 3;  // not rendered (mjvOption's default geomgroup)
+      }
+    return;
+  }
+  std::size_t k = 0;
+  for (int g = 0; g < model->ngeom; ++g)
+    if (model->geom_bodyid[g] == m.robot_body) model->geom_group[g] = m.hidden_groups[k++];
+}
+
+std::optional<std::pair<int, int>> PlanarWorld::robotColumns() const {
+  const Impl& m = *impl_;
+  const Camera2D& cam = *m.camera2d;
+  const Vec2 q = position();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vec2& v : m.robot_outline) {
+    const Vec2 X = q + v;
+    const double depth = cam.depth(X);
+    // Near or behind the camera: its image is not bounded by its points' (render it all).
+    if (!(depth > 4.0 * m.robot_reach)) return std::nullopt;
+    const double u = cam.toPixel(cam.focalLength() * cam.toLocal(X).x() / depth);
+    const double reach = m.robot_reach * cam.focalLength() / (depth - m.robot_reach) /
+                         cam.sensor().pixel_width;
+    lo = std::min(lo, u - reach);
+    hi = std::max(hi, u + reach);
+  }
+  // Two pixels of margin: a pixel is rendered whole wherever the robot covers a sub-pixel.
+  const int first = std::max(0, static_cast<int>(std::floor(lo)) - 2);
+  const int last = std::min(m.pixels - 1, static_cast<int>(std::ceil(hi)) + 2);
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return std::nullopt;
+  return std::make_pair(std::min(first, m.pixels - 1), std::max(last, std::min(first, m.pixels - 1)));
+}
+
 void PlanarWorld::renderLine(LineImage& image, bool with_robot) {
   Impl& m = *impl_;
   if (!m.has_camera) throw InputError("the physics world's scene has no camera to render");
+  const int n = m.supersample;
   if (!m.renderer)
-    m.renderer = std::make_unique<OffscreenRenderer>(*m.sim, m.pixels, m.options.image_rows);
-  mjModel* model = m.sim->model();
-  std::vector<int> hidden;
-  if (!with_robot)
-    for (int g = 0; g < model->ngeom; ++g)
-      if (model->geom_bodyid[g] == m.robot_body) {
-        hidden.push_back(model->geom_group[g]);
-        model->geom_group[g] = 3;  // not rendered (mjvOption's default geomgroup)
-      }
-  m.renderer->render(*m.sim, m.camera, m.frame, true, 1);
-  if (!with_robot) {
-    std::size_t k = 0;
-    for (int g = 0; g < model->ngeom; ++g)
-      if (model->geom_bodyid[g] == m.robot_body) model->geom_group[g] = hidden[k++];
+    m.renderer = std::make_unique<OffscreenRenderer>(*m.sim, m.pixels * n, m.options.image_rows);
+  if (!m.background) {
+    hideRobot(true);
+    m.renderer->render(*m.sim, m.camera, m.frame, true, 1);
+    hideRobot(false);
+    m.background.emplace();
+    m.background->resize(m.pixels);
+    toLine(m.frame, n, 0, m.pixels, *m.background);
   }
-  image.resize(m.pixels);
-  for (int u = 0; u < m.pixels; ++u) {
-    const std::uint8_t* p = m.frame.pixel(u, 0);
-    const double red = p[0] / 255.0, green = p[1] / 255.0, blue = p[2] / 255.0;
-    const auto i = static_cast<std::size_t>(u);
-    image.marker[i] = static_cast<float>(std::clamp(red - std::max(green, blue), 0.0, 1.0));
-    image.intensity[i] = static_cast<float>((red + green + blue) / 3.0);
-    image.depth[i] = m.frame.depthAt(u, 0);
-  }
+  image = *m.background;
+  if (!with_robot) return;
+  const auto columns = m.options.render_window ? robotColumns() : std::nullopt;
+  const int first = columns ? columns->first : 0;
+  const int count = columns ? columns->second - columns->first + 1 : m.pixels;
+  m.renderer->renderColumns(*m.sim, m.camera, first * n, count * n, m.frame, true, 1);
+  toLine(m.frame, n, first, count, image);
 }
 
 }  // namespace viscon::physics

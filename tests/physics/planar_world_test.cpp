@@ -306,6 +306,63 @@ TEST(LinePipeline, MujocoRendererAgreesWithProjection) {
   }
 }
 
+// A frame that renders only the robot's columns over the frame without the robot is the
+// whole frame (the reference: every column rendered), pixel for pixel up to a sub-pixel
+// flipped at the marker's rim, and gives the same reading.
+TEST(LinePipeline, WindowedFramesAreWholeFrames) {
+  std::string why;
+  if (!offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;
+  for (const char* name : {"fig3.yaml", "fig4.yaml"}) {
+    const Scene s = readSceneFile(examples() + "/" + name).scene;
+    const Camera2D cam = sceneCamera(s);
+    PlanarWorldOptions whole_options;
+    whole_options.render_window = false;
+    PlanarWorld windowed(s), whole(s, whole_options);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> ux(s.bounds.xmin, s.bounds.xmax),
+        uy(s.bounds.ymin, s.bounds.ymax);
+    int compared = 0, marked = 0, narrow = 0;
+    double worst_pixel = 0.0;
+    while (compared < 300) {
+      const Vec2 q(ux(rng), uy(rng));
+      if (!cam.inFieldOfView(q + s.robot.point)) continue;
+      windowed.place(q);
+      windowed.step(1);
+      if (windowed.touch().obstacle || windowed.touch().bounds) continue;
+      whole.place(q);
+      ++compared;
+      if (const auto c = windowed.robotColumns(); c && c->second - c->first < 32) ++narrow;
+      LineImage a, b;
+      windowed.renderLine(a);
+      whole.renderLine(b);
+      ASSERT_EQ(a.pixels(), b.pixels());
+      int differing = 0;
+      for (int u = 0; u < a.pixels(); ++u) {
+        const double d = std::max({std::abs(a.marker[u] - b.marker[u]),
+                                   std::abs(a.intensity[u] - b.intensity[u])});
+        worst_pixel = std::max(worst_pixel, d);
+        if (d > 1e-6) ++differing;
+        if (std::isfinite(b.depth[u])) EXPECT_NEAR(a.depth[u], b.depth[u], 1e-4 * b.depth[u]);
+        else EXPECT_FALSE(std::isfinite(a.depth[u])) << u;
+      }
+      EXPECT_LE(differing, 2) << name << " at " << q.transpose();
+      const LineReading ra = readLineImage(cam, a), rb = readLineImage(cam, b);
+      ASSERT_EQ(ra.marker_px.has_value(), rb.marker_px.has_value()) << name << " at " << q.transpose();
+      if (rb.marker_px) {
+        ++marked;
+        EXPECT_NEAR(*ra.marker_px, *rb.marker_px, 0.02) << name << " at " << q.transpose();
+      }
+      ASSERT_EQ(ra.edges.size(), rb.edges.size()) << name << " at " << q.transpose();
+      for (std::size_t i = 0; i < ra.edges.size(); ++i)
+        EXPECT_NEAR(ra.edges[i].px, rb.edges[i].px, 0.02) << i;
+    }
+    std::printf("%s: %d frames compared, P̂ seen in %d, window under 32 px in %d; largest pixel "
+                "difference %.3f\n", name, compared, marked, narrow, worst_pixel);
+    EXPECT_GT(marked, compared / 2);
+    EXPECT_GT(narrow, compared / 2);  // the window is what was rendered, not the frame
+  }
+}
+
 TEST(LinePipeline, MujocoAndModelImagesShowTheSameStructure) {
   std::string why;
   if (!offscreenAvailable(&why)) GTEST_SKIP() << "offscreen rendering unavailable: " << why;

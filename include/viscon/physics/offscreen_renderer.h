@@ -38,7 +38,8 @@ struct Frame {
 
 /// Renders the cameras of one Simulation offscreen. Owns its EGL context and MuJoCo render
 /// context; use it from one thread at a time (it makes its context current on that thread
-/// in every call). The model's offscreen buffer must be at least width × height
+/// in every call). Renderers on different threads take turns (one process-wide lock,
+/// held while a frame is rendered and read back: docs/simulation.md). The model's offscreen buffer must be at least width × height
 /// (MJCF `<visual><global offwidth offheight/>`).
 class OffscreenRenderer {
  public:
@@ -55,6 +56,11 @@ class OffscreenRenderer {
   /// the model's multisampling (MJCF `offsamples`).
   void render(const Simulation& sim, int camera, Frame& frame, bool with_depth = false,
               int rows = 0);
+  /// The same for the `count` columns from `first` only (the frame is then count wide):
+  /// the full frame's pixels there, at the cost of rendering the window alone. Throws
+  /// InputError for a window outside the frame.
+  void renderColumns(const Simulation& sim, int camera, int first, int count, Frame& frame,
+                     bool with_depth = false, int rows = 0);
 
   int width() const { return width_; }
   int height() const { return height_; }

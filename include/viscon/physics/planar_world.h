@@ -29,8 +29,18 @@ struct PlanarWorldOptions {
   double timestep = 5e-4;       ///< MuJoCo step, s
   double actuator_time = 2e-3;  ///< m / k_v of the damper, s (≥ 4 timesteps)
   double contact_time = 1e-3;   ///< contact stiffness: MuJoCo solref time constant, s
-  int image_rows = 9;           ///< rendered rows; the middle one is read (odd)
-  int samples = 8;              ///< multisampling of the offscreen buffer
+  /// Rendered rows; the middle one is read (odd). One row suffices: the camera's optical
+  /// axis lies in the plane, so the middle row of a taller frame is the same pixels.
+  int image_rows = 1;
+  /// Antialiasing along the row by supersampling: each pixel rendered as `supersample`
+  /// sub-pixels side by side (a frame that many times as wide), their colours averaged and
+  /// the middle one's depth kept (odd, 1 to 15; capped so that the frame stays within 16384
+  /// pixels). 1: none. An alternative to `samples` for comparisons (docs/simulation.md).
+  int supersample = 1;
+  int samples = 8;  ///< multisampling of the offscreen buffer (MSAA), 0 to 16
+  /// True: a frame renders only the columns the robot's image can cover, over the frame
+  /// without the robot (PlanarWorld::renderLine); false: every frame whole (the reference).
+  bool render_window = true;
   bool isValid(std::string* why = nullptr) const;
 };
 
@@ -74,11 +84,19 @@ class PlanarWorld final : public ExecutionWorld {
   /// coverage: the marker is pure emissive red, everything else grey). Throws InputError
   /// when the scene has no camera or rendering is unavailable (offscreenAvailable()).
   /// `with_robot` false hides the robot (and its marker) for this frame.
+  /// The frame without the robot is rendered once (nothing else moves); a frame with it
+  /// renders only the columns its image can cover (robotColumns()) over that one: the
+  /// same pixels as a whole frame, at a fraction of the cost.
   void renderLine(LineImage& image, bool with_robot = true);
+  /// The pixels [first, last] that hold every pixel the robot's image covers (its outline's
+  /// images widened by the marker's radius, and two pixels); nullopt when the robot is too
+  /// near the camera (or behind it) for that bound: the whole frame is rendered then.
+  std::optional<std::pair<int, int>> robotColumns() const;
 
   struct Impl;
 
  private:
+  void hideRobot(bool hidden);
   std::unique_ptr<Impl> impl_;
 };
 
