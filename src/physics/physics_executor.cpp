@@ -496,9 +496,13 @@ TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std
   LineImage image;
   const bool rendered = m.options.rendered && m.camera.has_value();
   double exposure = 0.0;  // of the last frame read
+  // A frame with the robot is read for P̂ alone; the edges come from the frame without it.
+  LineReadingOptions marker_only;
+  marker_only.edges = false;
   const auto measure = [&](bool with_robot) {
     exposure = w.senseLine(image, with_robot);
-    return readLineImage(*model_camera, image);
+    return with_robot ? readLineImage(*model_camera, image, marker_only)
+                      : readLineImage(*model_camera, image);
   };
   bool features_measured = false;
   LineReading empty;  // the frame without the robot

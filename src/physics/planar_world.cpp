@@ -170,7 +170,10 @@ PlanarWorld::PlanarWorld(const Scene& scene, const PlanarWorldOptions& options)
     << "  <visual>\n"
     << "    <global offwidth=\"" << std::max(rendered_width, 16)
     << "\" offheight=\"" << m.options.image_rows << "\"/>\n"
-    << "    <quality offsamples=\"" << m.options.samples << "\" shadowsize=\"0\"/>\n"
+    // The marker sphere is about a pixel wide: 12 × 6 facets instead of MuJoCo's 28 × 16
+    // draw its image as well (the agreement tests) with a sixth of the triangles.
+    << "    <quality offsamples=\"" << m.options.samples
+    << "\" shadowsize=\"0\" numslices=\"12\" numstacks=\"6\"/>\n"
     << "    <headlight ambient=\"0.2 0.2 0.2\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "    <map znear=\"0.02\" zfar=\"20\"/>\n"
     << "  </visual>\n"

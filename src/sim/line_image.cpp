@@ -120,6 +120,7 @@ LineReading readLineImage(const Camera2D& camera, const LineImage& image,
   }
   r.marker_coverage = sum;
   if (sum >= 0.25 && !at_end) r.marker_px = moment / sum;
+  if (!options.edges) return r;
   // A pixel next to the marker may hold a sliver of it below the threshold: do not read
   // edges there either.
   for (int i = 0; i < n; ++i)

@@ -203,6 +203,14 @@ TEST(LineImage, TheMarkerIsTheCoverageWeightedCentroidWhenItIsWhole) {
   EXPECT_NEAR(*r.marker_px, (100 * 0.5 + 101 + 102 + 103 * 0.25) / 2.75, 1e-9);
   EXPECT_NEAR(r.marker_coverage, 2.75, 1e-9);
   ASSERT_EQ(r.edges.size(), 1u);  // the jump at 300; none at the marker
+  // Read for the marker alone: the same centroid and coverage, no edges.
+  LineReadingOptions marker_only;
+  marker_only.edges = false;
+  const LineReading m = readLineImage(cam, img, marker_only);
+  ASSERT_TRUE(m.marker_px.has_value());
+  EXPECT_NEAR(*m.marker_px, (100 * 0.5 + 101 + 102 + 103 * 0.25) / 2.75, 1e-9);
+  EXPECT_NEAR(m.marker_coverage, 2.75, 1e-9);
+  EXPECT_TRUE(m.edges.empty());
   // Touching the image's end, or covering less than a quarter of a pixel: no image of P̂.
   img.marker[0] = 0.5f;
   EXPECT_FALSE(readLineImage(cam, img).marker_px.has_value());

@@ -64,6 +64,8 @@ struct LineReadingOptions {
   /// A run of hit points is one face while every point lies within this many metres per
   /// metre of depth of the line through the run's ends (split-and-merge).
   double line_tolerance = 2e-4;
+  /// False: the marker only (LineReading::edges left empty), for frames read for P̂ alone.
+  bool edges = true;
 };
 
 /// The extraction: the marker centroid; hit points from depth (Camera2D::unprojectAtDepth);
