@@ -4,7 +4,6 @@
 #include <mujoco/mujoco.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -936,59 +935,28 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
                                        const MonteCarloOptions& options,
                                        const WorldFactory& make, const std::string& world_name,
                                        const StepEndHook& on_step_end) {
-  std::string why;
-  if (!options.isValid(&why)) throw InputError("Monte Carlo options: " + why);
-  MonteCarloResults r;
+  tbb::enumerable_thread_specific<std::unique_ptr<ExecutionWorld>> worlds;
+  const std::size_t chunk = std::min<std::size_t>(16, options.trials / 20 + 1);
+  const auto run = [&](std::size_t i) {
+    auto& world = worlds.local();
+    if (!world) world = make();
+    const bool kept = i < options.keep_paths;
+    return executor.runTrial(*world, options.seed, i, kept, kept && options.keep_traces,
+                             kept && on_step_end ? &on_step_end : nullptr);
+  };
+  std::vector<TrialPath> paths;
+  std::vector<TrialTrace> traces;
+  const auto keep = [&](std::size_t i, TrialResult& t) {
+    if (i >= options.keep_paths) return;
+    paths.push_back({i, t.success, std::move(t.path)});
+    if (options.keep_traces) traces.push_back({i, t.success, std::move(t.trace)});
+  };
+  MonteCarloResults r = runTrials(options, chunk, run, keep);
+  r.paths = std::move(paths);
+  r.traces = std::move(traces);
   r.world = world_name;
   r.scene = executor.model().scene().name;
-  r.trials = options.trials;
-  r.seed = options.seed;
   r.inflate = executor.options().inflate;
-  tbb::task_arena arena(monteCarloThreads(options.threads));
-  r.threads = arena.max_concurrency();
-  std::size_t n = options.trials;
-  // One chunk's results at a time: memory does not grow with the number of trials.
-  std::vector<TrialResult> results;
-  tbb::enumerable_thread_specific<std::unique_ptr<ExecutionWorld>> worlds;
-  const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(16, n / 20 + 1));
-  const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t first = 0; first < n; first += chunk) {
-    const std::size_t last = std::min(n, first + chunk);
-    results.assign(last - first, TrialResult{});
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          auto& world = worlds.local();
-                          if (!world) world = make();
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            const bool kept = i < options.keep_paths;
-                            results[i - first] = executor.runTrial(
-                                *world, options.seed, i, kept, kept && options.keep_traces,
-                                kept && on_step_end ? &on_step_end : nullptr);
-                          }
-                        });
-    });
-    for (std::size_t i = first; i < last; ++i) {
-      TrialResult& t = results[i - first];
-      if (i < options.keep_paths) r.paths.push_back({i, t.success, std::move(t.path)});
-      if (i < options.keep_paths && options.keep_traces)
-        r.traces.push_back({i, t.success, std::move(t.trace)});
-      if (t.success) {
-        ++r.successes;
-        continue;
-      }
-      r.failures.push_back({i, t.step, t.reason, t.point, t.sensed, std::move(t.detail)});
-    }
-    if (options.progress) options.progress(last, n);
-    if (last < n && options.stop && options.stop()) {
-      r.interrupted = true;
-      r.trials = n = last;
-    }
-  }
-  r.wall_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  r.ms_per_trial = r.wall_ms / static_cast<double>(n);
-  VISCON_CHECK(r.trials - r.successes == r.failures.size(), "a trial neither succeeded nor failed");
   return r;
 }
 

@@ -52,36 +52,35 @@ int monteCarloThreads(int requested) {
   return requested > 0 ? std::min(requested, cores) : cores;
 }
 
-MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOptions& options) {
+MonteCarloResults runTrials(const MonteCarloOptions& options, std::size_t chunk,
+                            const TrialRunner& run, const TrialKeeper& keep) {
   std::string why;
   if (!options.isValid(&why)) throw InputError("Monte Carlo options: " + why);
   MonteCarloResults r;
-  r.scene = executor.scene().name;
   r.trials = options.trials;
   r.seed = options.seed;
-  r.inflate = executor.options().inflate;
   // TBB runs no more workers than its concurrency limit, whatever an arena asks for.
   tbb::task_arena arena(monteCarloThreads(options.threads));
   r.threads = arena.max_concurrency();
-
   // Chunks keep the memory per chunk bounded and let progress be reported, and a stop
   // request seen, from this thread.
   std::size_t n = options.trials;
-  const std::size_t chunk = std::clamp<std::size_t>(n / 200, 256, 4096);
+  chunk = std::max<std::size_t>(chunk, 1);
   std::vector<TrialResult> results;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t first = 0; first < n; first += chunk) {
     const std::size_t last = std::min(n, first + chunk);
     results.assign(last - first, TrialResult{});
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last),
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
                         [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t i = range.begin(); i != range.end(); ++i)
-                            results[i - first] = executor.runTrial(options.seed, i);
+                            results[i - first] = run(i);
                         });
     });
     for (std::size_t i = first; i < last; ++i) {
       TrialResult& t = results[i - first];
+      if (keep) keep(i, t);
       if (t.success) {
         ++r.successes;
         continue;
@@ -98,6 +97,17 @@ MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOption
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.ms_per_trial = r.wall_ms / static_cast<double>(n);
   VISCON_CHECK(r.trials - r.successes == r.failures.size(), "a trial neither succeeded nor failed");
+  return r;
+}
+
+MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOptions& options) {
+  const std::size_t chunk = std::clamp<std::size_t>(options.trials / 200, 256, 4096);
+  MonteCarloResults r = runTrials(options, chunk, [&](std::size_t i) {
+    return executor.runTrial(options.seed, i);
+  });
+  r.scene = executor.scene().name;
+  r.inflate = executor.options().inflate;
+  const std::size_t n = r.trials;
 
   // Trajectories for pictures: replay the chosen trials with recording on.
   const auto failed = [&](std::size_t i) {

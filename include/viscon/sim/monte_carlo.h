@@ -91,4 +91,21 @@ int monteCarloThreads(int requested);
 /// seed whatever the thread count. Throws InputError on invalid options.
 MonteCarloResults runMonteCarlo(const Executor& executor, const MonteCarloOptions& options);
 
+/// Runs trial `trial` of the run; called on a worker thread (a world kept per thread may
+/// be looked up there), at most once per trial.
+using TrialRunner = std::function<TrialResult(std::size_t trial)>;
+/// Takes what it keeps of trial `trial`'s result (its path or trace) before the result is
+/// counted; called on the calling thread, in trial order. May be empty.
+using TrialKeeper = std::function<void(std::size_t trial, TrialResult& result)>;
+
+/// The Monte Carlo driver of every world: options.trials trials in chunks of `chunk` over an
+/// arena of monteCarloThreads(options.threads) TBB threads, each trial's result depending on
+/// its index alone (so on the seed, not on the threads); per chunk, on the calling thread,
+/// the results counted in trial order (successes, failures with their detail), progress
+/// reported and options.stop asked. Fills trials, successes, failures, threads,
+/// interrupted, wall_ms and ms_per_trial; the caller names the world, scene, seed and
+/// inflation. Throws InputError on invalid options.
+MonteCarloResults runTrials(const MonteCarloOptions& options, std::size_t chunk,
+                            const TrialRunner& run, const TrialKeeper& keep = {});
+
 }  // namespace viscon
