@@ -60,8 +60,13 @@ std::vector<Vec2> roundRing(const Polygon& ring, bool reverse);
 
 }  // namespace cg
 
+class EdgeGrid;  // the set's ring edges in a uniform grid (cgal_polygon_set.cpp)
+
 struct PolygonSet::Impl {
   cg::Set set;
+  // Made on first use by the queries that walk the set's edges (the set never changes);
+  // like the rest of the set, read by one thread at a time.
+  mutable std::shared_ptr<const EdgeGrid> edge_grid;
 };
 
 inline PolygonSet wrap(cg::Set&& set) {

@@ -106,8 +106,7 @@ SegmentIntersection intersectSegments(const Vec2& a0, const Vec2& a1, const Vec2
 namespace {
 
 std::vector<cg::PolygonWithHoles> pieces(const cg::Set& set) {
-  std::vector<cg::PolygonWithHoles> out;
-  out.reserve(set.number_of_polygons_with_holes());
+  std::vector<cg::PolygonWithHoles> out;  // (counting them first would be a second scan)
   set.polygons_with_holes(std::back_inserter(out));
   return out;
 }
@@ -240,8 +239,6 @@ Containment PolygonSet::locate(const Vec2& p) const {
   }
 }
 
-namespace {
-
 struct RingEdge {
   cg::Point a, b;
   CGAL::Bbox_2 box;
@@ -327,6 +324,13 @@ class EdgeGrid {
   mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t query_ = 0;
 };
+
+namespace {
+
+const EdgeGrid& edgeGridOf(const PolygonSet::Impl& impl) {
+  if (!impl.edge_grid) impl.edge_grid = std::make_shared<const EdgeGrid>(ringEdges(impl.set));
+  return *impl.edge_grid;
+}
 
 // Where each point lies with respect to the closed set (CGAL's convention: positive inside,
 // on the oriented boundary, negative outside). Many points are located in one sweep over the
@@ -436,7 +440,7 @@ std::vector<std::pair<Vec2, Vec2>> PolygonSet::clipSegment(const Vec2& a, const 
   std::vector<std::pair<Vec2, Vec2>> out;
   if (a == b || impl_->set.is_empty()) return out;
   const cg::Point pa = cg::toCgal(a), pb = cg::toCgal(b);
-  const EdgeGrid grid(ringEdges(impl_->set));
+  const EdgeGrid& grid = edgeGridOf(*impl_);
   const std::vector<cg::Point> cuts = segmentCuts(grid, pa, pb);
   std::vector<cg::Point> mids;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) mids.push_back(CGAL::midpoint(cuts[k], cuts[k + 1]));
@@ -497,13 +501,13 @@ std::vector<Containment> PolygonSet::locateAll(std::span<const Vec2> points) con
 
 SegmentPlacement PolygonSet::classifySegment(const Vec2& a, const Vec2& b) const {
   const std::pair<Vec2, Vec2> one{a, b};
-  return placeSegments(impl_->set, EdgeGrid(ringEdges(impl_->set)), {&one, 1}).front();
+  return placeSegments(impl_->set, edgeGridOf(*impl_), {&one, 1}).front();
 }
 
 std::vector<SegmentPlacement> PolygonSet::classifySegments(
     std::span<const std::pair<Vec2, Vec2>> segments) const {
   if (segments.empty()) return {};
-  return placeSegments(impl_->set, EdgeGrid(ringEdges(impl_->set)), segments);
+  return placeSegments(impl_->set, edgeGridOf(*impl_), segments);
 }
 
 namespace {
@@ -583,7 +587,7 @@ std::optional<bool> insideByParity(const EdgeGrid& grid, const cg::Point& p) {
 std::vector<char> PolygonSet::containsConvex(std::span<const Polygon* const> convex) const {
   std::vector<char> out(convex.size(), 0);
   if (convex.empty() || impl_->set.is_empty()) return out;
-  const EdgeGrid grid(ringEdges(impl_->set));
+  const EdgeGrid& grid = edgeGridOf(*impl_);
   // A polygon that no boundary edge meets in its interior lies wholly inside or wholly
   // outside the set, and an interior point of it (on no edge) says which.
   std::vector<std::size_t> unmet;
@@ -626,7 +630,7 @@ bool PolygonSet::containsSet(const PolygonSet& other) const {
   if (impl_->set.is_empty()) return false;
   // A vertex of `other` strictly outside this set answers no without the difference: each
   // by the exact parity of this set's edges right of it (a vertex on an edge says nothing).
-  const EdgeGrid grid(ringEdges(impl_->set));
+  const EdgeGrid& grid = edgeGridOf(*impl_);
   for (const cg::PolygonWithHoles& p : pieces(other.impl_->set))
     for (auto v = p.outer_boundary().vertices_begin(); v != p.outer_boundary().vertices_end(); ++v)
       if (insideByParity(grid, *v) == std::optional<bool>(false)) return false;

@@ -163,6 +163,11 @@ class Search {
     std::vector<Vec2> points;
   };
   bool subsumed(const std::string& kind, const Goal& goal);
+  // Position subgoals: the preimages whose subgoal was backprojected (in level order, so at
+  // the same or a smaller depth). One contained in them has a subgoal contained in theirs
+  // (erosion is monotone), whose backprojections theirs contain: skipped (sound).
+  std::vector<std::size_t> region_parents_;  // nodes_ indices
+  bool regionSubsumed(int index);
   struct ReleaseCandidate {
     std::size_t direction;  // index into the directions
     Segment piece;          // a contact piece, or the point piece.a when `vertex`
@@ -678,7 +683,7 @@ void Search::expandOther(int index, std::vector<Node>& out) {
   if (force_) forceNodes(index, out);
   if (force_) releaseNodes(index, out);
   // (c) Position: Q = P ⊖ ε is watched; the predicate is certain to fire in Q ⊖ ε.
-  if (position_) {
+  if (position_ && !regionSubsumed(index)) {
     const PolygonSet goal = positionGoal(pre, p_.position_sensing);
     if (!goal.empty() && fresh(key("region", -1, {}, goal.area()))) positionNodes(index, depth, goal, out);
   }
@@ -914,6 +919,19 @@ bool boxInside(const Box& a, const Box& b, double tol) {
 }
 
 }  // namespace
+
+bool Search::regionSubsumed(int index) {
+  const Node& n = nodes_[static_cast<std::size_t>(index)];
+  const double tol = 1e-9 * scale_;
+  const auto covers = [&](std::size_t k) {
+    const Node& o = nodes_[k];
+    return o.size >= n.size && o.box && n.box && boxInside(*n.box, *o.box, tol) &&
+           o.step.preimage.containsSet(n.step.preimage);
+  };
+  if (std::any_of(region_parents_.begin(), region_parents_.end(), covers)) return true;
+  region_parents_.push_back(static_cast<std::size_t>(index));
+  return false;
+}
 
 bool Search::dominated(const Node& n) const {
   if (n.step.action != PlanStep::Action::kMove) return false;  // 1-D nodes: by key only
