@@ -54,7 +54,8 @@ BENCHMARK(BM_RenderLineFrameMujoco)
     ->Args({1, 0, 3, 0})
     ->Args({1, 0, 5, 0})
     ->Args({1, 0, 9, 0})
-    ->Args({1, 0, 5, 1})  // the default: the robot's columns over the static frame
+    ->Args({1, 8, 1, 1})  // the default: one row, 8× MSAA, the robot's columns only
+    ->Args({1, 0, 5, 1})
     ->Args({9, 8, 1, 1})
     ->Unit(benchmark::kMillisecond);
 
@@ -121,8 +122,9 @@ BENCHMARK(BM_PhysicsTrialFig3Geometric)->Unit(benchmark::kMillisecond)->Iteratio
 BENCHMARK(BM_PhysicsTrialFig4Rendered)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 // Monte Carlo throughput of rendered fig3 trials (runPhysicsMonteCarlo: one world and EGL
-// context per TBB thread): 40 trials per iteration on `threads` threads, trials/s counted.
-// Argument 1: 1 = the default rendering, 0 = the earlier one (9 whole rows, 8× MSAA).
+// context per TBB thread, made in the run: about a second of set-up), `trials` per
+// iteration on `threads` threads, trials/s counted. `window` 1: the default rendering, 0:
+// the earlier one (9 whole rows, 8× MSAA).
 void BM_PhysicsMonteCarloFig3Rendered(benchmark::State& state) {
   std::string why;
   if (!physics::offscreenAvailable(&why)) {
@@ -138,7 +140,7 @@ void BM_PhysicsMonteCarloFig3Rendered(benchmark::State& state) {
   }
   const physics::PhysicsExecutor ex(s, p, o);
   MonteCarloOptions mc;
-  mc.trials = 40;
+  mc.trials = static_cast<std::size_t>(state.range(2));
   mc.threads = static_cast<int>(state.range(0));
   mc.keep_paths = 0;
   std::size_t trials = 0, ok = 0;
@@ -153,10 +155,10 @@ void BM_PhysicsMonteCarloFig3Rendered(benchmark::State& state) {
   state.counters["success"] = benchmark::Counter(double(ok) / double(std::max<std::size_t>(trials, 1)));
 }
 BENCHMARK(BM_PhysicsMonteCarloFig3Rendered)
-    ->ArgNames({"threads", "window"})
-    ->Args({1, 1})
-    ->Args({2, 1})
-    ->Args({2, 0})
+    ->ArgNames({"threads", "window", "trials"})
+    ->Args({1, 1, 200})
+    ->Args({2, 1, 200})
+    ->Args({2, 0, 20})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
