@@ -659,6 +659,16 @@ std::vector<PolygonWithHoles> PolygonSet::polygons() const {
   return out;
 }
 
+Box PolygonSet::enclosingBox() const {
+  if (empty()) throw InputError("bounding box of an empty polygon set: expected a non-empty set");
+  std::optional<CGAL::Bbox_2> box;
+  for (const cg::PolygonWithHoles& p : pieces(impl_->set)) {
+    const CGAL::Bbox_2 b = p.outer_boundary().bbox();  // holes lie inside their outer ring
+    box = box ? *box + b : b;
+  }
+  return Box(Vec2(box->xmin(), box->ymin()), Vec2(box->xmax(), box->ymax()));
+}
+
 Box PolygonSet::boundingBox() const {
   if (empty()) throw InputError("bounding box of an empty polygon set: expected a non-empty set");
   std::vector<Vec2> points;

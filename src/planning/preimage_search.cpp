@@ -1059,7 +1059,7 @@ std::vector<Node> Search::ordered(std::vector<Node> level) {
   for (Node& n : level)
     if (n.pending && n.step.action == PlanStep::Action::kMove && !n.step.preimage.empty()) {
       n.size = n.step.preimage.area();
-      n.box = n.step.preimage.boundingBox();
+      n.box = n.step.preimage.enclosingBox();  // no exact evaluation of the closure
     }
   std::stable_sort(level.begin(), level.end(),
                    [](const Node& a, const Node& b) { return a.size > b.size; });

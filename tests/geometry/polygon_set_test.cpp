@@ -513,5 +513,60 @@ TEST(PolygonWithHoles, AreaContainmentAndValidation) {
       ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("hole 1")));
 }
 
+// containsSet's early answer (a vertex strictly outside) decides each vertex by exact edge
+// parity; vertices on the container's boundary — on a horizontal edge, at a local top or
+// bottom vertex, at a container vertex — must not count as outside. The oracle is the
+// difference.
+TEST(PolygonSet, ContainsSetWithVerticesOnTheBoundary) {
+  const PolygonSet box(Polygon::rectangle(Box(Vec2(0, 0), Vec2(4, 4))));
+  const PolygonSet diamond(Polygon({{2, 0}, {4, 2}, {2, 4}, {0, 2}}));
+  const std::vector<Polygon> inner{
+      Polygon({{1, 1}, {3, 1}, {2, 4}}),             // apex on the top edge
+      Polygon({{1, 0}, {3, 0}, {2, 3}}),             // base on the bottom edge
+      Polygon({{0, 0}, {2, 1}, {1, 2}}),             // a vertex at the box's corner
+      Polygon({{0, 4}, {1, 3}, {4, 4}}),             // two vertices on the top edge's ends
+      Polygon({{1, 1}, {3, 1}, {2, 4.000001}}),      // apex just above
+      Polygon({{2, 0}, {3, 1}, {2, 2}, {1, 1}}),     // the diamond's bottom vertex
+      Polygon({{1.9, 0.1}, {2, -1e-9}, {2.1, 0.1}}),  // just below the diamond's bottom
+  };
+  for (const PolygonSet& outer : {box, diamond})
+    for (std::size_t i = 0; i < inner.size(); ++i) {
+      const PolygonSet p(inner[i]);
+      EXPECT_EQ(outer.containsSet(p), p.difference(outer).empty()) << "polygon " << i;
+    }
+  EXPECT_TRUE(box.containsSet(PolygonSet(inner[0])));
+  EXPECT_FALSE(box.containsSet(PolygonSet(inner[4])));
+  EXPECT_TRUE(diamond.containsSet(PolygonSet(inner[5])));
+  EXPECT_FALSE(diamond.containsSet(PolygonSet(inner[6])));
+}
+
+// enclosingBox: the vertices' interval enclosures contain the exact box, a few ulps at most
+// beyond the rounded one; for vertices that are doubles it is the bounding box itself.
+TEST(PolygonSet, EnclosingBoxContainsTheExactBox) {
+  const PolygonSet square(Polygon::rectangle(Box(Vec2(0.1, 0.2), Vec2(1.3, 1.7))));
+  EXPECT_EQ(square.enclosingBox().lo(), square.boundingBox().lo());
+  EXPECT_EQ(square.enclosingBox().hi(), square.boundingBox().hi());
+  // Rotated squares: the union's extreme vertices include constructed intersections.
+  PolygonSet u;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 0.3 * k + 0.1;
+    std::vector<Vec2> ring;
+    for (int j = 0; j < 4; ++j)
+      ring.emplace_back(std::cos(a + j * std::numbers::pi / 2) + 0.01 * k, std::sin(a + j * std::numbers::pi / 2));
+    u = u.unionWith(PolygonSet(Polygon(ring)));
+  }
+  const PolygonSet cut = u.intersection(PolygonSet(Polygon({{-2, -0.3}, {2, -0.7}, {2, 2}, {-2, 2}})));
+  for (const PolygonSet& s : {u, cut}) {
+    const Box e = s.enclosingBox(), b = s.boundingBox();
+    EXPECT_LE(e.lo().x(), b.lo().x());
+    EXPECT_LE(e.lo().y(), b.lo().y());
+    EXPECT_GE(e.hi().x(), b.hi().x());
+    EXPECT_GE(e.hi().y(), b.hi().y());
+    EXPECT_LE((e.lo() - b.lo()).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LE((e.hi() - b.hi()).cwiseAbs().maxCoeff(), 1e-14);
+  }
+  EXPECT_THROW(PolygonSet().enclosingBox(), InputError);
+}
+
 }  // namespace
 }  // namespace viscon

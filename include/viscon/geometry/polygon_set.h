@@ -115,6 +115,10 @@ class PolygonSet {
   std::size_t size() const;
   /// Bounding box; precondition: not empty (InputError).
   Box boundingBox() const;
+  /// A box that contains the exact set, from its vertices' interval enclosures (no exact
+  /// evaluation): boundingBox() or a few ulps larger where a vertex is not a pair of
+  /// doubles. Precondition: not empty (InputError).
+  Box enclosingBox() const;
 
   /// Opaque exact representation (defined in the implementation only).
   struct Impl;
