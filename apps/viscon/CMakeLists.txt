@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(viscon_app main.cpp demo_command.cpp demo_report.cpp demo_physics.cpp
+add_executable(viscon_app main.cpp demo_command.cpp demo_report.cpp demo_physics.cpp demo_puma.cpp
                demo_servo.cpp progress.cpp plan_text.cpp render_command.cpp
                integer_option.cpp interrupt.cpp scene_checks.cpp validate_command.cpp
                plan_command.cpp simulate_command.cpp servo_command.cpp

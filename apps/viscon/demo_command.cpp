@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "demo_extensions.h"
@@ -106,6 +107,7 @@ int runDemo(const DemoArgs& args) {
   DemoResults r;
   r.trials = args.trials;
   r.physics_trials = args.physics_trials;
+  r.puma_trials = args.puma_trials;
   r.seed = args.seed;
   r.machine = machineLine();
   r.command = "viscon demo --out " + args.out;
@@ -240,6 +242,30 @@ int runDemo(const DemoArgs& args) {
     r.phases.emplace_back(phase, progress.end(line));
   }
 
+  // The PUMA 560 executing fig3's vision + force plan, through its hook.
+  if (const DemoPlanRun* f3 = r.find("fig3.vision"); f3 && f3->plan.status == PlanStatus::kFound) {
+    const std::string phase = "simulate fig3.vision, PUMA 560";
+    progress.begin(phase);
+    r.puma = runPumaTrials(
+        fig3.scene, f3->plan, args.puma_trials, args.seed, staged, "puma_fig3",
+        [&](std::size_t done, std::size_t total) {
+          progress.update(double(done) / double(total), std::to_string(done) + " trials");
+        },
+        &r.puma_note);
+    if (r.puma) {
+      writeResultsFile(r.puma->results, outPath("fig3_vision.puma.json"));
+      for (const std::string& name : r.puma->frames) {
+        std::ifstream in(outPath(name), std::ios::binary);
+        r.puma_frames.emplace_back(name, std::string(std::istreambuf_iterator<char>(in), {}));
+      }
+      std::snprintf(line, sizeof line, "%zu/%zu succeeded", r.puma->results.successes,
+                    r.puma->results.trials);
+    } else {
+      std::snprintf(line, sizeof line, "not run");
+    }
+    r.phases.emplace_back(phase, progress.end(line));
+  }
+
   // The PUMA 560 servo examples, through their hook.
   progress.begin("servo examples");
   r.servo = runServoExamples(
@@ -296,6 +322,17 @@ int runDemo(const DemoArgs& args) {
                   f3f->plan.steps.size());
     r.figures.push_back({"fig3_force", line,
                          planPicture(fig3, *f3f, false, "Fig. 3: fig3, force-only plan")});
+  }
+  if (r.puma && f3) {
+    Canvas canvas = planPicture(fig3, *f3, false, "fig3: the PUMA 560's trials in the plane");
+    std::vector<TrajectoryDrawing> paths;
+    for (const TrialPath& p : r.puma->results.paths) paths.push_back({p.points, p.success});
+    drawTrajectories(canvas, paths);
+    std::snprintf(line, sizeof line,
+                  "fig3, vision + force, executed by the PUMA 560: the true P\u0302 of its %zu "
+                  "trials in the scene's plane (successes green, failures red).",
+                  r.puma->results.paths.size());
+    r.figures.push_back({"puma_fig3", line, std::move(canvas)});
   }
   for (const bool with : {false, true}) {
     SceneDrawOptions so;

@@ -13,6 +13,7 @@ struct DemoArgs {
   std::string examples;
   std::size_t trials = 10000;       ///< model-world Monte Carlo trials per plan
   std::size_t physics_trials = 20;  ///< physics-world trials per plan (when available)
+  std::size_t puma_trials = 5;      ///< PUMA trials of fig3's vision + force plan (0: none)
   std::uint64_t seed = 1;
   double timeout_s = 60.0;  ///< planning budget per plan
   bool quiet = false;       ///< no progress on stderr

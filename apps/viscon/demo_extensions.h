@@ -26,6 +26,21 @@ std::optional<MonteCarloResults> runPhysicsTrials(const Scene& scene, const Plan
                                                   std::size_t trials, std::uint64_t seed,
                                                   const TrialProgress& progress, std::string* why);
 
+/// The PUMA 560 executing a plan in its work cell (`viscon simulate --world puma`).
+struct PumaPlanRun {
+  MonteCarloResults results;        ///< world "puma"; paths of every trial kept
+  std::vector<std::string> frames;  ///< trial 0's camera views (its start, each step's end)
+};
+
+/// Runs `trials` seeded PUMA trials of `plan` after the arm's reach and view checks, and
+/// writes trial 0's camera views as FOLDER/STEM_stepK.png (K = 0: the start). Returns
+/// nullopt with the reason in `why` when the build has no PUMA world, rendering is
+/// unavailable, `trials` is 0 or the arm cannot run the plan.
+std::optional<PumaPlanRun> runPumaTrials(const Scene& scene, const Plan& plan, std::size_t trials,
+                                         std::uint64_t seed, const std::string& folder,
+                                         const std::string& stem, const TrialProgress& progress,
+                                         std::string* why);
+
 /// One servo example run (a PUMA 560 visual servo task, `viscon servo`).
 struct ServoExampleRun {
   std::string file;      ///< the task file

@@ -69,6 +69,76 @@ void addFigure(HtmlReport& page, const DemoResults& r, const std::string& id) {
     page.figure(f->canvas, f->id, f->caption + " (" + f->id + ".png, " + f->id + ".svg)");
 }
 
+// Standard base64 (RFC 4648), for PNG bytes inlined in an SVG image.
+std::string base64(const std::string& bytes) {
+  static const char* const digits =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k)
+      out.push_back(k <= n ? digits[(v >> (18 - 6 * k)) & 63u] : '=');
+  }
+  return out;
+}
+
+// The camera views as one SVG strip, each at half size with its label under it.
+std::string frameStrip(const std::vector<std::pair<std::string, std::string>>& frames) {
+  constexpr int kW = 320, kH = 240, kGap = 10, kLabel = 22;
+  const int width = static_cast<int>(frames.size()) * (kW + kGap) - kGap;
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
+                    "\" height=\"" + std::to_string(kH + kLabel) + "\" viewBox=\"0 0 " +
+                    std::to_string(width) + " " + std::to_string(kH + kLabel) + "\">\n";
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const int x = static_cast<int>(i) * (kW + kGap);
+    svg += "<image x=\"" + std::to_string(x) + "\" y=\"0\" width=\"" + std::to_string(kW) +
+           "\" height=\"" + std::to_string(kH) + "\" href=\"data:image/png;base64," +
+           base64(frames[i].second) + "\"/>\n";
+    svg += "<text x=\"" + std::to_string(x + kW / 2) + "\" y=\"" + std::to_string(kH + 16) +
+           "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"13\">" +
+           (i == 0 ? std::string("start") : "end of step " + std::to_string(i)) + "</text>\n";
+  }
+  return svg + "</svg>\n";
+}
+
+std::string physicsFailures(const MonteCarloResults& m);
+
+// The PUMA 560 executing fig3's plan: its trials, trial 0's views, the paths in the plane.
+void pumaSection(HtmlReport& page, const DemoResults& r) {
+  page.heading("The PUMA 560 executes fig3's plan", 2, "puma");
+  if (!r.puma) {
+    page.rawHtml("<p class=\"viscon-note\" id=\"puma-not-run\">PUMA 560: not run \u2014 " +
+                 escapeHtml(r.puma_note) + ".</p>");
+    return;
+  }
+  const MonteCarloResults& m = r.puma->results;
+  HtmlTable t;
+  t.header = {"plan", "world", "trials", "successes", "failures by step and reason",
+              "ms per trial", "threads"};
+  t.rows.push_back({HtmlCell("fig3, vision + force"), HtmlCell(m.world),
+                    HtmlCell(count(m.trials), "puma.fig3.trials", count(m.trials)),
+                    HtmlCell(rate(m), "puma.fig3.successes", count(m.successes)),
+                    HtmlCell(physicsFailures(m)), HtmlCell(fmt("%.0f", m.ms_per_trial)),
+                    HtmlCell(std::to_string(m.threads))});
+  page.table(t);
+  page.paragraph(
+      "The planner's plan runs on the PUMA 560 of the servo examples' work cell: the scene "
+      "stands in a vertical plane of the cell, the arm's tool carries P\u0302, each step ends "
+      "on what the 640 \u00d7 480 camera, the wrist force sensor and the joints report, and "
+      "every trial draws its start, control error, a wrong kinematic model (links 2 %, joint "
+      "offsets 1\u00b0) and a camera pose off by 1 cm / 1\u00b0 (docs/simulation.md).");
+  if (!r.puma_frames.empty())
+    page.figureSvg(frameStrip(r.puma_frames), "puma_frames",
+                   "Trial 0 through the PUMA's camera, at its start and at the end of each step: "
+                   "P\u0302's extracted marker (cross), the true P\u0302 and the features "
+                   "(squares), the plane's image row.");
+  addFigure(page, r, "puma_fig3");
+}
+
 HtmlTable stepsTable(const DemoPlanRun& run) {
   HtmlTable t;
   t.caption = run.scene + ", " + run.sensing + ": " + count(run.plan.steps.size()) + " step(s)";
@@ -282,6 +352,8 @@ std::string reportHtml(const DemoResults& r) {
     page.rawHtml("<p class=\"viscon-note\" id=\"physics-world\">physics world: not run \u2014 " +
                  escapeHtml(physics_note) + ".</p>");
 
+  pumaSection(page, r);
+
   // Servo examples.
   page.heading("PUMA 560 visual servo examples", 2, "servo");
   if (r.servo) {
@@ -320,6 +392,10 @@ std::string reportHtml(const DemoResults& r) {
     if (!p.model_file.empty()) files += ", " + p.model_file;
     if (!p.physics_file.empty()) files += ", " + p.physics_file;
   }
+  if (r.puma) {
+    files += ", fig3_vision.puma.json";
+    for (const std::string& f : r.puma->frames) files += ", " + f;
+  }
   page.paragraph("Files next to this report: " + files + ".");
   return page.html();
 }
@@ -351,6 +427,10 @@ std::string summaryTable(const DemoResults& r) {
                 "Fig. 2: correction residual %.1e m\n",
                 r.fig1.samples, r.fig1.max_deviation_px, r.fig2.residual);
   out += buf;
+  if (r.puma)
+    out += "PUMA 560, fig3 vision + force: " + rate(r.puma->results) + "\n";
+  else if (!r.puma_note.empty())
+    out += "PUMA 560: not run (" + r.puma_note + ")\n";
   if (!r.servo)
     out += "servo examples: not available (" + r.servo_note + ")\n";
   else

@@ -43,11 +43,15 @@ struct DemoResults {
   CorrectionCheck fig2;
   std::optional<VisionForcePreimage> fig4;
   std::vector<DemoFigure> figures;
+  std::optional<PumaPlanRun> puma;  ///< the PUMA executing fig3's vision + force plan
+  std::string puma_note;            ///< why not, when not
+  /// Trial 0's camera views on the PUMA (PumaPlanRun::frames): file name, PNG bytes.
+  std::vector<std::pair<std::string, std::string>> puma_frames;
   std::optional<std::vector<ServoExampleRun>> servo;
   std::string servo_note;
   std::vector<std::pair<std::string, double>> phases;  ///< name, wall seconds
   double total_s = 0;
-  std::size_t trials = 0, physics_trials = 0;
+  std::size_t trials = 0, physics_trials = 0, puma_trials = 0;
   std::uint64_t seed = 0;
   std::string machine;  ///< one line: cores, OS
   std::string command;  ///< the command line that made it

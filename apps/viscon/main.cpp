@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
                    SimulateArgs::kMaxPhysicsTrials,
                    "Physics-world trials per plan, when the physics world is available (0: "
                    "none)");
+  addIntegerOption(demo, "--puma-trials", demo_args.puma_trials, 0, 100,
+                   "Trials of fig3's vision + force plan executed by the PUMA 560 in its work "
+                   "cell (0: none)");
   addIntegerOption(demo, "--seed", demo_args.seed, 0, kMaxSeed, "Seed of the trials");
   demo->add_flag("-q,--quiet", demo_args.quiet, "No progress on stderr; only the summary");
 
