@@ -161,6 +161,8 @@ viscon_app_error(demo_negative_trials 2 "--trials: expected an integer in [1, 10
                  demo --trials -5 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 viscon_app_error(demo_negative_physics_trials 2 "--physics-trials: expected an integer in [0, 1000000]"
                  demo --physics-trials -1 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+viscon_app_error(demo_too_many_puma_trials 2 "--puma-trials: expected an integer in [0, 100], got '101'"
+                 demo --puma-trials 101 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 viscon_app_error(demo_negative_seed 2 "--seed: expected an integer in [0, 18446744073709551615], got '-1'"
                  demo --seed -1 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 viscon_app_error(simulate_huge_trials 2 "got '99999999999999999999' (out of range)"
