@@ -437,490 +437,589 @@ const PhysicsOptions& PhysicsExecutor::options() const {
   return impl_->options;
 }
 
+namespace {
+
+// How a step ended: on its predicate (done), or early, with the reason and a sentence.
+struct StepEnd {
+  bool done = false;
+  FailureReason reason = FailureReason::kBudget;
+  std::string why;
+};
+
+// P̂'s image in a camera frame: rendered and extracted, or predicted from the true P̂ plus
+// an image error η. A frame without P̂ (occluded at the end of a line, or a sub-threshold
+// marker) keeps the last command; more than kMissingFrames in a row end the step.
+struct MarkerTrack {
+  int missing = 0;
+  std::optional<double> px;  // the last frame's reading
+  bool fresh() const { return missing == 0 && px.has_value(); }
+};
+
+// The witness of a visual crossing: P̂'s image offset from the feature's, pixels; or P̂
+// vanishing right next to the feature's image (it passed behind the occluding feature: the
+// crossing of the feature's own ray).
+struct Witness {
+  double value = std::nan("");
+  bool vanished = false;  // P̂ disappeared right next to the feature's image
+  bool lost = false;      // P̂ not seen, elsewhere
+};
+
+bool crossed(double before, const Witness& now) {
+  return now.vanished ||
+         (std::isfinite(before) && std::isfinite(now.value) && (before > 0) != (now.value > 0));
+}
+
+// What a guarded move keeps from frame to frame.
+struct MoveState {
+  ConePolicy policy;
+  double normal_error = 0.0;  // the sensed normal's rotation, within [−Kδ, Kδ]
+  Vec2 v0 = Vec2::Zero();     // commanded unit direction
+  std::optional<ReleaseDetector> release;
+  // A visual crossing's witness and the frames it came from.
+  int feature = -1;
+  double eta = 0.0, last_w = std::nan("");
+  bool frame_state = false;  // a frame's state saved to roll back to
+  double last_marker = std::nan("");
+  double last_exposure = std::nan(""), stop_at = std::nan("");
+  double last_w_exposure = std::nan("");  // the exposure of the frame last_w is from
+  bool was_visible = false;               // P̂ seen in the previous frame
+  double last_halfwidth = 0.0;
+};
+
+int featureIndex(const Scene& scene, const std::string& name) {
+  for (std::size_t f = 0; f < scene.features.size(); ++f)
+    if (scene.features[f].name == name) return static_cast<int>(f);
+  return -1;
+}
+
+}  // namespace
+
+// One trial of a plan in one world (DESIGN §7): the trial's errors, drawn in a fixed order
+// from its seed, the filtered sensors, the camera's readings, and one runner per kind of
+// step, each of which ends only on sensed quantities.
+class PhysicsTrial {
+ public:
+  PhysicsTrial(const PhysicsExecutor::Impl& m, ExecutionWorld& w, std::uint64_t seed,
+               std::uint64_t trial, bool record, bool trace, const StepEndHook* on_step_end);
+  TrialResult run();
+
+ private:
+  void tracePoint();
+  void sense();
+  void advance();
+  Vec2 filteredForce() const;
+  bool inContact() const { return filteredForce().norm() > f_contact_; }
+  bool stuck() const;
+  LineReading measure(bool with_robot);
+  const LineReading& measureFeatures();
+  bool readMarker(MarkerTrack& track, double eta);
+  Witness witness(MoveState& s);
+  bool overBudget(StepEnd& end) const;
+  bool atBounds(StepEnd& end) const;
+  StepEnd move(const PlanStep& s, std::size_t k);
+  bool moveStops(const PlanStep& s, MoveState& st, double t);
+  bool crossingStops(MoveState& st);
+  bool localiseCrossing(MoveState& st, bool frame_crossed);
+  StepEnd alongSurface(const PlanStep& s);
+  StepEnd visionForce(const PlanStep& s);
+  bool finishStep(std::size_t k, const StepEnd& end);
+  std::string report(const std::string& what) const;
+
+  const PhysicsExecutor::Impl& m_;
+  const Scene& scene_;
+  ExecutionWorld& w_;
+  const std::uint64_t trial_;
+  const bool record_, trace_;
+  const StepEndHook* on_step_end_;
+  // The scene's bounds times K, and the controller's constants.
+  double theta_, eps_, delta_, visual_px_, speed_, h_, max_time_, f_contact_, v_stuck_;
+  int frame_steps_, window_;
+  long record_every_, trace_every_, ticks_ = 0;
+  SplitMix64 rng_;
+  TrialResult r_;
+  // The running step: its number, position error, start time and what its report adds.
+  int running_ = 0;
+  Vec2 step_error_ = Vec2::Zero();
+  double t0_ = 0.0;
+  std::string seen_;
+  // The camera: the controller's model, the features' images, the last frame.
+  std::optional<Camera2D> believed_;
+  const Camera2D* model_camera_ = nullptr;
+  std::vector<double> predicted_features_, feature_px_;
+  LineImage image_;
+  bool rendered_ = false;
+  double exposure_ = 0.0;  // of the last frame read
+  bool features_measured_ = false;
+  LineReading empty_;  // the frame without the robot
+  LineReadingOptions marker_only_;
+  // Filtered sensors: the contact force and the speed averaged over the last window steps.
+  std::deque<Vec2> forces_;
+  std::deque<double> speeds_;
+  Vec2 force_sum_ = Vec2::Zero();
+  double speed_sum_ = 0.0;
+  bool bounds_ = false;
+};
+
+PhysicsTrial::PhysicsTrial(const PhysicsExecutor::Impl& m, ExecutionWorld& w, std::uint64_t seed,
+                           std::uint64_t trial, bool record, bool trace,
+                           const StepEndHook* on_step_end)
+    : m_(m), scene_(m.scene), w_(w), trial_(trial), record_(record), trace_(trace),
+      on_step_end_(on_step_end), rng_(Executor::trialSeed(seed, trial)) {
+  const double K = m.options.inflate;
+  const SceneUncertainty& u = scene_.uncertainty;
+  theta_ = K * u.control_cone_deg * std::numbers::pi / 180.0;
+  eps_ = K * u.position_sensing;
+  delta_ = K * u.force_normal_deg * std::numbers::pi / 180.0;
+  visual_px_ = K * u.visual_px;
+  speed_ = m.world.speed;
+  h_ = w.timestep();
+  frame_steps_ = std::max(1, static_cast<int>(std::lround(1.0 / (m.options.camera_rate * h_))));
+  max_time_ = m.options.max_time * m.diagonal / speed_;
+  f_contact_ = 0.02 * w.gain() * speed_;  // 2 % of a head-on push
+  v_stuck_ = 0.004 * speed_;  // below sin(0.5°): the planner's robust margin
+  window_ = m.filter_window;  // 10 ms
+  record_every_ = std::max(1L, static_cast<long>(0.01 * m.diagonal / (speed_ * h_)));
+  trace_every_ = std::max(1L, std::lround(m.options.trace_period / h_));
+  w.beginTrial(Executor::trialSeed(seed, trial) ^ 0x9e3779b97f4a7c15ULL);
+  marker_only_.edges = false;
+}
+
+// Ground truth beside the sensed position of the running step.
+void PhysicsTrial::tracePoint() {
+  r_.trace.push_back({w_.time(), running_, w_.position(), Vec2(w_.sensedPosition() + step_error_),
+                      w_.touch().force});
+}
+
+void PhysicsTrial::sense() {
+  const PlanarTouch t = w_.touch();
+  bounds_ = t.bounds;
+  forces_.push_back(t.force);
+  force_sum_ += t.force;
+  const double v = w_.sensedVelocity().norm();
+  speeds_.push_back(v);
+  speed_sum_ += v;
+  if (static_cast<int>(forces_.size()) > window_) {
+    force_sum_ -= forces_.front();
+    forces_.pop_front();
+    speed_sum_ -= speeds_.front();
+    speeds_.pop_front();
+  }
+}
+
+void PhysicsTrial::advance() {
+  w_.step(1);
+  sense();
+  ++ticks_;
+  if (record_ && ticks_ % record_every_ == 0) r_.path.push_back(w_.position());
+  if (trace_ && ticks_ % trace_every_ == 0) tracePoint();
+}
+
+Vec2 PhysicsTrial::filteredForce() const {
+  return Vec2(force_sum_ / double(std::max<std::size_t>(forces_.size(), 1)));
+}
+
+bool PhysicsTrial::stuck() const {
+  return static_cast<int>(speeds_.size()) >= window_ &&
+         speed_sum_ / double(speeds_.size()) < v_stuck_;
+}
+
+// A frame with the robot is read for P̂ alone; the edges come from the frame without it.
+LineReading PhysicsTrial::measure(bool with_robot) {
+  exposure_ = w_.senseLine(image_, with_robot);
+  return with_robot ? readLineImage(*model_camera_, image_, marker_only_)
+                    : readLineImage(*model_camera_, image_);
+}
+
+// The features' images, measured once with the robot hidden (the camera and features are
+// static), from a rendered frame; predicted from the calibrated camera otherwise.
+const LineReading& PhysicsTrial::measureFeatures() {
+  if (!rendered_ || features_measured_) return empty_;
+  empty_ = measure(false);
+  std::vector<double> vertices;
+  if (!m_.options.calibrated_camera)
+    for (const SceneObstacle& o : scene_.obstacles)
+      for (const Vec2& v : o.polygon)
+        if (const auto px = model_camera_->projectToPixel(v)) vertices.push_back(*px);
+  for (std::size_t f = 0; f < feature_px_.size(); ++f) {
+    if (!std::isfinite(feature_px_[f])) continue;
+    // Registered on the vertices near the feature's image: the shift varies across the
+    // image with depth (parallax of the centre's error).
+    std::vector<double> near;
+    for (const double v : vertices)
+      if (std::abs(v - feature_px_[f]) < 2 * kMaxShift) near.push_back(v);
+    const double shift = near.empty() ? 0.0 : imageShift(empty_, near);
+    feature_px_[f] = measureFeature(empty_, feature_px_[f] + shift).value_or(feature_px_[f] + shift);
+  }
+  features_measured_ = true;
+  return empty_;
+}
+
+bool PhysicsTrial::readMarker(MarkerTrack& track, double eta) {  // false: P̂ lost
+  track.px.reset();
+  if (rendered_) {
+    track.px = measure(true).marker_px;
+  } else if (const auto p = m_.camera->projectToPixel(w_.position() + scene_.robot.point)) {
+    track.px = *p + eta;
+  }
+  track.missing = track.px ? 0 : track.missing + 1;
+  return track.missing <= kMissingFrames;
+}
+
+std::string PhysicsTrial::report(const std::string& what) const {
+  return "step " + std::to_string(running_) + " " + what + " (sensed position " +
+         format(Vec2(w_.sensedPosition() + step_error_)) + seen_ + ")";
+}
+
+bool PhysicsTrial::overBudget(StepEnd& end) const {
+  if (w_.time() - t0_ <= max_time_) return false;
+  end.reason = FailureReason::kBudget;
+  end.why = "ran out of its time budget at " + format(w_.position());
+  return true;
+}
+
+bool PhysicsTrial::atBounds(StepEnd& end) const {
+  if (!bounds_) return false;
+  end.reason = FailureReason::kBounds;
+  end.why = "touched the workspace bounds at " + format(w_.position());
+  return true;
+}
+
+TrialResult PhysicsTrial::run() {
+  const Vec2 start = m_.model.startCentre() + rng_.inDisc(m_.model.startRadius(), 0.2);
+  w_.place(start);
+  w_.step(1);
+  if (const PlanarTouch touch = w_.touch(); touch.obstacle || touch.bounds) {
+    // Not free: in the physics world the robot's body overlaps an obstacle.
+    if (trace_) r_.trace.push_back({w_.time(), 0, start, w_.sensedPosition(), touch.force});
+    return r_.failed(1, FailureReason::kStartNotFree, start, start,
+                     "the start " + format(start) + " is not in free space (the robot touches an obstacle)");
+  }
+  if (record_) r_.path.push_back(start);
+  if (trace_) tracePoint();
+  if (on_step_end_) (*on_step_end_)(trial_, 0, true, w_);
+  // The controller's camera model: the world's own belief (a camera known to 1 cm / 1°), or
+  // the scene's camera.
+  believed_ = w_.cameraModel();
+  model_camera_ = believed_ ? &*believed_ : (m_.camera ? &*m_.camera : nullptr);
+  predicted_features_ = m_.feature_px;
+  if (believed_)
+    for (std::size_t f = 0; f < scene_.features.size(); ++f)
+      predicted_features_[f] = believed_->projectToPixel(scene_.features[f].point).value_or(std::nan(""));
+  feature_px_ = predicted_features_;
+  rendered_ = m_.options.rendered && m_.camera.has_value();
+  for (std::size_t k = 0; k < m_.plan.steps.size(); ++k) {
+    const PlanStep& s = m_.plan.steps[k];
+    running_ = static_cast<int>(k + 1);
+    step_error_ = rng_.inDisc(eps_, 0.3);  // position sensing error of this step
+    t0_ = w_.time();
+    seen_.clear();
+    const StepEnd end = s.action == PlanStep::Action::kMove           ? move(s, k)
+                        : s.action == PlanStep::Action::kAlongSurface ? alongSurface(s)
+                                                                      : visionForce(s);
+    if (!finishStep(k, end)) return r_;
+  }
+  const Vec2 x = w_.position();
+  if (!m_.model.inGoal(x, m_.slack))
+    return r_.failed(static_cast<int>(m_.plan.steps.size()), FailureReason::kMissedGoal, x, x,
+                     "the last step ended at " + format(x) + ", in its expected set but not in the goal");
+  r_.success = true;
+  r_.point = x;
+  r_.sensed = x;
+  if (record_) r_.path.push_back(x);
+  return r_;
+}
+
+// After a step: the checks on the simulator's ground truth (false: the trial failed).
+bool PhysicsTrial::finishStep(std::size_t k, const StepEnd& end) {
+  const PlanStep& s = m_.plan.steps[k];
+  if (end.done && s.action == PlanStep::Action::kMove && s.stop == StopOn::kContact &&
+      scene_.uncertainty.friction == 0.0)
+    calibrateOnContact(w_, s, filteredForce(), f_contact_);
+  const Vec2 x = w_.position();
+  if (record_) r_.step_ends.push_back(x);
+  const bool in_set = end.done && m_.model.inTerminalSet(static_cast<int>(k), x, m_.slack);
+  if (trace_) tracePoint();
+  if (on_step_end_) (*on_step_end_)(trial_, running_, in_set, w_);
+  // What the executor sensed: the world's own reading (the arm's model) plus the step's error.
+  const Vec2 sensed = w_.sensedPosition() + step_error_;
+  if (!end.done) {
+    r_.failed(running_, end.reason, x, sensed, report(end.why));
+    return false;
+  }
+  if (!in_set) {
+    r_.failed(running_, FailureReason::kOutsideExpected, x, sensed,
+              report("ended at " + format(x) + ", " +
+                     format(m_.model.distanceToTerminalSet(static_cast<int>(k), x)) +
+                     " from its expected set"));
+    return false;
+  }
+  return true;
+}
+
+// A guarded move: the commanded direction turned by the trial's cone policy until the
+// step's predicate holds on sensed data.
+StepEnd PhysicsTrial::move(const PlanStep& s, std::size_t k) {
+  MoveState st;
+  st.policy = drawPolicy(rng_, theta_, m_.diagonal / speed_);
+  seen_ = ", policy " + st.policy.kind;
+  // Normal condition: the sensed normal rotated by an error in [−Kδ, Kδ].
+  st.normal_error = rng_.symmetric(delta_, 0.3);
+  if (s.stop == StopOn::kCrossing) {
+    st.feature = featureIndex(scene_, s.stop_surface);
+    VISCON_CHECK(st.feature >= 0 && m_.camera, "a crossing of an unknown surface");
+    measureFeatures();
+    if (!rendered_) st.eta = rng_.symmetric(visual_px_, 0.3);
+  }
+  st.v0 = s.velocity.normalized();
+  // The release detector starts with the force sensed so far.
+  if (s.stop == StopOn::kRelease) st.release.emplace(f_contact_, m_.release_window[k], forces_);
+  StepEnd end;
+  while (!end.done) {
+    if (overBudget(end)) break;
+    const double t = w_.time() - t0_;
+    w_.command(speed_ * rotated(st.v0, st.policy.at(t)));
+    if (s.stop == StopOn::kCrossing && rendered_ && w_.rewindable() && ticks_ % frame_steps_ == 0) {
+      w_.saveState();
+      st.frame_state = true;
+    }
+    advance();
+    if (atBounds(end)) break;
+    end.done = moveStops(s, st, t);
+    if (!end.done && s.stop != StopOn::kStick && inContact() && stuck() &&
+        w_.time() - t0_ > st.policy.lastSwitch() + std::max(0.1, w_.responseTime())) {
+      end.reason = FailureReason::kStuck;
+      end.why = "stuck at " + format(w_.position());
+      break;
+    }
+  }
+  return end;
+}
+
+// The guarded move's stop predicate after one physics step commanded at step time t.
+bool PhysicsTrial::moveStops(const PlanStep& s, MoveState& st, double t) {
+  switch (s.stop) {
+    case StopOn::kContact: {
+      if (!inContact()) return false;
+      if (s.stop_normal.isZero()) return true;
+      const Vec2 n = rotated(filteredForce().normalized(), st.normal_error);
+      const double angle = std::acos(std::clamp(n.dot(s.stop_normal.normalized()), -1.0, 1.0));
+      return angle <= s.stop_normal_cone;
+    }
+    case StopOn::kStick:
+      // Not while the robot's velocity is still settling on a new direction: a speed
+      // passing through zero on its way from the last command to this one is not
+      // sticking (an arm takes w.responseTime() to get there).
+      return inContact() && stuck() && st.policy.sinceChange(t) >= w_.responseTime();
+    case StopOn::kRegion:
+      return ticks_ % 4 == 0 && s.stop_region.contains(w_.sensedPosition() + step_error_);
+    case StopOn::kRelease:
+      return st.release->update(forces_.back());
+    case StopOn::kCrossing:
+      return crossingStops(st);
+  }
+  return false;
+}
+
+// P̂'s offset from the crossing's feature in a new frame.
+Witness PhysicsTrial::witness(MoveState& st) {
+  Witness out;
+  const double fpx = feature_px_[static_cast<std::size_t>(st.feature)];
+  if (!rendered_) {
+    if (const auto p = m_.camera->projectToPixel(w_.position() + scene_.robot.point))
+      out.value = *p + st.eta - fpx;
+    return out;
+  }
+  const LineReading reading = measure(true);
+  if (!reading.marker_px) {
+    out.vanished =
+        std::isfinite(st.last_marker) && std::abs(st.last_marker - fpx) < st.last_halfwidth + 2.0;
+    out.lost = !out.vanished;
+    return out;
+  }
+  st.last_marker = *reading.marker_px;
+  st.last_halfwidth = 0.5 * reading.marker_coverage;
+  out.value = *reading.marker_px - fpx;
+  return out;
+}
+
+// A visual crossing, at a camera frame: a sign change of the witness or P̂ vanishing next
+// to the feature between two frames.
+bool PhysicsTrial::crossingStops(MoveState& st) {
+  if (std::isfinite(st.stop_at) && w_.time() >= st.stop_at)
+    return true;  // the crossing predicted from the last two frames
+  if (rendered_ && ticks_ % frame_steps_ != 0) return false;
+  const double prev_exposure = st.last_exposure;
+  const Witness now = witness(st);
+  st.last_exposure = exposure_;
+  const bool visible_before = st.was_visible;
+  st.was_visible = std::isfinite(now.value);
+  if (std::isnan(st.last_w)) {
+    st.last_w = now.value;
+    st.last_w_exposure = exposure_;
+    return false;
+  }
+  const bool frame_crossed = crossed(st.last_w, now);
+  if (rendered_ && !w_.rewindable()) {
+    // The camera's frame interval is not a whole number of physics steps: now and then the
+    // executor reads a frame it has read already, which says nothing new (and would cancel
+    // a predicted crossing: two frames of one exposure).
+    if (exposure_ <= prev_exposure) return false;
+    // No rolling back: a crossing seen in a (late) frame ends the step now; one that the
+    // last two frames' image motion puts before the next frame ends it at that instant (a
+    // witness extrapolated linearly in time).
+    if (frame_crossed) return true;
+    if (std::isfinite(now.value)) {
+      st.stop_at = predictedCrossing(st.last_w, st.last_w_exposure, now.value, exposure_,
+                                     w_.time() + 1.5 * frame_steps_ * h_);
+      st.last_w = now.value;
+      st.last_w_exposure = exposure_;
+    }
+    return false;
+  }
+  // A sign change or a disappearance next to the feature between two frames, or P̂ lost
+  // since the last frame (it may have vanished behind the feature within the frame
+  // interval): localise by restoring the earlier frame's state and stepping one physics
+  // step at a time, rendering each.
+  if (frame_crossed || (rendered_ && now.lost && visible_before))
+    return localiseCrossing(st, frame_crossed);
+  if (std::isfinite(now.value)) st.last_w = now.value;
+  return false;
+}
+
+// Back to the last frame's state, then one physics step and one frame at a time until the
+// witness crosses (a witness function: never a frame late).
+bool PhysicsTrial::localiseCrossing(MoveState& st, bool frame_crossed) {
+  if (!rendered_ || !st.frame_state) return true;
+  const double before = st.last_w;
+  w_.restoreState();
+  for (int i = 0; i < frame_steps_; ++i) {
+    w_.command(speed_ * rotated(st.v0, st.policy.at(w_.time() - t0_)));
+    w_.step(1);
+    const Witness sub = witness(st);
+    if (crossed(before, sub)) return true;
+    if (sub.lost) break;  // lost elsewhere: go on from here
+  }
+  return frame_crossed;
+}
+
+// Type II: hold P̂'s image at the feature's image while moving along the ray.
+StepEnd PhysicsTrial::alongSurface(const PlanStep& s) {
+  const int feature = featureIndex(scene_, s.surface);
+  VISCON_CHECK(feature >= 0 && m_.camera, "Type II along an unknown surface");
+  const double eta = rendered_ ? 0.0 : rng_.symmetric(visual_px_, 0.3);
+  const Camera2D& cam = *model_camera_;
+  // The servo holds P̂'s image inside the resolution band, 0.8 visual_px to the side whose
+  // projection ray runs further before it meets an obstacle: the surface passes its
+  // feature's corner, and a robot of any size would catch on it if the image were held on
+  // the corner's own ray.
+  const double base_px = feature_px_[static_cast<std::size_t>(feature)];
+  const auto reach = [&](double px) {
+    const Vec2 d = cam.rayDirection(cam.fromPixel(px));
+    const auto hit = m_.obstacles.shoot(cam.centre(), d);
+    return hit ? hit->t : std::numeric_limits<double>::infinity();
+  };
+  const double side = 0.8 * scene_.uncertainty.visual_px * m_.pixel_ratio;
+  const double target_px =
+      reach(base_px + side) >= reach(base_px - side) ? base_px + side : base_px - side;
+  Vec2 correction = Vec2::Zero();
+  MarkerTrack track;
+  StepEnd end;
+  while (!end.done) {
+    if (overBudget(end)) break;
+    if (ticks_ % frame_steps_ == 0) {
+      if (!readMarker(track, eta)) {
+        end.reason = FailureReason::kOutOfView;
+        end.why = "lost P̂'s image at " + format(w_.position());
+        break;
+      }
+      if (track.fresh()) {
+        // Image error (metres on the image line) → a world correction ⊥ K at the depth of
+        // the sensed position.
+        const Vec2 sensed = w_.sensedPosition() + step_error_ + scene_.robot.point;
+        const Projection pr = cam.project(sensed);
+        const double err = cam.fromPixel(target_px) - cam.fromPixel(*track.px);
+        correction = pr.ok() ? cam.correction(pr.image, err, m_.options.servo_gain) : Vec2::Zero();
+      }
+    }
+    Vec2 dir = cam.rayDirection(cam.fromPixel(target_px));
+    if (s.toward_camera) dir = -dir;
+    w_.command(speed_ * dir + correction);
+    advance();
+    if (atBounds(end)) break;
+    if (inContact()) end.done = true;
+  }
+  return end;
+}
+
+// Goal-driven vision + force (paper §5): push into the sensed normal, slide along the
+// tangent toward the goal's image, stop (stick) where the image error vanishes.
+StepEnd PhysicsTrial::visionForce(const PlanStep& s) {
+  const Camera2D& cam = *model_camera_;
+  // Done once P̂'s image is inside the goal's image interval (the pixels on the goal segment
+  // for every allowed camera pose) by the image's error bound, visual_px in this image's
+  // pixels; when that interval is empty, within a quarter pixel of its target. The servo
+  // need not null the error: with friction μ its command stalls where gain × distance <
+  // μ |v_n| (9 mm short with the arm's gain of 4 /s).
+  const GoalImage goal = goalImage(m_, cam, s.expected_segments.front(), predicted_features_,
+                                   feature_px_, [this]() -> const LineReading& { return measureFeatures(); });
+  const double margin = visual_px_ * m_.pixel_ratio;
+  const double tolerance = std::max(0.25, 0.5 * (goal.hi - goal.lo) - margin);
+  const double eta = rendered_ ? 0.0 : rng_.symmetric(visual_px_, 0.3);
+  const double tilt = std::abs(rng_.symmetric(theta_, 0.3));
+  double tangential = 0.0;
+  int lost = 0;
+  Vec2 normal = filteredForce().norm() > 0 ? Vec2(filteredForce().normalized()) : Vec2(0, 1);
+  MarkerTrack track;
+  bool converged = false;  // the last image error measured is within the tolerance
+  StepEnd end;
+  while (!end.done) {
+    if (overBudget(end)) break;
+    const Vec2 f = filteredForce();
+    // Contact lost for longer than the force filter's window, once the world has had its
+    // response time to settle on this step's push (an arm landing at |v*| rebounds off the
+    // surface for up to tens of milliseconds as the push begins).
+    lost = f.norm() <= f_contact_ ? lost + 1 : 0;
+    if (lost > window_ && w_.time() - t0_ >= w_.responseTime()) {
+      end.reason = FailureReason::kLostContact;
+      end.why = "lost the contact at " + format(w_.position());
+      break;
+    }
+    // The last normal sensed in contact: a force under the contact threshold is noise, and
+    // pushing "into" it would throw the tool off the surface.
+    if (f.norm() > f_contact_) normal = f.normalized();
+    const Vec2 t = rotateCcw90(normal);
+    if (ticks_ % frame_steps_ == 0) {
+      if (!readMarker(track, eta)) {
+        end.reason = FailureReason::kOutOfView;
+        end.why = "P̂ left the field of view at " + format(w_.position());
+        break;
+      }
+      if (track.fresh()) {
+        // dX'_I/ds along t at the sensed position: the image Jacobian.
+        const Vec2 sensed = w_.sensedPosition() + step_error_ + scene_.robot.point;
+        const double err = cam.fromPixel(goal.target) - cam.fromPixel(*track.px);
+        const double dj = (cam.imageJacobian(sensed) * t)(0, 0);
+        tangential = std::abs(dj) > 1e-12
+                         ? std::clamp(m_.options.servo_gain * err / dj, -speed_, speed_)
+                         : 0.0;
+        converged = std::abs(*track.px - goal.target) < tolerance;
+        if (converged) tangential = 0.0;
+      }
+    }
+    // The force controller pushes into the contact, tilted by the control error.
+    const Vec2 push = -rotated(normal, tangential >= 0 ? -tilt : tilt);
+    w_.command(kVisionForcePush * speed_ * push + tangential * t);
+    advance();
+    if (atBounds(end)) break;
+    if (converged && inContact() && stuck()) end.done = true;
+  }
+  return end;
+}
+
 TrialResult PhysicsExecutor::runTrial(ExecutionWorld& w, std::uint64_t seed, std::uint64_t trial,
                                       bool record, bool trace,
                                       const StepEndHook* on_step_end) const {
-  const Impl& m = *impl_;
-  const Scene& scene = m.scene;
-  const double K = m.options.inflate;
-  const SceneUncertainty& u = scene.uncertainty;
-  const double theta = K * u.control_cone_deg * std::numbers::pi / 180.0;
-  const double eps = K * u.position_sensing;
-  const double delta = K * u.force_normal_deg * std::numbers::pi / 180.0;
-  const double visual_px = K * u.visual_px;
-  const double speed = m.world.speed;
-  const double h = w.timestep();
-  const int frame_steps = std::max(1, static_cast<int>(std::lround(1.0 / (m.options.camera_rate * h))));
-  const double max_time = m.options.max_time * m.diagonal / speed;
-  const double f_contact = 0.02 * w.gain() * speed;  // 2 % of a head-on push
-  const double v_stuck = 0.004 * speed;  // below sin(0.5°): the planner's robust margin
-  const int window = m.filter_window;  // 10 ms
-  SplitMix64 rng(Executor::trialSeed(seed, trial));  // the model world's generator
-  w.beginTrial(Executor::trialSeed(seed, trial) ^ 0x9e3779b97f4a7c15ULL);
-  TrialResult r;
-  const Vec2 start = m.model.startCentre() + rng.inDisc(m.model.startRadius(), 0.2);
-  w.place(start);
-  w.step(1);
-  if (const PlanarTouch touch = w.touch(); touch.obstacle || touch.bounds) {
-    // Not free: in the physics world the robot's body overlaps an obstacle.
-    if (trace) r.trace.push_back({w.time(), 0, start, w.sensedPosition(), touch.force});
-    return r.failed(1, FailureReason::kStartNotFree, start, start,
-                "the start " + format(start) + " is not in free space (the robot touches an obstacle)");
-  }
-  if (record) r.path.push_back(start);
-  const long record_every = std::max(1L, static_cast<long>(0.01 * m.diagonal / (speed * h)));
-  long ticks = 0;
-  // The trace: ground truth beside the sensed position of the running step.
-  const long trace_every = std::max(1L, std::lround(m.options.trace_period / h));
-  int running = 0;
-  Vec2 step_error = Vec2::Zero();
-  const auto tracePoint = [&] {
-    r.trace.push_back({w.time(), running, w.position(), Vec2(w.sensedPosition() + step_error),
-                       w.touch().force});
-  };
-  if (trace) tracePoint();
-  if (on_step_end) (*on_step_end)(trial, 0, true, w);
-
-  // The features' images, measured once with the robot hidden (the camera and features are
-  // static), from a rendered frame; predicted from the calibrated camera otherwise.
-  // The controller's camera model: the world's own belief (a camera known to 1 cm / 1°), or
-  // the scene's camera.
-  const std::optional<Camera2D> believed = w.cameraModel();
-  const Camera2D* model_camera = believed ? &*believed : (m.camera ? &*m.camera : nullptr);
-  std::vector<double> predicted_features = m.feature_px;
-  if (believed)
-    for (std::size_t f = 0; f < scene.features.size(); ++f)
-      predicted_features[f] = believed->projectToPixel(scene.features[f].point).value_or(std::nan(""));
-  std::vector<double> feature_px = predicted_features;
-  LineImage image;
-  const bool rendered = m.options.rendered && m.camera.has_value();
-  double exposure = 0.0;  // of the last frame read
-  // A frame with the robot is read for P̂ alone; the edges come from the frame without it.
-  LineReadingOptions marker_only;
-  marker_only.edges = false;
-  const auto measure = [&](bool with_robot) {
-    exposure = w.senseLine(image, with_robot);
-    return with_robot ? readLineImage(*model_camera, image, marker_only)
-                      : readLineImage(*model_camera, image);
-  };
-  bool features_measured = false;
-  LineReading empty;  // the frame without the robot
-  const auto measureFeatures = [&]() -> const LineReading& {
-    if (!rendered || features_measured) return empty;
-    empty = measure(false);
-    std::vector<double> vertices;
-    if (!m.options.calibrated_camera)
-      for (const SceneObstacle& o : scene.obstacles)
-        for (const Vec2& v : o.polygon)
-          if (const auto px = model_camera->projectToPixel(v)) vertices.push_back(*px);
-    for (std::size_t f = 0; f < feature_px.size(); ++f) {
-      if (!std::isfinite(feature_px[f])) continue;
-      // Registered on the vertices near the feature's image: the shift varies across the
-      // image with depth (parallax of the centre's error).
-      std::vector<double> near;
-      for (const double v : vertices)
-        if (std::abs(v - feature_px[f]) < 2 * kMaxShift) near.push_back(v);
-      const double shift = near.empty() ? 0.0 : imageShift(empty, near);
-      feature_px[f] = measureFeature(empty, feature_px[f] + shift).value_or(feature_px[f] + shift);
-    }
-    features_measured = true;
-    return empty;
-  };
-  // P̂'s image in a camera frame: rendered and extracted, or predicted from the true P̂ plus
-  // an image error η. A frame without P̂ (occluded at the end of a line, or a sub-threshold
-  // marker) keeps the last command; more than kMissingFrames in a row end the step.
-  struct MarkerTrack {
-    int missing = 0;
-    std::optional<double> px;  // the last frame's reading
-    bool fresh() const { return missing == 0 && px.has_value(); }
-  };
-  const auto readMarker = [&](MarkerTrack& track, double eta) {  // false: P̂ lost
-    track.px.reset();
-    if (rendered) {
-      track.px = measure(true).marker_px;
-    } else if (const auto p = m.camera->projectToPixel(w.position() + scene.robot.point)) {
-      track.px = *p + eta;
-    }
-    track.missing = track.px ? 0 : track.missing + 1;
-    return track.missing <= kMissingFrames;
-  };
-
-  // Filtered sensors: the contact force averaged over the last `window` steps.
-  std::deque<Vec2> forces;
-  std::deque<double> speeds;
-  Vec2 force_sum = Vec2::Zero();
-  double speed_sum = 0.0;
-  bool bounds = false;
-  const auto sense = [&] {
-    const PlanarTouch t = w.touch();
-    bounds = t.bounds;
-    forces.push_back(t.force);
-    force_sum += t.force;
-    const double v = w.sensedVelocity().norm();
-    speeds.push_back(v);
-    speed_sum += v;
-    if (static_cast<int>(forces.size()) > window) {
-      force_sum -= forces.front();
-      forces.pop_front();
-      speed_sum -= speeds.front();
-      speeds.pop_front();
-    }
-  };
-  const auto filteredForce = [&] { return Vec2(force_sum / double(std::max<std::size_t>(forces.size(), 1))); };
-  const auto inContact = [&] { return filteredForce().norm() > f_contact; };
-  const auto stuck = [&] {
-    return static_cast<int>(speeds.size()) >= window && speed_sum / double(speeds.size()) < v_stuck;
-  };
-  const auto advance = [&] {
-    w.step(1);
-    sense();
-    ++ticks;
-    if (record && ticks % record_every == 0) r.path.push_back(w.position());
-    if (trace && ticks % trace_every == 0) tracePoint();
-  };
-
-  for (std::size_t k = 0; k < m.plan.steps.size(); ++k) {
-    const PlanStep& s = m.plan.steps[k];
-    const int number = static_cast<int>(k + 1);
-    const std::string name = "step " + std::to_string(number);
-    const Vec2 e = rng.inDisc(eps, 0.3);  // position sensing error of this step
-    running = number;
-    step_error = e;
-    const double t0 = w.time();
-    std::string seen;
-    const auto report = [&](const std::string& what) {
-      return name + " " + what + " (sensed position " + format(Vec2(w.sensedPosition() + e)) + seen + ")";
-    };
-    bool done = false;
-    FailureReason reason = FailureReason::kBudget;
-    std::string why;
-
-    if (s.action == PlanStep::Action::kMove) {
-      const ConePolicy policy = drawPolicy(rng, theta, m.diagonal / speed);
-      seen = ", policy " + policy.kind;
-      // Normal condition: the sensed normal rotated by an error in [−Kδ, Kδ].
-      const double normal_error = rng.symmetric(delta, 0.3);
-      int feature = -1;
-      double eta = 0.0, last_w = std::nan("");
-      bool frame_state = false;  // a frame's state saved to roll back to
-      double last_marker = std::nan("");
-      double last_exposure = std::nan(""), stop_at = std::nan("");
-      double last_w_exposure = std::nan("");  // the exposure of the frame last_w is from
-      if (s.stop == StopOn::kCrossing) {
-        for (std::size_t f = 0; f < scene.features.size(); ++f)
-          if (scene.features[f].name == s.stop_surface) feature = static_cast<int>(f);
-        VISCON_CHECK(feature >= 0 && m.camera, "a crossing of an unknown surface");
-        measureFeatures();
-        if (!rendered) eta = rng.symmetric(visual_px, 0.3);
-      }
-      const Vec2 v0 = s.velocity.normalized();
-      std::optional<ReleaseDetector> release;  // starts with the force sensed so far
-      if (s.stop == StopOn::kRelease) release.emplace(f_contact, m.release_window[k], forces);
-      // The witness of a visual crossing: P̂'s image offset from the feature's, pixels; or
-      // P̂ vanishing right next to the feature's image (it passed behind the occluding
-      // feature: the crossing of the feature's own ray).
-      struct Witness {
-        double value = std::nan("");
-        bool vanished = false;  // P̂ disappeared right next to the feature's image
-        bool lost = false;      // P̂ not seen, elsewhere
-      };
-      bool was_visible = false;  // P̂ seen in the previous frame
-      double last_halfwidth = 0.0;
-      const auto witness = [&]() -> Witness {
-        Witness out;
-        const double fpx = feature_px[static_cast<std::size_t>(feature)];
-        if (!rendered) {
-          if (const auto p = m.camera->projectToPixel(w.position() + scene.robot.point))
-            out.value = *p + eta - fpx;
-          return out;
-        }
-        const LineReading reading = measure(true);
-        if (!reading.marker_px) {
-          out.vanished = std::isfinite(last_marker) &&
-                         std::abs(last_marker - fpx) < last_halfwidth + 2.0;
-          out.lost = !out.vanished;
-          return out;
-        }
-        last_marker = *reading.marker_px;
-        last_halfwidth = 0.5 * reading.marker_coverage;
-        out.value = *reading.marker_px - fpx;
-        return out;
-      };
-      const auto crossed = [&](double before, const Witness& now) {
-        return now.vanished ||
-               (std::isfinite(before) && std::isfinite(now.value) && (before > 0) != (now.value > 0));
-      };
-      while (!done) {
-        const double t = w.time() - t0;
-        if (t > max_time) {
-          reason = FailureReason::kBudget;
-          why = "ran out of its time budget at " + format(w.position());
-          break;
-        }
-        w.command(speed * rotated(v0, policy.at(t)));
-        if (s.stop == StopOn::kCrossing && rendered && w.rewindable() &&
-            (ticks % frame_steps == 0)) {
-          w.saveState();
-          frame_state = true;
-        }
-        advance();
-        if (bounds) {
-          reason = FailureReason::kBounds;
-          why = "touched the workspace bounds at " + format(w.position());
-          break;
-        }
-        switch (s.stop) {
-          case StopOn::kContact:
-            if (inContact()) {
-              if (s.stop_normal.isZero()) {
-                done = true;
-              } else {
-                const Vec2 n = rotated(filteredForce().normalized(), normal_error);
-                const double angle = std::acos(std::clamp(n.dot(s.stop_normal.normalized()), -1.0, 1.0));
-                if (angle <= s.stop_normal_cone) done = true;
-              }
-            }
-            break;
-          case StopOn::kStick:
-            // Not while the robot's velocity is still settling on a new direction: a speed
-            // passing through zero on its way from the last command to this one is not
-            // sticking (an arm takes w.responseTime() to get there).
-            if (inContact() && stuck() && policy.sinceChange(t) >= w.responseTime()) done = true;
-            break;
-          case StopOn::kRegion:
-            if (ticks % 4 == 0 && s.stop_region.contains(w.sensedPosition() + e)) done = true;
-            break;
-          case StopOn::kRelease:
-            if (release->update(forces.back())) done = true;
-            break;
-          case StopOn::kCrossing: {
-            if (std::isfinite(stop_at) && w.time() >= stop_at) {
-              done = true;  // the crossing predicted from the last two frames
-              break;
-            }
-            if (rendered && ticks % frame_steps != 0) break;
-            const double prev_exposure = last_exposure;
-            const Witness now = witness();
-            last_exposure = exposure;
-            const bool visible_before = was_visible;
-            was_visible = std::isfinite(now.value);
-            if (std::isnan(last_w)) {
-              last_w = now.value;
-              last_w_exposure = exposure;
-              break;
-            }
-            // A sign change or a disappearance next to the feature between two frames, or P̂
-            // lost since the last frame (it may have vanished behind the feature within the
-            // frame interval): localise by restoring the earlier frame's state and stepping
-            // one physics step at a time, rendering each.
-            const bool frame_crossed = crossed(last_w, now);
-            if (rendered && !w.rewindable()) {
-              // The camera's frame interval is not a whole number of physics steps: now and
-              // then the executor reads a frame it has read already, which says nothing new
-              // (and would cancel a predicted crossing: two frames of one exposure).
-              if (exposure <= prev_exposure) break;
-              // No rolling back: a crossing seen in a (late) frame ends the step now; one
-              // that the last two frames' image motion puts before the next frame ends it
-              // at that instant (a witness extrapolated linearly in time).
-              if (frame_crossed) {
-                done = true;
-              } else if (std::isfinite(now.value)) {
-                stop_at = predictedCrossing(last_w, last_w_exposure, now.value, exposure,
-                                            w.time() + 1.5 * frame_steps * h);
-                last_w = now.value;
-                last_w_exposure = exposure;
-              }
-              break;
-            }
-            if (frame_crossed || (rendered && now.lost && visible_before)) {
-              bool found = !rendered || !frame_state;
-              if (rendered && frame_state) {
-                const double before = last_w;
-                w.restoreState();
-                for (int i = 0; i < frame_steps; ++i) {
-                  w.command(speed * rotated(v0, policy.at(w.time() - t0)));
-                  w.step(1);
-                  const Witness sub = witness();
-                  if (crossed(before, sub)) {
-                    found = true;
-                    break;
-                  }
-                  if (sub.lost) break;  // lost elsewhere: go on from here
-                }
-                if (!found && frame_crossed) found = true;
-              }
-              if (found) done = true;
-            } else if (std::isfinite(now.value)) {
-              last_w = now.value;
-            }
-            break;
-          }
-        }
-        if (!done && s.stop != StopOn::kStick && inContact() && stuck() &&
-            w.time() - t0 > policy.lastSwitch() + std::max(0.1, w.responseTime())) {
-          reason = FailureReason::kStuck;
-          why = "stuck at " + format(w.position());
-          break;
-        }
-      }
-    } else if (s.action == PlanStep::Action::kAlongSurface) {
-      // Type II: hold P̂'s image at the feature's image while moving along the ray.
-      int feature = -1;
-      for (std::size_t f = 0; f < scene.features.size(); ++f)
-        if (scene.features[f].name == s.surface) feature = static_cast<int>(f);
-      VISCON_CHECK(feature >= 0 && m.camera, "Type II along an unknown surface");
-      const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
-      const Camera2D& cam = *model_camera;
-      // The servo holds P̂'s image inside the resolution band, 0.8 visual_px to the side
-      // whose projection ray runs further before it meets an obstacle: the surface passes
-      // its feature's corner, and a robot of any size would catch on it if the image were
-      // held on the corner's own ray.
-      const double base_px = feature_px[static_cast<std::size_t>(feature)];
-      const auto reach = [&](double px) {
-        const Vec2 d = cam.rayDirection(cam.fromPixel(px));
-        const auto hit = m.obstacles.shoot(cam.centre(), d);
-        return hit ? hit->t : std::numeric_limits<double>::infinity();
-      };
-      const double side = 0.8 * u.visual_px * m.pixel_ratio;
-      const double target_px = reach(base_px + side) >= reach(base_px - side) ? base_px + side
-                                                                              : base_px - side;
-      Vec2 correction = Vec2::Zero();
-      MarkerTrack track;
-      while (!done) {
-        if (w.time() - t0 > max_time) {
-          reason = FailureReason::kBudget;
-          why = "ran out of its time budget at " + format(w.position());
-          break;
-        }
-        if (ticks % frame_steps == 0) {
-          if (!readMarker(track, eta)) {
-            reason = FailureReason::kOutOfView;
-            why = "lost P̂'s image at " + format(w.position());
-            break;
-          }
-          if (track.fresh()) {
-            // Image error (metres on the image line) → a world correction ⊥ K at the depth
-            // of the sensed position.
-            const Vec2 sensed = w.sensedPosition() + e + scene.robot.point;
-            const Projection pr = cam.project(sensed);
-            const double err = cam.fromPixel(target_px) - cam.fromPixel(*track.px);
-            correction =
-                pr.ok() ? cam.correction(pr.image, err, m.options.servo_gain) : Vec2::Zero();
-          }
-        }
-        Vec2 dir = cam.rayDirection(cam.fromPixel(target_px));
-        if (s.toward_camera) dir = -dir;
-        w.command(speed * dir + correction);
-        advance();
-        if (bounds) {
-          reason = FailureReason::kBounds;
-          why = "touched the workspace bounds at " + format(w.position());
-          break;
-        }
-        if (inContact()) done = true;
-      }
-    } else {
-      // Goal-driven vision + force (paper §5): push into the sensed normal, slide along the
-      // tangent toward the goal's image, stop (stick) where the image error vanishes.
-      const Camera2D& cam = *model_camera;
-      // Done once P̂'s image is inside the goal's image interval (the pixels on the goal
-      // segment for every allowed camera pose) by the image's error bound, visual_px in this
-      // image's pixels; when that interval is empty, within a quarter pixel of its target.
-      // The servo need not null the error: with friction μ its command stalls where
-      // gain × distance < μ |v_n| (9 mm short with the arm's gain of 4 /s).
-      const GoalImage goal_image = goalImage(m, cam, s.expected_segments.front(), predicted_features,
-                                             feature_px, measureFeatures);
-      const double goal_px = goal_image.target;
-      const double margin = visual_px * m.pixel_ratio;
-      const double tolerance = std::max(0.25, 0.5 * (goal_image.hi - goal_image.lo) - margin);
-      const double eta = rendered ? 0.0 : rng.symmetric(visual_px, 0.3);
-      const double tilt = std::abs(rng.symmetric(theta, 0.3));
-      double tangential = 0.0;
-      int lost = 0;
-      Vec2 normal = filteredForce().norm() > 0 ? Vec2(filteredForce().normalized()) : Vec2(0, 1);
-      MarkerTrack track;
-      bool converged = false;  // the last image error measured is below a quarter pixel
-      while (!done) {
-        if (w.time() - t0 > max_time) {
-          reason = FailureReason::kBudget;
-          why = "ran out of its time budget at " + format(w.position());
-          break;
-        }
-        const Vec2 f = filteredForce();
-        // Contact lost for longer than the force filter's window, once the world has had its
-        // response time to settle on this step's push (an arm landing at |v*| rebounds
-        // off the surface for up to tens of milliseconds as the push begins).
-        if (f.norm() <= f_contact) {
-          if (++lost > window && w.time() - t0 >= w.responseTime()) {
-            reason = FailureReason::kLostContact;
-            why = "lost the contact at " + format(w.position());
-            break;
-          }
-        } else {
-          lost = 0;
-        }
-        // The last normal sensed in contact: a force under the contact threshold is noise, and
-        // pushing "into" it would throw the tool off the surface.
-        if (f.norm() > f_contact) normal = f.normalized();
-        const Vec2 n = normal;
-        const Vec2 t = rotateCcw90(n);
-        if (ticks % frame_steps == 0) {
-          if (!readMarker(track, eta)) {
-            reason = FailureReason::kOutOfView;
-            why = "P̂ left the field of view at " + format(w.position());
-            break;
-          }
-          if (track.fresh()) {
-            // dX'_I/ds along t at the sensed position: the image Jacobian.
-            const Vec2 sensed = w.sensedPosition() + e + scene.robot.point;
-            const double err = cam.fromPixel(goal_px) - cam.fromPixel(*track.px);
-            const Mat12 J = cam.imageJacobian(sensed);
-            const double dj = (J * t)(0, 0);
-            tangential = std::abs(dj) > 1e-12
-                             ? std::clamp(m.options.servo_gain * err / dj, -speed, speed)
-                             : 0.0;
-            converged = std::abs(*track.px - goal_px) < tolerance;
-            if (converged) tangential = 0.0;
-          }
-        }
-        // The force controller pushes into the contact, tilted by the control error.
-        const Vec2 push = -rotated(n, tangential >= 0 ? -tilt : tilt);
-        w.command(kVisionForcePush * speed * push + tangential * t);
-        advance();
-        if (bounds) {
-          reason = FailureReason::kBounds;
-          why = "touched the workspace bounds at " + format(w.position());
-          break;
-        }
-        if (converged && inContact() && stuck()) done = true;
-      }
-    }
-    if (done && s.action == PlanStep::Action::kMove && s.stop == StopOn::kContact && u.friction == 0.0)
-      calibrateOnContact(w, s, filteredForce(), f_contact);
-    const Vec2 x = w.position();
-    if (record) r.step_ends.push_back(x);
-    const bool in_set = done && m.model.inTerminalSet(static_cast<int>(k), x, m.slack);
-    if (trace) tracePoint();
-    if (on_step_end) (*on_step_end)(trial, number, in_set, w);
-    // What the executor sensed: the world's own reading (the arm's model) plus the step's error.
-    const Vec2 sensed = w.sensedPosition() + e;
-    if (!done) return r.failed(number, reason, x, sensed, report(why));
-    if (!in_set) {
-      return r.failed(number, FailureReason::kOutsideExpected, x, sensed,
-                  report("ended at " + format(x) + ", " +
-                         format(m.model.distanceToTerminalSet(static_cast<int>(k), x)) +
-                         " from its expected set"));
-    }
-  }
-  const Vec2 x = w.position();
-  if (!m.model.inGoal(x, m.slack))
-    return r.failed(static_cast<int>(m.plan.steps.size()), FailureReason::kMissedGoal, x, x,
-                "the last step ended at " + format(x) + ", in its expected set but not in the goal");
-  r.success = true;
-  r.point = x;
-  r.sensed = x;
-  if (record) r.path.push_back(x);
-  return r;
+  return PhysicsTrial(*impl_, w, seed, trial, record, trace, on_step_end).run();
 }
 
 MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
