@@ -168,6 +168,10 @@ int main(int argc, char** argv) {
                        "at every step's end as PNG files in this folder (created; the first "
                        "100 trials), with the extracted marker, the true P-hat's image and "
                        "the features' images drawn on them");
+  simulate->add_option("--camera-rate", sim_args.camera_rate,
+                       "Physics and PUMA worlds: the camera's frames per second, 1 to 1000 "
+                       "(default: 100 in the physics world, the scene's puma.camera_rate, "
+                       "default 30, on the PUMA)");
   simulate->add_flag("-q,--quiet", sim_args.quiet, "No progress on stderr");
 
   ServoArgs servo_args;

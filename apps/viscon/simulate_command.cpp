@@ -7,6 +7,7 @@
 #include "exit_codes.h"
 #include "interrupt.h"
 #include "progress.h"
+#include "viscon/common/check.h"
 #include "viscon/common/error.h"
 #include "viscon/common/output_files.h"
 #include "viscon/io/plan_reader.h"
@@ -50,6 +51,25 @@ void checkArgs(const SimulateArgs& args) {
   if (!(args.inflate > 0.0 && std::isfinite(args.inflate)))
     throw InputError("--inflate: expected a finite factor > 0, got " +
                      std::to_string(args.inflate));
+  if (args.camera_rate != 0.0) {
+    if (args.world == "model")
+      throw InputError("--camera-rate: the model world has no camera frames; expected "
+                       "--world physics or puma");
+    if (!(args.camera_rate >= 1.0 && args.camera_rate <= 1000.0))
+      throw InputError("--camera-rate: expected frames per second in [1, 1000], got " +
+                       format(args.camera_rate));
+  }
+}
+
+// The scene with the PUMA's camera rate from --camera-rate, when given.
+Scene withCameraRate(const Scene& scene, double rate) {
+  Scene s = scene;
+  if (rate > 0.0) {
+    ScenePuma puma = s.puma.value_or(ScenePuma{});
+    puma.camera_rate = rate;
+    s.puma = puma;
+  }
+  return s;
 }
 
 // The PUMA world: the arm's check of the plan before any trial, then the trials.
@@ -91,10 +111,12 @@ MonteCarloResults run(const SimulateArgs& args, const Scene& scene, const Plan& 
   const StopAtChecks checks;  // a signal ends the trials at the next chunk
   mo.stop = interruptRequested;
   if (args.world == "model") return runMonteCarlo(executor, mo);
-  if (args.world == "puma") return runPuma(args, scene, plan, executor, mo, frames_dir);
+  if (args.world == "puma")
+    return runPuma(args, withCameraRate(scene, args.camera_rate), plan, executor, mo, frames_dir);
   physics::PhysicsOptions po;
   po.inflate = args.inflate;
   po.rendered = args.images == "rendered";
+  if (args.camera_rate > 0.0) po.camera_rate = args.camera_rate;
   const physics::PhysicsExecutor physics_executor =
       against(" (physics world)", [&] { return physics::PhysicsExecutor(scene, plan, po); });
   mo.keep_paths = std::min<std::size_t>(mo.trials, 100);

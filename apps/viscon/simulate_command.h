@@ -22,6 +22,9 @@ struct SimulateArgs {
   std::string json;      ///< results output; empty: none
   std::string svg;       ///< picture output; empty: none
   std::string frames;    ///< --world puma: folder of PNG frames (start and step ends); empty: none
+  /// Physics and PUMA worlds: the camera's frames per second, [1, 1000]; 0: the world's own
+  /// (100 in the physics world, the scene's puma.camera_rate, default 30, on the PUMA).
+  double camera_rate = 0.0;
   bool quiet = false;    ///< no progress bar
 };
 

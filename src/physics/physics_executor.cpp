@@ -501,9 +501,11 @@ class PhysicsTrial {
  public:
   PhysicsTrial(const PhysicsExecutor::Impl& m, ExecutionWorld& w, std::uint64_t seed,
                std::uint64_t trial, bool record, bool trace, const StepEndHook* on_step_end);
+  /// The trial, with the world's figures of it (ExecutionWorld::trialFigures).
   TrialResult run();
 
  private:
+  TrialResult runSteps();
   void tracePoint();
   void sense();
   void advance();
@@ -685,6 +687,12 @@ bool PhysicsTrial::atBounds(StepEnd& end) const {
 }
 
 TrialResult PhysicsTrial::run() {
+  TrialResult r = runSteps();
+  r.figures = w_.trialFigures();
+  return r;
+}
+
+TrialResult PhysicsTrial::runSteps() {
   const Vec2 start = m_.model.startCentre() + rng_.inDisc(m_.model.startRadius(), 0.2);
   w_.place(start);
   w_.step(1);
@@ -1048,7 +1056,8 @@ MonteCarloResults runPhysicsMonteCarlo(const PhysicsExecutor& executor,
   const auto keep = [&](std::size_t i, TrialResult& t) {
     if (i >= options.keep_paths) return;
     paths.push_back({i, t.success, std::move(t.path)});
-    if (options.keep_traces) traces.push_back({i, t.success, std::move(t.trace)});
+    if (options.keep_traces)
+      traces.push_back({i, t.success, std::move(t.trace), std::move(t.figures)});
   };
   MonteCarloResults r = runTrials(options, chunk, run, keep);
   r.paths = std::move(paths);

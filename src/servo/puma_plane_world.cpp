@@ -351,6 +351,14 @@ double PumaPlaneWorld::markerRadius() const {
 const PumaTrialFigures& PumaPlaneWorld::figures() const {
   return impl_->figures;
 }
+std::vector<std::pair<std::string, double>> PumaPlaneWorld::trialFigures() const {
+  const PumaTrialFigures& f = impl_->figures;
+  return {{"max_out_of_plane_drift_m", f.max_drift},
+          {"max_dls_damping", f.max_damping},
+          {"min_jacobian_singular_value", f.min_singular},
+          {"frames", static_cast<double>(f.frames)},
+          {"frames_without_marker", static_cast<double>(f.marker_lost)}};
+}
 const physics::Frame& PumaPlaneWorld::lastFrame() const {
   return impl_->frame;
 }

@@ -27,7 +27,14 @@ ordered_json traceJson(const TrialTrace& t) {
   for (const TracePoint& p : t.points)
     points.push_back({rounded(p.time, 1e-6), p.step, p.position.x(), p.position.y(), p.sensed.x(),
                       p.sensed.y(), rounded(p.force.x(), 1e-6), rounded(p.force.y(), 1e-6)});
-  return {{"trial", t.trial}, {"success", t.success}, {"points", points}};
+  ordered_json out = {{"trial", t.trial}, {"success", t.success}};
+  if (!t.figures.empty()) {
+    ordered_json figures = ordered_json::object();
+    for (const auto& [name, value] : t.figures) figures[name] = value;
+    out["figures"] = figures;
+  }
+  out["points"] = points;
+  return out;
 }
 
 }  // namespace

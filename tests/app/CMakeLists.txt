@@ -163,6 +163,10 @@ viscon_app_error(demo_negative_physics_trials 2 "--physics-trials: expected an i
                  demo --physics-trials -1 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 viscon_app_error(demo_too_many_puma_trials 2 "--puma-trials: expected an integer in [0, 100], got '101'"
                  demo --puma-trials 101 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+viscon_app_error(simulate_camera_rate_model_world 2 "--camera-rate: the model world has no camera frames"
+                 simulate ${fig3_sim} --trials 1 --seed 1 --camera-rate 30)
+viscon_app_error(simulate_camera_rate_out_of_range 2 "--camera-rate: expected frames per second in [1, 1000], got 0.5"
+                 simulate ${fig3_sim} --trials 1 --seed 1 --world puma --camera-rate 0.5)
 viscon_app_error(demo_negative_seed 2 "--seed: expected an integer in [0, 18446744073709551615], got '-1'"
                  demo --seed -1 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 viscon_app_error(simulate_huge_trials 2 "got '99999999999999999999' (out of range)"

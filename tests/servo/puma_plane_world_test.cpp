@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -327,6 +329,20 @@ TEST(PumaExecution, Fig3SucceedsOnTheArmWithAWrongModel) {
               scene.uncertainty.start_radius + 1e-6);
     EXPECT_NEAR(p.points.back().y(), 0.2, 0.01);
     expectConsistentTrace(r.traces[i], p, plan, ex.options().trace_period);
+    // The world's figures of the trial: frames at the scene's camera rate over its
+    // simulated time (the trace's last sample is the last step's end), out-of-plane drift
+    // (the wrong model's, 2–4 mm here) held by the plane correction to under a quarter of
+    // the obstacles' 4 cm half-width across the plane, and a regular Jacobian.
+    std::map<std::string, double> fig(r.traces[i].figures.begin(), r.traces[i].figures.end());
+    ASSERT_EQ(fig.size(), 5u);
+    const double rate = scene.puma.value_or(ScenePuma{}).camera_rate;
+    const double duration = r.traces[i].points.back().time;
+    EXPECT_NEAR(fig["frames"], rate * duration, 2.0);
+    EXPECT_LE(fig["frames_without_marker"], fig["frames"]);
+    EXPECT_GT(fig["max_out_of_plane_drift_m"], 0.0);
+    EXPECT_LT(fig["max_out_of_plane_drift_m"], 1e-2);
+    EXPECT_GT(fig["min_jacobian_singular_value"], 0.0);
+    EXPECT_GE(fig["max_dls_damping"], 0.0);
     // A frame of the start and of every step's end, 640 × 480 PNG files.
     for (std::size_t k = 0; k <= plan.steps.size(); ++k) {
       const std::filesystem::path f =

@@ -6,6 +6,9 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
+#include <utility>
+#include <string>
 
 #include "viscon/camera/camera2d.h"
 #include "viscon/common/types.h"
@@ -73,6 +76,10 @@ class ExecutionWorld {
   /// event between frames (a simulator's privilege; a world with camera latency and an
   /// arm's controller state does not allow it, and predicts the event from frames instead).
   virtual bool rewindable() const { return false; }
+  /// What the world measured out of the executor's sight during the current trial, as
+  /// (name, value) pairs for the results (the PUMA: out-of-plane drift, damped least
+  /// squares, frames); nothing in a world without any.
+  virtual std::vector<std::pair<std::string, double>> trialFigures() const { return {}; }
   virtual void saveState() {}
   virtual void restoreState() {}
 };

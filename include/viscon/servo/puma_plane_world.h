@@ -155,6 +155,9 @@ class PumaPlaneWorld final : public physics::ExecutionWorld {
   /// True P̂'s signed distance from the plane, metres (ground truth).
   double drift() const;
   const PumaTrialFigures& figures() const;
+  /// figures() for the results: max_out_of_plane_drift_m, max_dls_damping,
+  /// min_jacobian_singular_value, frames, frames_without_marker.
+  std::vector<std::pair<std::string, double>> trialFigures() const override;
   /// The last rendered frame (for pictures).
   const physics::Frame& lastFrame() const;
   /// Renders the current state for a picture; InputError when the scene has no camera. Does

@@ -70,6 +70,8 @@ struct TrialResult {
   /// With tracing (physics worlds): samples every PhysicsOptions::trace_period of simulated
   /// time, one where each step ends, and the last at the trial's end (its `point`).
   std::vector<TracePoint> trace;
+  /// Physics worlds: ExecutionWorld::trialFigures() at the trial's end.
+  std::vector<std::pair<std::string, double>> figures;
 
   /// Marks the trial failed at `step` for `reason`, at the true configuration `at` sensed
   /// as `sensed_at`, with one sentence of what was sensed; returns the result so far.

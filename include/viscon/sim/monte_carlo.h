@@ -57,6 +57,7 @@ struct TrialTrace {
   std::size_t trial = 0;
   bool success = true;
   std::vector<TracePoint> points;
+  std::vector<std::pair<std::string, double>> figures;  ///< TrialResult::figures
 };
 
 struct MonteCarloResults {
