@@ -484,6 +484,7 @@ struct MoveState {
   double last_w_exposure = std::nan("");  // the exposure of the frame last_w is from
   bool was_visible = false;               // P̂ seen in the previous frame
   double last_halfwidth = 0.0;
+  double contact_since = std::nan("");    // when the contact sensed now began
 };
 
 int featureIndex(const Scene& scene, const std::string& name) {
@@ -792,6 +793,8 @@ StepEnd PhysicsTrial::move(const PlanStep& s, std::size_t k) {
     }
     advance();
     if (atBounds(end)) break;
+    if (!inContact()) st.contact_since = std::nan("");
+    else if (std::isnan(st.contact_since)) st.contact_since = w_.time();
     end.done = moveStops(s, st, t);
     if (!end.done && s.stop != StopOn::kStick && inContact() && stuck() &&
         w_.time() - t0_ > st.policy.lastSwitch() + std::max(0.1, w_.responseTime())) {
@@ -815,9 +818,11 @@ bool PhysicsTrial::moveStops(const PlanStep& s, MoveState& st, double t) {
     }
     case StopOn::kStick:
       // Not while the robot's velocity is still settling on a new direction: a speed
-      // passing through zero on its way from the last command to this one is not
-      // sticking (an arm takes w.responseTime() to get there).
-      return inContact() && stuck() && st.policy.sinceChange(t) >= w_.responseTime();
+      // passing through zero on its way from the last command to this one, or from the
+      // rebound of landing on a surface to the slide along it, is not sticking (an arm
+      // takes w.responseTime() to get there).
+      return inContact() && stuck() && st.policy.sinceChange(t) >= w_.responseTime() &&
+             w_.time() - st.contact_since >= w_.responseTime();
     case StopOn::kRegion:
       return ticks_ % 4 == 0 && s.stop_region.contains(w_.sensedPosition() + step_error_);
     case StopOn::kRelease:
