@@ -63,15 +63,24 @@ std::vector<Vec2> roundRing(const Polygon& ring, bool reverse);
 class EdgeGrid;  // the set's ring edges in a uniform grid (cgal_polygon_set.cpp)
 
 struct PolygonSet::Impl {
+  Impl() = default;
+  // The set built in place: CGAL's polygon sets have no move operations (a "move" copies
+  // the whole arrangement), so every PolygonSet is made inside its Impl.
+  template <class... Args>
+  explicit Impl(Args&&... args) : set(std::forward<Args>(args)...) {}
   cg::Set set;
   // Made on first use by the queries that walk the set's edges (the set never changes);
   // like the rest of the set, read by one thread at a time.
   mutable std::shared_ptr<const EdgeGrid> edge_grid;
 };
 
-inline PolygonSet wrap(cg::Set&& set) {
-  auto impl = std::make_shared<PolygonSet::Impl>();
-  impl->set = std::move(set);
+// A new representation, its set built from `args` (cg::Set's constructors; none: empty).
+template <class... Args>
+std::shared_ptr<PolygonSet::Impl> newSet(Args&&... args) {
+  return std::make_shared<PolygonSet::Impl>(std::forward<Args>(args)...);
+}
+
+inline PolygonSet wrap(std::shared_ptr<PolygonSet::Impl> impl) {
   return PolygonSet(std::shared_ptr<const PolygonSet::Impl>(std::move(impl)));
 }
 

@@ -51,16 +51,16 @@ cg::PolygonWithHoles withoutSmallHoles(const cg::PolygonWithHoles& p, const cg::
   return out;
 }
 
-cg::Set sumSet(const cg::Set& set, const cg::Polygon& b) {
+std::shared_ptr<PolygonSet::Impl> sumSet(const cg::Set& set, const cg::Polygon& b) {
   std::vector<cg::PolygonWithHoles> sums;
   std::vector<cg::PolygonWithHoles> in;
   set.polygons_with_holes(std::back_inserter(in));
   sums.reserve(in.size());
   for (const cg::PolygonWithHoles& p : in)
     sums.push_back(CGAL::minkowski_sum_2(withoutSmallHoles(p, b), b));
-  cg::Set out;
+  auto out = newSet();
   std::vector<cg::Polygon> none;
-  out.join(none.begin(), none.end(), sums.begin(), sums.end());
+  out->set.join(none.begin(), none.end(), sums.begin(), sums.end());
   return out;
 }
 
@@ -72,7 +72,7 @@ cg::PolygonWithHoles cObstaclePiece(const Polygon& obstacle, const std::optional
 }  // namespace
 
 PolygonSet minkowskiSum(const Polygon& a, const Polygon& b) {
-  return wrap(cg::Set(CGAL::minkowski_sum_2(cg::toCgal(a), cg::toCgal(b))));
+  return wrap(newSet(CGAL::minkowski_sum_2(cg::toCgal(a), cg::toCgal(b))));
 }
 
 PolygonSet minkowskiSum(const PolygonSet& a, const Polygon& b) {
@@ -80,16 +80,16 @@ PolygonSet minkowskiSum(const PolygonSet& a, const Polygon& b) {
 }
 
 PolygonSet cObstacle(const Polygon& obstacle, const std::optional<Polygon>& robot) {
-  return wrap(cg::Set(cObstaclePiece(obstacle, robot)));
+  return wrap(newSet(cObstaclePiece(obstacle, robot)));
 }
 
 PolygonSet cObstacleUnion(std::span<const Polygon> obstacles, const std::optional<Polygon>& robot) {
   std::vector<cg::PolygonWithHoles> pieces;
   pieces.reserve(obstacles.size());
   for (const Polygon& o : obstacles) pieces.push_back(cObstaclePiece(o, robot));
-  cg::Set out;
+  auto out = newSet();
   std::vector<cg::Polygon> none;
-  out.join(none.begin(), none.end(), pieces.begin(), pieces.end());
+  out->set.join(none.begin(), none.end(), pieces.begin(), pieces.end());
   return wrap(std::move(out));
 }
 
@@ -108,9 +108,9 @@ PolygonSet PolygonSet::eroded(double r, int sides) const {
   const cg::Polygon reflected = circumscribedDisc(r, sides, true);
   const double reach = 2.0 * r / std::cos(std::numbers::pi / sides);
   const PolygonSet outside = complement(box.expanded(reach));
-  cg::Set grown = sumSet(outside.impl().set, reflected);
-  cg::Set set = impl_->set;
-  set.difference(grown);
+  const std::shared_ptr<const PolygonSet::Impl> grown = sumSet(outside.impl().set, reflected);
+  auto set = newSet(impl_->set);
+  set->set.difference(grown->set);
   return wrap(std::move(set));
 }
 

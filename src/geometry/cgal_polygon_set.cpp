@@ -119,10 +119,10 @@ PolygonSet::PolygonSet(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)
   VISCON_CHECK(impl_ != nullptr, "PolygonSet built from a null representation");
 }
 
-PolygonSet::PolygonSet(const Polygon& polygon) : PolygonSet(wrap(cg::Set(cg::toCgal(polygon)))) {}
+PolygonSet::PolygonSet(const Polygon& polygon) : PolygonSet(wrap(newSet(cg::toCgal(polygon)))) {}
 
 PolygonSet::PolygonSet(const PolygonWithHoles& polygon)
-    : PolygonSet(wrap(cg::Set(cg::toCgal(polygon)))) {}
+    : PolygonSet(wrap(newSet(cg::toCgal(polygon)))) {}
 
 PolygonSet::PolygonSet(const Box& box) : PolygonSet(Polygon::rectangle(box)) {}
 
@@ -130,26 +130,26 @@ PolygonSet PolygonSet::unionOf(std::span<const Polygon> polygons) {
   std::vector<cg::Polygon> in;
   in.reserve(polygons.size());
   for (const Polygon& p : polygons) in.push_back(cg::toCgal(p));
-  cg::Set set;
-  set.join(in.begin(), in.end());
+  auto set = newSet();
+  set->set.join(in.begin(), in.end());
   return wrap(std::move(set));
 }
 
 PolygonSet PolygonSet::unionWith(const PolygonSet& other) const {
-  cg::Set set = impl_->set;
-  set.join(other.impl_->set);
+  auto set = newSet(impl_->set);
+  set->set.join(other.impl_->set);
   return wrap(std::move(set));
 }
 
 PolygonSet PolygonSet::intersection(const PolygonSet& other) const {
-  cg::Set set = impl_->set;
-  set.intersection(other.impl_->set);
+  auto set = newSet(impl_->set);
+  set->set.intersection(other.impl_->set);
   return wrap(std::move(set));
 }
 
 PolygonSet PolygonSet::difference(const PolygonSet& other) const {
-  cg::Set set = impl_->set;
-  set.difference(other.impl_->set);
+  auto set = newSet(impl_->set);
+  set->set.difference(other.impl_->set);
   return wrap(std::move(set));
 }
 
@@ -164,12 +164,12 @@ PolygonSet PolygonSet::roundedToDoubles() const {
       if (!r.is_simple()) return *this;
       if (r.orientation() == CGAL::CLOCKWISE) r.reverse_orientation();
     }
-  cg::Set set;
-  set.join(outers.begin(), outers.end());
+  auto set = newSet();
+  set->set.join(outers.begin(), outers.end());
   if (!holes.empty()) {
     cg::Set cut;
     cut.join(holes.begin(), holes.end());
-    set.difference(cut);
+    set->set.difference(cut);
   }
   return wrap(std::move(set));
 }

@@ -748,9 +748,9 @@ PolygonSet Subdivision::unionOfFaces(std::span<const char> selected) const {
     emit(0);
   }
   // One loop bounds the union alone (no sweep for intersections: the loop is simple).
-  if (loops.size() == 1) return wrap(cg::Set(loops.front()));
-  cg::Set result;
-  if (!loops.empty()) result.symmetric_difference(loops.begin(), loops.end());
+  if (loops.size() == 1) return wrap(newSet(loops.front()));
+  auto result = newSet();
+  if (!loops.empty()) result->set.symmetric_difference(loops.begin(), loops.end());
   return wrap(std::move(result));
 }
 
