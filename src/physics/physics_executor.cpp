@@ -511,6 +511,8 @@ class PhysicsTrial {
   void sense();
   void advance();
   Vec2 filteredForce() const;
+  // The sensed configuration: the world's sensed position plus this step's sensing error.
+  Vec2 sensed() const { return w_.sensedPosition() + step_error_; }
   bool inContact() const { return filteredForce().norm() > f_contact_; }
   bool stuck() const;
   LineReading measure(bool with_robot);
@@ -589,7 +591,7 @@ PhysicsTrial::PhysicsTrial(const PhysicsExecutor::Impl& m, ExecutionWorld& w, st
 
 // Ground truth beside the sensed position of the running step.
 void PhysicsTrial::tracePoint() {
-  r_.trace.push_back({w_.time(), running_, w_.position(), Vec2(w_.sensedPosition() + step_error_),
+  r_.trace.push_back({w_.time(), running_, w_.position(), sensed(),
                       w_.touch().force});
 }
 
@@ -670,7 +672,7 @@ bool PhysicsTrial::readMarker(MarkerTrack& track, double eta) {  // false: P̂ l
 
 std::string PhysicsTrial::report(const std::string& what) const {
   return "step " + std::to_string(running_) + " " + what + " (sensed position " +
-         format(Vec2(w_.sensedPosition() + step_error_)) + seen_ + ")";
+         format(sensed()) + seen_ + ")";
 }
 
 bool PhysicsTrial::overBudget(StepEnd& end) const {
@@ -750,7 +752,7 @@ bool PhysicsTrial::finishStep(std::size_t k, const StepEnd& end) {
   if (trace_) tracePoint();
   if (on_step_end_) (*on_step_end_)(trial_, running_, in_set, w_);
   // What the executor sensed: the world's own reading (the arm's model) plus the step's error.
-  const Vec2 sensed = w_.sensedPosition() + step_error_;
+  const Vec2 sensed = this->sensed();
   if (!end.done) {
     r_.failed(running_, end.reason, x, sensed, report(end.why));
     return false;
@@ -824,7 +826,7 @@ bool PhysicsTrial::moveStops(const PlanStep& s, MoveState& st, double t) {
       return inContact() && stuck() && st.policy.sinceChange(t) >= w_.responseTime() &&
              w_.time() - st.contact_since >= w_.responseTime();
     case StopOn::kRegion:
-      return ticks_ % 4 == 0 && s.stop_region.contains(w_.sensedPosition() + step_error_);
+      return ticks_ % 4 == 0 && s.stop_region.contains(sensed());
     case StopOn::kRelease:
       return st.release->update(forces_.back());
     case StopOn::kCrossing:
@@ -948,7 +950,7 @@ StepEnd PhysicsTrial::alongSurface(const PlanStep& s) {
       if (track.fresh()) {
         // Image error (metres on the image line) → a world correction ⊥ K at the depth of
         // the sensed position.
-        const Vec2 sensed = w_.sensedPosition() + step_error_ + scene_.robot.point;
+        const Vec2 sensed = this->sensed() + scene_.robot.point;
         const Projection pr = cam.project(sensed);
         const double err = cam.fromPixel(target_px) - cam.fromPixel(*track.px);
         correction = pr.ok() ? cam.correction(pr.image, err, m_.options.servo_gain) : Vec2::Zero();
@@ -1009,7 +1011,7 @@ StepEnd PhysicsTrial::visionForce(const PlanStep& s) {
       }
       if (track.fresh()) {
         // dX'_I/ds along t at the sensed position: the image Jacobian.
-        const Vec2 sensed = w_.sensedPosition() + step_error_ + scene_.robot.point;
+        const Vec2 sensed = this->sensed() + scene_.robot.point;
         const double err = cam.fromPixel(goal.target) - cam.fromPixel(*track.px);
         const double dj = (cam.imageJacobian(sensed) * t)(0, 0);
         tangential = std::abs(dj) > 1e-12
