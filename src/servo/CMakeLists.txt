@@ -5,7 +5,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(mujoco REQUIRED)
 viscon_add_module(servo
-  SOURCES physics_servo_simulation.cpp servo_task.cpp servo_runner.cpp task_reader.cpp
+  SOURCES physics_servo_simulation.cpp servo_task.cpp servo_runner.cpp servo_setup.cpp
+          servo_observation.cpp servo_law_factory.cpp servo_evaluators.cpp task_reader.cpp
           servo_report.cpp puma_plane_world.cpp
           puma_execution.cpp
   PUBLIC_DEPS viscon::control viscon::physics viscon::vision
