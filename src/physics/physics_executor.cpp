@@ -81,6 +81,28 @@ ConePolicy drawPolicy(SplitMix64& rng, double theta, double period) {
   return p;
 }
 
+// An obstacle edge in configuration space (shifted by −P̂'s offset) with its outward unit
+// normal: where the robot rests on it, its reference point lies the sphere's radius along n.
+struct ContactEdge {
+  Vec2 a, b, n;
+};
+
+std::vector<ContactEdge> contactEdges(const Scene& scene) {
+  std::vector<ContactEdge> out;
+  for (const SceneObstacle& o : scene.obstacles) {
+    const std::size_t m = o.polygon.size();
+    double area = 0.0;
+    for (std::size_t i = 0; i < m; ++i) area += cross2(o.polygon[i], o.polygon[(i + 1) % m]);
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec2 a = o.polygon[i] - scene.robot.point, b = o.polygon[(i + 1) % m] - scene.robot.point;
+      if ((b - a).norm() == 0.0) continue;
+      const Vec2 n = rotateCcw90(Vec2((b - a).normalized()));  // outward for a clockwise ring
+      out.push_back({a, b, area > 0 ? Vec2(-n) : n});
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 bool PhysicsOptions::isValid(std::string* why) const {
@@ -120,6 +142,8 @@ struct PhysicsExecutor::Impl {
   int filter_window = 20;           // the force and speed filters' samples: 10 ms
   std::vector<int> release_window;  // per step: the release predicate's filter (samples)
   double pixel_ratio = 1.0;         // the world's image pixels per scene camera pixel
+  std::vector<ContactEdge> contact_edges;  // for calibrating the position sensor on contacts
+  std::vector<std::vector<Segment>> region_edges;  // per step: its stop region's boundary
 };
 
 namespace {
@@ -392,6 +416,18 @@ PhysicsExecutor::PhysicsExecutor(const Scene& scene, const Plan& plan, const Phy
   if (m.world.robot_radius == 0) m.world.robot_radius = defaultRobotRadius(scene);
   m.slack = (scene.robot.isPoint() ? m.world.robot_radius : 0.0) + 5e-4 * m.diagonal;
   if (!scene.obstacles.empty()) m.obstacles = RayShooter(obstacleEdges(scene));
+  m.contact_edges = contactEdges(scene);
+  for (const PlanStep& s : plan.steps) {
+    std::vector<Segment> edges;
+    if (s.stop == StopOn::kRegion)
+      for (const PolygonWithHoles& p : s.stop_region.polygons()) {
+        std::vector<const Polygon*> rings{&p.outer()};
+        for (const Polygon& h : p.holes()) rings.push_back(&h);
+        for (const Polygon* r : rings)
+          for (std::size_t i = 0; i < r->size(); ++i) edges.push_back({r->vertex(i), r->vertex(i + 1)});
+      }
+    m.region_edges.push_back(std::move(edges));
+  }
   m.filter_window = std::max(4, static_cast<int>(std::lround(0.01 / m.world.timestep)));
   // The planner's default travel is a fraction of the configuration space's diagonal.
   m.release_window = releaseWindows(plan, m.world, m.model.world().diagonal(), m.filter_window);
@@ -511,8 +547,12 @@ class PhysicsTrial {
   void sense();
   void advance();
   Vec2 filteredForce() const;
-  // The sensed configuration: the world's sensed position plus this step's sensing error.
-  Vec2 sensed() const { return w_.sensedPosition() + step_error_; }
+  // The sensed configuration: the world's sensed position, calibrated on contacts, plus this
+  // step's sensing error.
+  Vec2 sensed() const { return calibrated() + step_error_; }
+  Vec2 calibrated() const { return w_.sensedPosition() - offset_; }
+  void calibratePosition();
+  double residualError(const Vec2& normal) const;
   bool inContact() const { return filteredForce().norm() > f_contact_; }
   bool stuck() const;
   LineReading measure(bool with_robot);
@@ -524,6 +564,7 @@ class PhysicsTrial {
   StepEnd move(const PlanStep& s, std::size_t k);
   bool moveStops(const PlanStep& s, MoveState& st, double t);
   bool crossingStops(MoveState& st);
+  bool inRegion(const PlanStep& s, const Vec2& x) const;
   bool localiseCrossing(MoveState& st, bool frame_crossed);
   StepEnd alongSurface(const PlanStep& s);
   StepEnd visionForce(const PlanStep& s);
@@ -563,6 +604,14 @@ class PhysicsTrial {
   Vec2 force_sum_ = Vec2::Zero();
   double speed_sum_ = 0.0;
   bool bounds_ = false;
+  // The position sensor's calibration on contacts: the world's error bound and its growth
+  // per unit of motion, the offset taken off its readings, where it was last corrected.
+  double position_bound_ = 0.0, error_growth_ = 0.0, friction_angle_ = 0.0;
+  Vec2 offset_ = Vec2::Zero();
+  struct Calibration {
+    Vec2 n, at;  // the contact's normal and where the reading was last corrected along it
+  };
+  std::vector<Calibration> calibrations_;  // at most two, their normals over 30° apart
 };
 
 PhysicsTrial::PhysicsTrial(const PhysicsExecutor::Impl& m, ExecutionWorld& w, std::uint64_t seed,
@@ -587,6 +636,9 @@ PhysicsTrial::PhysicsTrial(const PhysicsExecutor::Impl& m, ExecutionWorld& w, st
   trace_every_ = std::max(1L, std::lround(m.options.trace_period / h_));
   w.beginTrial(Executor::trialSeed(seed, trial) ^ 0x9e3779b97f4a7c15ULL);
   marker_only_.edges = false;
+  position_bound_ = w.positionErrorBound();
+  error_growth_ = w.positionErrorGrowth();
+  friction_angle_ = std::atan(u.friction);
 }
 
 // Ground truth beside the sensed position of the running step.
@@ -614,6 +666,7 @@ void PhysicsTrial::sense() {
 void PhysicsTrial::advance() {
   w_.step(1);
   sense();
+  if (position_bound_ > 0 && inContact()) calibratePosition();
   ++ticks_;
   if (record_ && ticks_ % record_every_ == 0) r_.path.push_back(w_.position());
   if (trace_ && ticks_ % trace_every_ == 0) tracePoint();
@@ -621,6 +674,59 @@ void PhysicsTrial::advance() {
 
 Vec2 PhysicsTrial::filteredForce() const {
   return Vec2(force_sum_ / double(std::max<std::size_t>(forces_.size(), 1)));
+}
+
+// The position sensor calibrated on contacts, in a world whose own position sensing is off
+// (ExecutionWorld::positionErrorBound: the arm's wrong kinematic model). Resting on an
+// obstacle edge, the reference point lies the sphere's radius off the edge's line along its
+// outward normal, so the reading's component along that normal is known. The edge is the one
+// whose normal lies within 3° plus the friction angle of the sensed force (the force of a
+// frictionless contact lies along it; 3° for the sensor frame's error) and whose segment
+// passes within the error bound of the calibrated reading; where edges of different lines
+// qualify (a corner, faces closer together than the bound), nothing is corrected. The
+// offset's component along the edge is kept.
+void PhysicsTrial::calibratePosition() {
+  const Vec2 f = filteredForce().normalized();
+  const double cos_tol = std::cos(3.0 * std::numbers::pi / 180.0 + friction_angle_);
+  const Vec2 x = calibrated();
+  const ContactEdge* found = nullptr;
+  double gap = 0.0;
+  for (const ContactEdge& e : m_.contact_edges) {
+    if (e.n.dot(f) < cos_tol) continue;
+    const double len = (e.b - e.a).norm();
+    const double along = (x - e.a).dot(e.b - e.a) / len;
+    const double g = e.n.dot(x - e.a) - m_.world.robot_radius;
+    if (along < -position_bound_ || along > len + position_bound_ || std::abs(g) > position_bound_)
+      continue;
+    const bool collinear = found && found->n.dot(e.n) > 1.0 - 1e-9 &&
+                           std::abs(e.n.dot(e.a - found->a)) < 1e-9 * m_.diagonal;
+    if (found && !collinear) return;  // ambiguous
+    found = &e;
+    gap = g;
+  }
+  if (!found) return;
+  // Corrected along n, keeping the component measured along another normal, if any.
+  const double cos30 = std::cos(std::numbers::pi / 6);
+  Vec2 change = gap * found->n;
+  std::erase_if(calibrations_, [&](const Calibration& c) { return std::abs(c.n.dot(found->n)) >= cos30; });
+  if (!calibrations_.empty()) {
+    const Vec2 keep = rotateCcw90(calibrations_.front().n);  // moves nothing along it
+    change = gap / found->n.dot(keep) * keep;
+  }
+  offset_ += change;
+  calibrations_.push_back({found->n, calibrated()});
+}
+
+// What the calibration leaves of the world's position error along `normal` here: the
+// error's growth times the distance moved since the reading was last corrected along a
+// normal within 30° of it; 0 where it never was (the plan's ε is then all the executor
+// knows of).
+double PhysicsTrial::residualError(const Vec2& normal) const {
+  double r = 0.0;
+  for (const Calibration& c : calibrations_)
+    if (std::abs(c.n.dot(normal)) >= std::cos(std::numbers::pi / 6))
+      r = std::max(r, error_growth_ * (calibrated() - c.at).norm());
+  return r;
 }
 
 bool PhysicsTrial::stuck() const {
@@ -826,13 +932,27 @@ bool PhysicsTrial::moveStops(const PlanStep& s, MoveState& st, double t) {
       return inContact() && stuck() && st.policy.sinceChange(t) >= w_.responseTime() &&
              w_.time() - st.contact_since >= w_.responseTime();
     case StopOn::kRegion:
-      return ticks_ % 4 == 0 && s.stop_region.contains(sensed());
+      return ticks_ % 4 == 0 && inRegion(s, sensed());
     case StopOn::kRelease:
       return st.release->update(forces_.back());
     case StopOn::kCrossing:
       return crossingStops(st);
   }
   return false;
+}
+
+// A position stop's predicate: the sensed position in the region, and at least the
+// calibration's residual error across each of its edges (residualError along the edge's
+// normal) inside it, so that the true position is in the region too.
+bool PhysicsTrial::inRegion(const PlanStep& s, const Vec2& x) const {
+  if (!s.stop_region.contains(x)) return false;
+  if (calibrations_.empty()) return true;
+  for (const Segment& e : m_.region_edges[static_cast<std::size_t>(running_ - 1)]) {
+    const Vec2 d = e.b - e.a;
+    if (d.norm() == 0.0) continue;
+    if (distanceToSegment(x, e) < residualError(rotateCcw90(Vec2(d.normalized())))) return false;
+  }
+  return true;
 }
 
 // P̂'s offset from the crossing's feature in a new frame.

@@ -5,6 +5,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -183,6 +186,7 @@ struct PumaPlaneWorld::Impl {
   std::optional<Vec2> last_marker;
   Frame frame;
   PumaTrialFigures figures;
+  double error_bound = 0, error_growth = 0;  // positionErrorBound, positionErrorGrowth
 
   Impl(const Scene& s, const PumaPlaneOptions& o) : scene(s), plane(s.puma.value_or(ScenePuma{})), options(o), dls(o.dls) {}
   void buildModel();
@@ -330,11 +334,63 @@ PumaPlaneWorld::PumaPlaneWorld(const Scene& scene, const PumaPlaneOptions& optio
                      "scene's bounds " + format(centre) + " (work cell " +
                      format(m.plane.toWorld(centre)) + " m); move puma.origin or reduce puma.scale");
   m.home = *home;
+  boundModelError();
   beginTrial(0);
   place(centre);
 }
 
 PumaPlaneWorld::~PumaPlaneWorld() = default;
+
+// The model's position error from its tolerances, not a trial's draw (positionErrorBound):
+// 64 arms perturbed within PumaPlaneOptions::model_error, each compared with the true arm at
+// the reachable points of a 5 × 5 grid over the bounds (the cells' centres). The growth is
+// the error's derivative along the plane there: moving P̂ by dp in the plane (the tool's
+// orientation held) takes dq = J_true⁻¹ [dp; 0], and the model's reading moves by
+// J_model dq, so the error changes by (J_model J_true⁻¹ − I) dp; its largest singular value
+// in the plane.
+void PumaPlaneWorld::boundModelError() {
+  Impl& m = *impl_;
+  const SceneBounds& b = m.scene.bounds;
+  std::vector<JointVector> grid;
+  constexpr int kGrid = 5;
+  for (int i = 0; i < kGrid; ++i)
+    for (int j = 0; j < kGrid; ++j) {
+      const Vec2 q(b.xmin + (i + 0.5) / kGrid * b.width(), b.ymin + (j + 0.5) / kGrid * b.height());
+      if (const auto joints = solve(q, m.home)) grid.push_back(*joints);
+    }
+  std::mt19937_64 rng(0x9e3779b97f4a7c15ULL);
+  KinematicsWorkspace true_ws(m.arm);
+  const ScenePuma& p = m.plane;
+  double bound = 0, growth = 0;
+  for (int k = 0; k < 64; ++k) {
+    const DhChain model = perturbArm(m.arm, m.options.model_error, rng);
+    KinematicsWorkspace ws(model);
+    for (const JointVector& q : grid) {
+      const PointKinematics t = m.arm.pointKinematics(q, m.point_in_tool, true_ws);
+      const PointKinematics e = model.pointKinematics(q, m.point_in_tool, ws);
+      bound = std::max(bound, (p.toScene(e.point) - p.toScene(t.point)).norm());
+      const auto qr = t.jacobian.colPivHouseholderQr();
+      Eigen::Matrix2d G;
+      for (int c = 0; c < 2; ++c) {
+        const Vec3 axis = c == 0 ? p.x_axis : p.y_axis;
+        Vec6 dp;
+        dp << axis, Vec3::Zero();
+        const Vec3 dm = e.jacobian.topRows<3>() * qr.solve(dp);
+        G.col(c) = Eigen::Vector2d(dm.dot(p.x_axis), dm.dot(p.y_axis)) - Eigen::Vector2d::Unit(c);
+      }
+      growth = std::max(growth, Eigen::JacobiSVD<Eigen::Matrix2d>(G).singularValues()[0]);
+    }
+  }
+  m.error_bound = 1.25 * bound;
+  m.error_growth = 1.25 * growth;
+}
+
+double PumaPlaneWorld::positionErrorBound() const {
+  return impl_->error_bound;
+}
+double PumaPlaneWorld::positionErrorGrowth() const {
+  return impl_->error_growth;
+}
 
 const ScenePuma& PumaPlaneWorld::plane() const {
   return impl_->plane;

@@ -265,6 +265,58 @@ TEST(PhysicsExecutor, ReleaseFiresJustPastTheLedgesCorner) {
   }
 }
 
+// The slide-joint world with a position sensor that reads `error` off the truth and says so
+// (positionErrorBound): a world error the plan's ε does not cover, as the PUMA's wrong model.
+class OffsetSensingWorld final : public ExecutionWorld {
+ public:
+  OffsetSensingWorld(PlanarWorld w, Vec2 error, double bound)
+      : w_(std::move(w)), error_(error), bound_(bound) {}
+  void place(const Vec2& q) override { w_.place(q); }
+  Vec2 position() const override { return w_.position(); }
+  Vec2 sensedPosition() const override { return w_.position() + error_; }
+  double positionErrorBound() const override { return bound_; }
+  double positionErrorGrowth() const override { return 0.0; }
+  Vec2 sensedVelocity() const override { return w_.sensedVelocity(); }
+  void command(const Vec2& v) override { w_.command(v); }
+  void step(int n) override { w_.step(n); }
+  double time() const override { return w_.time(); }
+  double timestep() const override { return w_.timestep(); }
+  PlanarTouch touch() const override { return w_.touch(); }
+  double gain() const override { return w_.gain(); }
+  double senseLine(LineImage& image, bool with_robot) override { return w_.senseLine(image, with_robot); }
+  int linePixels() const override { return w_.linePixels(); }
+
+ private:
+  PlanarWorld w_;
+  Vec2 error_;
+  double bound_;
+};
+
+// The ledge's drop (ε = 0) stops on the sensed position entering [0.1, 0.3]²: with the
+// reading 0.03 below the truth it stops 0.03 above the square, unless the executor corrects
+// the reading on the ledge's top, where the sphere rests a radius above y = 0.6 (step 1
+// slides along it), which it does only where the world declares its sensing off.
+TEST(PhysicsExecutor, APositionSensorOffTheTruthIsCalibratedOnAContact) {
+  const Scene scene = readSceneFile(data("ledge.yaml")).scene;
+  const Plan plan = readPlanFile(data("ledge_release.json"));
+  const PhysicsExecutor ex(scene, plan);
+  MonteCarloOptions mo;
+  mo.trials = 6;
+  mo.seed = 2;
+  mo.threads = 1;
+  const auto runWith = [&](double bound) {
+    return runPhysicsMonteCarlo(ex, mo, [&] {
+      return std::unique_ptr<ExecutionWorld>(new OffsetSensingWorld(ex.makeWorld(), Vec2(0.01, -0.03), bound));
+    }, "physics");
+  };
+  const MonteCarloResults off = runWith(0.0);
+  EXPECT_EQ(off.successes, 0u) << off.briefReport();
+  for (const TrialFailure& f : off.failures) EXPECT_EQ(f.step, 2) << f.detail;
+  const MonteCarloResults calibrated = runWith(0.1);
+  EXPECT_EQ(calibrated.successes, calibrated.trials)
+      << (calibrated.failures.empty() ? "" : calibrated.failures[0].detail);
+}
+
 TEST(PhysicsExecutor, APlanForAnotherSceneIsRejected) {
   const Scene scene = readSceneFile(data("fig4.yaml")).scene;
   const Plan plan = readPlanFile(data("fig3_vision.json"));

@@ -152,6 +152,44 @@ TEST(PumaPlaneWorld, AWrongModelMovesTheSensedPositionNotTheTrueOne) {
   EXPECT_GT((w.cameraModel()->centre() - sceneCamera(scene).centre()).norm(), 1e-3);
 }
 
+// The bound and growth of the model's position error (drawn from the tolerances, not from
+// any trial) hold for the models trials draw, measured against the simulator's truth: the
+// error at placed configurations across the bounds, and its change between them.
+TEST(PumaPlaneWorld, TheModelErrorsBoundsHoldForTheTrialsModels) {
+  for (const char* file : {"fig3.yaml", "ledge.yaml"}) {
+    const Scene scene = readSceneFile(data(file)).scene;
+    PumaPlaneWorld w(scene);
+    const double bound = w.positionErrorBound(), growth = w.positionErrorGrowth();
+    EXPECT_GT(bound, 1e-3 / w.plane().scale) << file;
+    EXPECT_LT(bound, 0.05 / w.plane().scale) << file;  // 2 % of the reach plus 1° per joint
+    EXPECT_GT(growth, 0.0) << file;
+    EXPECT_LT(growth, 0.2) << file;
+    const SceneBounds& b = scene.bounds;
+    std::vector<Vec2> points;
+    for (int i = 1; i <= 3; ++i)
+      for (int j = 1; j <= 3; ++j)
+        points.emplace_back(b.xmin + 0.25 * i * b.width(), b.ymin + 0.25 * j * b.height());
+    double worst_error = 0, worst_growth = 0;
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      w.beginTrial(seed * 7919);
+      std::vector<Vec2> e;
+      for (const Vec2& q : points) {
+        w.place(q);
+        e.push_back(w.sensedPosition() - w.position());
+        worst_error = std::max(worst_error, e.back().norm());
+      }
+      for (std::size_t i = 0; i < e.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          worst_growth = std::max(worst_growth, (e[i] - e[j]).norm() / (points[i] - points[j]).norm());
+    }
+    EXPECT_LE(worst_error, bound) << file;
+    EXPECT_LE(worst_growth, growth) << file;
+    EXPECT_GT(worst_error, 0.2 * bound) << file;  // a bound, not a blanket
+    std::printf("%s: error %.4g of bound %.4g, growth %.4g of %.4g (scene units)\n", file,
+                worst_error, bound, worst_growth, growth);
+  }
+}
+
 // The scale argument (docs/simulation.md): multiplying every length of the scene and plan by
 // s (obstacles, bounds, start ball, ε, the camera's position, focal length and sensor width;
 // not angles, not pixels, not the focal length in pixels) maps every trajectory of the model
@@ -381,6 +419,15 @@ TEST(PumaExecution, TheLedgeWithFrictionSucceedsOnTheArmWithAWrongModel) {
   // About 0.6 s each (no camera in this scene).
   expectEveryTrialSucceeds("ledge_friction.yaml", "ledge_friction_release.json",
                            test::physicsTrials(8), 3, true);
+}
+
+// The ledge's drop stops on the sensed position (ε = 0) in a square 0.2 wide, and the
+// wrong model reads it up to 0.09 off (19 of 50 stopped above the square, the reading below
+// the truth): corrected on the ledge's top, the error left is its growth over the drop,
+// which the stop keeps inside the square (docs/simulation.md).
+TEST(PumaExecution, APositionStopWithEpsilonZeroSucceedsOnAWrongModelCalibratedOnContacts) {
+  // About 0.2 s each (no camera in this scene); trial 0 of seed 1 failed before.
+  expectEveryTrialSucceeds("ledge.yaml", "ledge_release.json", test::physicsTrials(16), 1, true);
 }
 
 TEST(PumaExecution, APlanOutOfReachIsRefusedBeforeAnyTrialNamingTheStep) {

@@ -41,6 +41,13 @@ class ExecutionWorld {
   /// The position sensor's reading before the executor's drawn error e: the reference
   /// point as the world's own sensors give it (ground truth in the slide-joint world).
   virtual Vec2 sensedPosition() const { return position(); }
+  /// A bound on |sensedPosition() − position()|, scene units: the world's own position
+  /// sensing error (the PUMA: the controller's wrong kinematic model); 0: exact. Where it is
+  /// not 0 the executor calibrates the reading on contacts with the scene's edges.
+  virtual double positionErrorBound() const { return 0.0; }
+  /// How fast that error changes with the configuration: |e(x) − e(y)| ≤ this × |x − y|
+  /// (the error left where the robot has moved on from a calibrating contact).
+  virtual double positionErrorGrowth() const { return 0.0; }
   /// The sensed velocity of the reference point (sticking is sensed from it).
   virtual Vec2 sensedVelocity() const = 0;
   /// The commanded velocity v* of the generalized damper, scene units per second.

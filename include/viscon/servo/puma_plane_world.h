@@ -134,6 +134,12 @@ class PumaPlaneWorld final : public physics::ExecutionWorld {
   Vec2 position() const override;
   Vec2 sensedPosition() const override;
   Vec2 sensedVelocity() const override;
+  /// The model's position error over the scene's bounds, from the model's tolerances
+  /// (PumaPlaneOptions::model_error), not the trial's draw: the largest |FK_model − FK_true|
+  /// in the plane, and the largest change of it per unit of motion, over 64 arms perturbed
+  /// within those tolerances at a 5 × 5 grid of reachable configurations, times 1.25.
+  double positionErrorBound() const override;
+  double positionErrorGrowth() const override;
   void command(const Vec2& v) override;
   void step(int n = 1) override;
   double time() const override;
@@ -167,6 +173,7 @@ class PumaPlaneWorld final : public physics::ExecutionWorld {
   struct Impl;
 
  private:
+  void boundModelError();
   std::unique_ptr<Impl> impl_;
 };
 
