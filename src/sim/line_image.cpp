@@ -100,169 +100,231 @@ Camera2D sceneCamera(const Scene& scene) {
                               LineSensor::fromSize(c.width, c.pixels));
 }
 
-LineReading readLineImage(const Camera2D& camera, const LineImage& image,
-                          const LineReadingOptions& options) {
+namespace {
+
+// One reading of a line image (readLineImage): the marker, then the obstacle pixels' hit
+// points, their runs without depth jumps, and the edges — creases between the straight faces
+// inside a run, jumps between runs, silhouette ends against the background.
+class LineReader {
+ public:
+  LineReader(const Camera2D& camera, const LineImage& image, const LineReadingOptions& options)
+      : camera_(camera), image_(image), options_(options), n_(image.pixels()) {}
+  LineReading read();
+
+ private:
+  void readMarker(LineReading& r);
+  void maskMarkerNeighbours();
+  void hitPoints();
+  void findRuns();
+  bool jumpsAfter(const Run& run, int k) const;
+  LineEdge jumpEdge(int near_last, int far_first, bool near_on_left, double near_depth) const;
+  std::vector<Run> faces(const Run& run) const;
+  void creases(const Run& run, LineReading& r) const;
+  double creasePixel(const Run& a, const Run& b) const;
+  void silhouettes(LineReading& r) const;
+  double spacing(int i) const {  // distance between hit points i and i + 1
+    return (points_[at(i + 1)] - points_[at(i)]).norm();
+  }
+  static std::size_t at(int i) { return static_cast<std::size_t>(i); }
+
+  const Camera2D& camera_;
+  const LineImage& image_;
+  const LineReadingOptions& options_;
+  int n_;
+  std::vector<char> masked_;  // 1: the marker, 2: next to it
+  std::vector<Vec2> points_;
+  std::vector<double> depth_;
+  std::vector<char> valid_;
+  std::vector<Run> runs_;
+};
+
+LineReading LineReader::read() {
   LineReading r;
-  const int n = image.pixels();
-  if (static_cast<int>(image.intensity.size()) != n || static_cast<int>(image.marker.size()) != n)
+  if (static_cast<int>(image_.intensity.size()) != n_ || static_cast<int>(image_.marker.size()) != n_)
     throw InputError("line image: depth, intensity and marker rows differ in length");
-  // The marker: coverage-weighted centroid.
+  readMarker(r);
+  if (!options_.edges) return r;
+  maskMarkerNeighbours();
+  hitPoints();
+  findRuns();
+  for (std::size_t k = 0; k < runs_.size(); ++k) {
+    const Run& run = runs_[k];
+    creases(run, r);
+    // The jump to the next run (or the end of what is seen).
+    if (k + 1 < runs_.size()) {
+      const Run& next = runs_[k + 1];
+      if (next.first != run.last + 1) continue;  // a gap (marker or background): no edge here
+      const double dl = depth_[at(run.last)];
+      const double dr = depth_[at(next.first)];
+      const bool near_left = dl < dr;
+      r.edges.push_back(jumpEdge(near_left ? run.last : next.first,
+                                 near_left ? next.first : run.last, near_left, std::min(dl, dr)));
+    }
+  }
+  silhouettes(r);
+  std::sort(r.edges.begin(), r.edges.end(),
+            [](const LineEdge& a, const LineEdge& b) { return a.px < b.px; });
+  return r;
+}
+
+// The marker: coverage-weighted centroid, unless it touches an end of the image.
+void LineReader::readMarker(LineReading& r) {
   double sum = 0.0, moment = 0.0;
   bool at_end = false;
-  std::vector<char> masked(static_cast<std::size_t>(n), 0);
-  for (int i = 0; i < n; ++i) {
-    const double m = image.marker[static_cast<std::size_t>(i)];
-    if (!(m > options.marker_threshold)) continue;
-    masked[static_cast<std::size_t>(i)] = 1;
+  masked_.assign(at(n_), 0);
+  for (int i = 0; i < n_; ++i) {
+    const double m = image_.marker[at(i)];
+    if (!(m > options_.marker_threshold)) continue;
+    masked_[at(i)] = 1;
     sum += m;
     moment += m * i;
-    if (i == 0 || i == n - 1) at_end = true;
+    if (i == 0 || i == n_ - 1) at_end = true;
   }
   r.marker_coverage = sum;
   if (sum >= 0.25 && !at_end) r.marker_px = moment / sum;
-  if (!options.edges) return r;
-  // A pixel next to the marker may hold a sliver of it below the threshold: do not read
-  // edges there either.
-  for (int i = 0; i < n; ++i)
-    if (masked[static_cast<std::size_t>(i)] == 1) {
-      if (i > 0 && !masked[static_cast<std::size_t>(i - 1)]) masked[static_cast<std::size_t>(i - 1)] = 2;
-      if (i + 1 < n && !masked[static_cast<std::size_t>(i + 1)]) masked[static_cast<std::size_t>(i + 1)] = 2;
-    }
+}
 
-  // Hit points of the obstacle pixels.
-  std::vector<Vec2> points(static_cast<std::size_t>(n), Vec2::Zero());
-  std::vector<double> depth(static_cast<std::size_t>(n), kInf);
-  std::vector<char> valid(static_cast<std::size_t>(n), 0);
-  for (int i = 0; i < n; ++i) {
-    const double z = image.depth[static_cast<std::size_t>(i)];
-    if (masked[static_cast<std::size_t>(i)] || !std::isfinite(z) || !(z > 0)) continue;
-    depth[static_cast<std::size_t>(i)] = z;
-    points[static_cast<std::size_t>(i)] = camera.unprojectAtDepth(camera.fromPixel(i), z);
-    valid[static_cast<std::size_t>(i)] = 1;
+// A pixel next to the marker may hold a sliver of it below the threshold: do not read
+// edges there either.
+void LineReader::maskMarkerNeighbours() {
+  for (int i = 0; i < n_; ++i)
+    if (masked_[at(i)] == 1) {
+      if (i > 0 && !masked_[at(i - 1)]) masked_[at(i - 1)] = 2;
+      if (i + 1 < n_ && !masked_[at(i + 1)]) masked_[at(i + 1)] = 2;
+    }
+}
+
+// Hit points of the obstacle pixels.
+void LineReader::hitPoints() {
+  points_.assign(at(n_), Vec2::Zero());
+  depth_.assign(at(n_), kInf);
+  valid_.assign(at(n_), 0);
+  for (int i = 0; i < n_; ++i) {
+    const double z = image_.depth[at(i)];
+    if (masked_[at(i)] || !std::isfinite(z) || !(z > 0)) continue;
+    depth_[at(i)] = z;
+    points_[at(i)] = camera_.unprojectAtDepth(camera_.fromPixel(i), z);
+    valid_[at(i)] = 1;
   }
-  // Runs of valid pixels without depth jumps.
-  std::vector<Run> runs;
-  const auto spacing = [&](int i) {  // distance between hit points i and i + 1
-    return (points[static_cast<std::size_t>(i + 1)] - points[static_cast<std::size_t>(i)]).norm();
-  };
-  for (int i = 0; i < n;) {
-    if (!valid[static_cast<std::size_t>(i)]) {
+}
+
+// Is there a depth jump between the hit points k and k + 1 of `run` (k = run.last)?
+bool LineReader::jumpsAfter(const Run& run, int k) const {
+  const double gap = spacing(k);
+  double expected = kInf;
+  if (k - 1 >= run.first) expected = spacing(k - 1);
+  if (k + 2 < n_ && valid_[at(k + 2)]) expected = std::min(expected, spacing(k + 1));
+  if (!std::isfinite(expected))
+    // Too few neighbours to compare: a jump when the depth changes by more than 1 %.
+    return std::abs(depth_[at(k + 1)] - depth_[at(k)]) > 0.01 * depth_[at(k)];
+  return gap > std::max(options_.jump_ratio * expected, options_.jump_min);
+}
+
+// Runs of valid pixels without depth jumps.
+void LineReader::findRuns() {
+  for (int i = 0; i < n_;) {
+    if (!valid_[at(i)]) {
       ++i;
       continue;
     }
     Run run{i, i};
-    while (run.last + 1 < n && valid[static_cast<std::size_t>(run.last + 1)]) {
-      const int k = run.last;
-      const double gap = spacing(k);
-      double expected = kInf;
-      if (k - 1 >= run.first) expected = spacing(k - 1);
-      if (k + 2 < n && valid[static_cast<std::size_t>(k + 2)])
-        expected = std::min(expected, spacing(k + 1));
-      if (!std::isfinite(expected)) {
-        // Too few neighbours to compare: a jump when the depth changes by more than 1 %.
-        if (std::abs(depth[static_cast<std::size_t>(k + 1)] - depth[static_cast<std::size_t>(k)]) >
-            0.01 * depth[static_cast<std::size_t>(k)])
-          break;
-      } else if (gap > std::max(options.jump_ratio * expected, options.jump_min)) {
-        break;
-      }
-      ++run.last;
-    }
-    runs.push_back(run);
+    while (run.last + 1 < n_ && valid_[at(run.last + 1)] && !jumpsAfter(run, run.last)) ++run.last;
+    runs_.push_back(run);
     i = run.last + 1;
   }
-  // Edges.
-  const auto jumpEdge = [&](int near_last, int far_first, bool near_on_left, double near_depth) {
-    // Sub-pixel by intensity coverage of the pixels strictly between the two pure sides.
-    LineEdge e;
-    e.kind = LineEdge::kJump;
-    e.depth = near_depth;
-    const int left = near_on_left ? near_last : far_first;
-    const int right = near_on_left ? far_first : near_last;
-    e.px = 0.5 * (left + right);
-    if (left - 1 >= 0 && right + 1 < n && valid[static_cast<std::size_t>(left - 1)] &&
-        valid[static_cast<std::size_t>(right + 1)] && right - left <= 3) {
-      const double il = image.intensity[static_cast<std::size_t>(left - 1)];
-      const double ir = image.intensity[static_cast<std::size_t>(right + 1)];
-      if (std::abs(il - ir) >= 0.04) {
-        double covered = 0.0;  // of the left side's surface, over pixels left..right
-        for (int k = left; k <= right; ++k)
-          covered += std::clamp((image.intensity[static_cast<std::size_t>(k)] - ir) / (il - ir), 0.0, 1.0);
-        e.px = left - 0.5 + covered;
-      }
-    }
-    return e;
-  };
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const Run& run = runs[k];
-    // Faces inside the run, and creases between them.
-    std::vector<Run> faces;
-    splitFaces(points, depth, run.first, run.last, options.line_tolerance, faces);
-    // A split lands on the corner pixel, which may straddle the corner and split off a
-    // sliver of one or two pixels: such a sliver between two faces is not a face.
-    for (std::size_t f = 1; f + 1 < faces.size();) {
-      if (faces[f].last - faces[f].first < 2) {
-        faces[f + 1].first = faces[f].last;
-        faces.erase(faces.begin() + static_cast<std::ptrdiff_t>(f));
-      } else {
-        ++f;
-      }
-    }
-    if (faces.size() >= 2 && faces.front().last - faces.front().first < 2) {
-      faces[1].first = faces.front().first;
-      faces.erase(faces.begin());
-    }
-    if (faces.size() >= 2 && faces.back().last - faces.back().first < 2) {
-      faces[faces.size() - 2].last = faces.back().last;
-      faces.pop_back();
-    }
-    for (std::size_t f = 0; f + 1 < faces.size(); ++f) {
-      const Run& a = faces[f];
-      const Run& b = faces[f + 1];
-      // Fit each face without the shared corner pixel (it may straddle the corner).
-      const int a_last = std::max(a.first, a.last - 1);
-      const int b_first = std::min(b.last, b.first + 1);
-      if (a_last - a.first < 1 || b.last - b_first < 1) {
-        r.edges.push_back({0.5 * (a.last + b.first), LineEdge::kCrease, depth[static_cast<std::size_t>(a.last)]});
-        continue;
-      }
-      const FittedLine la = fitLine(points, a.first, a_last);
-      const FittedLine lb = fitLine(points, b_first, b.last);
-      const double cross = la.direction.x() * lb.direction.y() - la.direction.y() * lb.direction.x();
-      double px = 0.5 * (a.last + b.first);
-      if (std::abs(cross) > 1e-6) {
-        const Vec2 w = lb.point - la.point;
-        const double s = (w.x() * lb.direction.y() - w.y() * lb.direction.x()) / cross;
-        const Vec2 corner = la.point + s * la.direction;
-        if (const auto u = camera.projectToPixel(corner);
-            u && *u > a.first - 1.0 && *u < b.last + 1.0)
-          px = *u;
-      }
-      r.edges.push_back({px, LineEdge::kCrease, depth[static_cast<std::size_t>(a.last)]});
-    }
-    // The jump to the next run (or the end of what is seen).
-    if (k + 1 < runs.size()) {
-      const Run& next = runs[k + 1];
-      if (next.first != run.last + 1) continue;  // a gap (marker or background): no edge here
-      const double dl = depth[static_cast<std::size_t>(run.last)];
-      const double dr = depth[static_cast<std::size_t>(next.first)];
-      const bool near_left = dl < dr;
-      r.edges.push_back(jumpEdge(near_left ? run.last : next.first, near_left ? next.first : run.last,
-                                 near_left, std::min(dl, dr)));
+}
+
+// A jump edge between a run's near end and the far side: sub-pixel by intensity coverage of
+// the pixels strictly between the two pure sides.
+LineEdge LineReader::jumpEdge(int near_last, int far_first, bool near_on_left,
+                              double near_depth) const {
+  LineEdge e;
+  e.kind = LineEdge::kJump;
+  e.depth = near_depth;
+  const int left = near_on_left ? near_last : far_first;
+  const int right = near_on_left ? far_first : near_last;
+  e.px = 0.5 * (left + right);
+  if (left - 1 >= 0 && right + 1 < n_ && valid_[at(left - 1)] && valid_[at(right + 1)] &&
+      right - left <= 3) {
+    const double il = image_.intensity[at(left - 1)];
+    const double ir = image_.intensity[at(right + 1)];
+    if (std::abs(il - ir) >= 0.04) {
+      double covered = 0.0;  // of the left side's surface, over pixels left..right
+      for (int k = left; k <= right; ++k)
+        covered += std::clamp((image_.intensity[at(k)] - ir) / (il - ir), 0.0, 1.0);
+      e.px = left - 0.5 + covered;
     }
   }
-  // Silhouette ends against the background (not against the marker or the image's ends).
-  for (const Run& run : runs) {
-    if (run.first > 0 && !masked[static_cast<std::size_t>(run.first - 1)] &&
-        !valid[static_cast<std::size_t>(run.first - 1)])
-      r.edges.push_back(jumpEdge(run.first, run.first - 1, false, depth[static_cast<std::size_t>(run.first)]));
-    if (run.last + 1 < n && !masked[static_cast<std::size_t>(run.last + 1)] &&
-        !valid[static_cast<std::size_t>(run.last + 1)])
-      r.edges.push_back(jumpEdge(run.last, run.last + 1, true, depth[static_cast<std::size_t>(run.last)]));
+  return e;
+}
+
+// The straight faces inside a run. A split lands on the corner pixel, which may straddle
+// the corner and split off a sliver of one or two pixels: such a sliver between two faces
+// is not a face.
+std::vector<Run> LineReader::faces(const Run& run) const {
+  std::vector<Run> faces;
+  splitFaces(points_, depth_, run.first, run.last, options_.line_tolerance, faces);
+  for (std::size_t f = 1; f + 1 < faces.size();) {
+    if (faces[f].last - faces[f].first < 2) {
+      faces[f + 1].first = faces[f].last;
+      faces.erase(faces.begin() + static_cast<std::ptrdiff_t>(f));
+    } else {
+      ++f;
+    }
   }
-  std::sort(r.edges.begin(), r.edges.end(),
-            [](const LineEdge& a, const LineEdge& b) { return a.px < b.px; });
-  return r;
+  if (faces.size() >= 2 && faces.front().last - faces.front().first < 2) {
+    faces[1].first = faces.front().first;
+    faces.erase(faces.begin());
+  }
+  if (faces.size() >= 2 && faces.back().last - faces.back().first < 2) {
+    faces[faces.size() - 2].last = faces.back().last;
+    faces.pop_back();
+  }
+  return faces;
+}
+
+// The creases between a run's faces.
+void LineReader::creases(const Run& run, LineReading& r) const {
+  const std::vector<Run> f = faces(run);
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+    r.edges.push_back({creasePixel(f[i], f[i + 1]), LineEdge::kCrease, depth_[at(f[i].last)]});
+}
+
+// The crease between faces a and b: the image of the two fitted lines' intersection, fitted
+// without the shared corner pixel (it may straddle the corner); the middle of the corner
+// pixels when a face is too short to fit or the intersection falls outside them.
+double LineReader::creasePixel(const Run& a, const Run& b) const {
+  const double middle = 0.5 * (a.last + b.first);
+  const int a_last = std::max(a.first, a.last - 1);
+  const int b_first = std::min(b.last, b.first + 1);
+  if (a_last - a.first < 1 || b.last - b_first < 1) return middle;
+  const FittedLine la = fitLine(points_, a.first, a_last);
+  const FittedLine lb = fitLine(points_, b_first, b.last);
+  const double cross = la.direction.x() * lb.direction.y() - la.direction.y() * lb.direction.x();
+  if (!(std::abs(cross) > 1e-6)) return middle;
+  const Vec2 w = lb.point - la.point;
+  const double s = (w.x() * lb.direction.y() - w.y() * lb.direction.x()) / cross;
+  const Vec2 corner = la.point + s * la.direction;
+  if (const auto u = camera_.projectToPixel(corner); u && *u > a.first - 1.0 && *u < b.last + 1.0)
+    return *u;
+  return middle;
+}
+
+// Silhouette ends against the background (not against the marker or the image's ends).
+void LineReader::silhouettes(LineReading& r) const {
+  for (const Run& run : runs_) {
+    if (run.first > 0 && !masked_[at(run.first - 1)] && !valid_[at(run.first - 1)])
+      r.edges.push_back(jumpEdge(run.first, run.first - 1, false, depth_[at(run.first)]));
+    if (run.last + 1 < n_ && !masked_[at(run.last + 1)] && !valid_[at(run.last + 1)])
+      r.edges.push_back(jumpEdge(run.last, run.last + 1, true, depth_[at(run.last)]));
+  }
+}
+
+}  // namespace
+
+LineReading readLineImage(const Camera2D& camera, const LineImage& image,
+                          const LineReadingOptions& options) {
+  return LineReader(camera, image, options).read();
 }
 
 std::optional<double> measureFeature(const LineReading& reading, double predicted_px,
