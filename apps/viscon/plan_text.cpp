@@ -6,36 +6,6 @@
 
 namespace viscon::app {
 
-std::string describeAction(const PlanStep& s) {
-  switch (s.action) {
-    case PlanStep::Action::kMove:
-      return "move v* = " + format(s.velocity);
-    case PlanStep::Action::kVisualCompliant:
-      return "goal-driven vision + force: keep the contact, drive P\u0302's image to the goal's";
-    case PlanStep::Action::kAlongSurface:
-      break;
-  }
-  return std::string("Type II along surface ") + s.surface +
-         (s.toward_camera ? " toward" : " away from") + " the camera";
-}
-
-std::string describeTermination(const PlanStep& s) {
-  switch (s.stop) {
-    case StopOn::kContact:
-      return s.stop_normal.norm() > 0 ? "contact with sensed normal " + format(s.stop_normal)
-                                      : "first contact";
-    case StopOn::kStick:
-      return "sticking";
-    case StopOn::kCrossing:
-      return "crossing visual surface " + s.stop_surface;
-    case StopOn::kRegion:
-      return "sensed position in a region";
-    case StopOn::kRelease:
-      return "contact is lost";
-  }
-  return "?";
-}
-
 std::string describePreimage(const PlanStep& s) {
   char size[64];
   if (s.action == PlanStep::Action::kMove)

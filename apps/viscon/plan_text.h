@@ -1,18 +1,16 @@
-// Plain-text descriptions of plans for the terminal and the report.
+// Plain-text descriptions of plans for the terminal and the report. A step's action and
+// termination are described once, with the prepared plan every executor runs
+// (viscon/sim/prepared_plan.h: describeAction, describeTermination).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "viscon/planning/plan.h"
+#include "viscon/sim/prepared_plan.h"
 
 namespace viscon::app {
 
-/// The action: "move v* = (x, y)", "Type II along A away from the camera", "goal-driven
-/// vision + force".
-std::string describeAction(const PlanStep& step);
-/// The termination predicate: "first contact", "sticking", "crossing visual surface A", ...
-std::string describeTermination(const PlanStep& step);
 /// "preimage area 0.123 m^2" (kMove) or "preimage length 0.12 m" (1-D preimages).
 std::string describePreimage(const PlanStep& step);
 /// "ACTION, until TERMINATION (PREIMAGE)".

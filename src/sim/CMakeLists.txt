@@ -4,7 +4,8 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 viscon_add_module(sim
   SOURCES model_world.cpp motion_task.cpp velocity_policy.cpp adversary.cpp
-          watch_geometry.cpp image_model.cpp line_image.cpp trial_errors.cpp vision_force.cpp executor.cpp
+          watch_geometry.cpp image_model.cpp line_image.cpp trial_errors.cpp vision_force.cpp prepared_plan.cpp
+          executor.cpp
           monte_carlo.cpp
           results_json.cpp
   PUBLIC_DEPS viscon::planning

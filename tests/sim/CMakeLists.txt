@@ -12,6 +12,9 @@ set(sim_test_paths
     VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 viscon_add_test(sim_executor_test SOURCES executor_test.cpp LIBS viscon::sim viscon::io GTest::gmock)
 target_compile_definitions(sim_executor_test PRIVATE ${sim_test_paths})
+viscon_add_test(sim_prepared_plan_test SOURCES prepared_plan_test.cpp
+                LIBS viscon::sim viscon::io GTest::gmock)
+target_compile_definitions(sim_prepared_plan_test PRIVATE ${sim_test_paths})
 viscon_add_test(sim_monte_carlo_test SOURCES monte_carlo_test.cpp
                 LIBS viscon::sim viscon::io GTest::gmock)
 target_compile_definitions(sim_monte_carlo_test PRIVATE ${sim_test_paths})

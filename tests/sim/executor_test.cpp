@@ -10,8 +10,7 @@
 
 #include "viscon/camera/camera2d.h"
 #include "viscon/common/error.h"
-#include "viscon/io/plan_reader.h"
-#include "viscon/io/scene_reader.h"
+#include "sim_data.h"
 
 namespace viscon {
 namespace {
@@ -20,15 +19,10 @@ using ::testing::HasSubstr;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The scenes and plans of tests/sim/data (README.md there).
-Scene simScene(const std::string& name) {
-  return readSceneFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".yaml").scene;
-}
+using sim_test::simPlan;
+using sim_test::simScene;
 Scene fig3() {
   return simScene("fig3");
-}
-Plan simPlan(const std::string& name) {
-  return readPlanFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".json");
 }
 
 std::string errorOf(const Scene& scene, const Plan& plan, const ExecutorOptions& o = {}) {
@@ -372,8 +366,8 @@ TEST(Executor, ReleaseFailuresAreReported) {
     if (t.success) continue;
     if (t.step == 1) {
       EXPECT_EQ(t.reason, FailureReason::kBounds) << t.detail;
-      EXPECT_THAT(t.detail, HasSubstr("step 1 (move (0.7071067812, -0.7071067812) until contact "
-                                      "is lost) touched the workspace bounds"));
+      EXPECT_THAT(t.detail, HasSubstr("step 1 (move v* = (0.7071067812, -0.7071067812), until "
+                                      "contact is lost) touched the workspace bounds"));
       slid_into_bounds += t.point == Vec2(1.0, 0.0);
       ++bounds;
     } else {

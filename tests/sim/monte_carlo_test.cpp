@@ -11,8 +11,7 @@
 
 #include "common/test_trials.h"
 #include "viscon/common/error.h"
-#include "viscon/io/plan_reader.h"
-#include "viscon/io/scene_reader.h"
+#include "sim_data.h"
 #include "viscon/planning/planner.h"
 
 namespace viscon {
@@ -26,16 +25,10 @@ std::size_t every() {
   return test::modelTrials(10000);
 }
 
-// The scenes and plans of tests/sim/data (README.md there): the plans were made on these
-// copies of the scenes, so the tests stay valid when the example scenes change.
-Scene simScene(const std::string& name) {
-  return readSceneFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".yaml").scene;
-}
+using sim_test::simPlan;
+using sim_test::simScene;
 Scene fig3() {
   return simScene("fig3");
-}
-Plan simPlan(const std::string& name) {
-  return readPlanFile(std::string(VISCON_SIM_TEST_DATA) + "/" + name + ".json");
 }
 
 MonteCarloResults monteCarlo(const Scene& scene, const Plan& plan, std::size_t trials,

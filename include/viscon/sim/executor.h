@@ -14,6 +14,7 @@
 #include "viscon/planning/plan.h"
 #include "viscon/scene/scene.h"
 #include "viscon/sim/model_world.h"
+#include "viscon/sim/prepared_plan.h"
 
 namespace viscon {
 
@@ -105,8 +106,9 @@ struct StepErrors {
   double tilt = 0.0;
 };
 
-/// A Plan prepared for trials in the model world of its Scene. Immutable once built; trials
-/// may run in parallel (runTrial is const and thread-safe).
+/// A Plan prepared for trials in the model world of its Scene: its PreparedPlan (the
+/// checks, steps and terminal sets every world shares) and the model world's motions.
+/// Immutable once built; trials may run in parallel (runTrial is const and thread-safe).
 ///
 /// Error models, all drawn from one generator seeded per trial (DESIGN §7), each bound
 /// multiplied by K = options.inflate:
@@ -157,13 +159,9 @@ struct StepErrors {
 /// 1e-7 × the diagonal). The last step must also end in the scene goal.
 class Executor {
  public:
-  /// Throws InputError when the plan cannot run against this scene: a plan for another
-  /// scene (names differ), a plan whose status is not "found" or that has no steps, a step
-  /// naming a surface the scene lacks (or one out of the camera's view, or a scene without a
-  /// camera), a step with no expected set (for a release step: no expected region), a step
-  /// using force, vision or position sensing that the plan's sensing does not list, a
-  /// visual_compliant step whose goal is out of view, or invalid options. Building costs one makeProblem(scene) (the C-space) and a few exact
-  /// set operations per step.
+  /// Throws InputError on invalid options or when the plan cannot run against this scene
+  /// (PreparedPlan's constructor says when). Building costs one makeProblem(scene) (the
+  /// C-space) and a few exact set operations per step.
   Executor(const Scene& scene, const Plan& plan, const ExecutorOptions& options = {});
   ~Executor();
   Executor(Executor&&) noexcept;
@@ -187,7 +185,7 @@ class Executor {
   /// The seed of trial `trial` of a run seeded `seed` (a 64-bit hash of both).
   static std::uint64_t trialSeed(std::uint64_t seed, std::uint64_t trial);
 
-  /// The checks runTrial applies, for executors in other worlds (the physics world):
+  /// The checks runTrial applies (prepared()'s, here for executors in other worlds):
   /// is x in the terminal set of step `step` (0-based) as described above, with every
   /// tolerance widened by `slack` metres? Its distance from that set; is x in the scene goal?
   bool inTerminalSet(int step, const Vec2& x, double slack = 0.0) const;
@@ -202,8 +200,10 @@ class Executor {
   const ExecutorOptions& options() const;
   /// The model world the trials run in.
   const ModelWorld& world() const;
+  /// The plan as every world runs it: its steps, error bounds and terminal sets.
+  const PreparedPlan& prepared() const;
 
-  struct Impl;  // prepared steps (implementation only)
+  struct Impl;  // the model world's motions and image model (implementation only)
 
  private:
   std::unique_ptr<const Impl> impl_;
