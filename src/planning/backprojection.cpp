@@ -18,6 +18,7 @@
 #include "viscon/planning/backprojection.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -771,13 +772,44 @@ void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
   std::sort(out.good_vertices.begin(), out.good_vertices.end(), lexLess);
 }
 
+// The cut along a bad segment [a, b] on the closure: the band of half-width m, tapered to a
+// point at a good end (the taper's half-angle is about 1e-3 rad) so that a good corner stays
+// in the set, reached through the set's wedge there; a square around a short segment.
+void bandCut(const Vec2& a, const Vec2& b, bool good_a, bool good_b, double m,
+             std::vector<Polygon>& cuts) {
+  const double len = (b - a).norm();
+  if (len <= 4.0 * m) {
+    const double h = m + len;
+    const Vec2 c = 0.5 * (a + b);
+    cuts.push_back(Polygon::rectangle(Box(c - Vec2(h, h), c + Vec2(h, h))));
+    return;
+  }
+  const Vec2 u = (b - a) / len, n = rotateCcw90(u) * m;
+  // Tapers over at most 0.4 of the edge each, so the two middle corners stay apart.
+  const double taper = std::min(0.4 * len, 1e3 * m);
+  std::vector<Vec2> ring;
+  // Counter-clockwise: along −n from a to b, back along +n.
+  if (good_a) ring.push_back(a);
+  else ring.push_back(a - n);
+  if (good_a) ring.push_back(a + taper * u - n);
+  if (good_b) ring.push_back(b - taper * u - n);
+  ring.push_back(good_b ? b : b - n);
+  if (!good_b) ring.push_back(b + n);
+  if (good_b) ring.push_back(b - taper * u + n);
+  if (good_a) ring.push_back(a + taper * u + n);
+  else ring.push_back(a + n);
+  cuts.push_back(Polygon::anyOrientation(std::move(ring), "closure cut"));
+}
+
 // The union of the good faces, minus the points near the bad edges and vertices of its
 // closure (the bounds, watched pieces outside G, contact pieces and corners from which some
 // motion fails, bad edges between two good faces): a closed set every point of which
-// succeeds. A bad vertex is covered by the square of half-side m = options_.closure_margin;
-// a bad edge by the band of half-width m along it, tapered to a point at an end that is a
-// good vertex (the taper's half-angle is about 1e-3 rad), so that a good corner stays in the
-// set, reached through the set's wedge there.
+// succeeds. A straight run of bad edges, through bad vertices where no other bad edge of the
+// closure meets them (the rays and region edges split an obstacle's side into many), is
+// covered by one band (bandCut), which covers the disc of radius m = options_.closure_margin
+// around each of those vertices; any other bad vertex by the square of half-side m. One band
+// instead of a band per edge and a square per vertex makes the cuts' union and difference
+// cheaper (about a fifth of fig3's force-only planning before).
 std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGraph& graph,
                                          const std::vector<char>& to_bad,
                                          const std::vector<char>& strong) const {
@@ -790,35 +822,52 @@ std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGra
     const auto out = full.outgoing(v);
     return std::any_of(out.begin(), out.end(), [&](std::uint32_t h) { return strong[full.face(h)] != 0; });
   };
+  const auto bad = [&](std::size_t v) { return to_bad[graph.vertex(v)] != 0; };
+  // The bad edges on the closure, as half-edges; a bad vertex where exactly two of them meet
+  // in one straight line lies inside the band of the run they make, which replaces its
+  // square and the two bands.
+  const auto cutEdge = [&](std::size_t e) {
+    return (strong[full.face(2 * e)] || strong[full.face(2 * e + 1)]) && to_bad[graph.edge(e)];
+  };
+  constexpr std::uint32_t kNone = ~0u;
+  std::vector<std::uint32_t> cut_edges;
+  std::vector<int> at(full.vertexCount(), 0);
   for (std::size_t e = 0; e < full.edgeCount(); ++e) {
-    if (!strong[full.face(2 * e)] && !strong[full.face(2 * e + 1)]) continue;
-    if (!to_bad[graph.edge(e)]) continue;
-    const std::size_t va = full.source(2 * e), vb = full.target(2 * e);
-    const Vec2 a = full.point(va), b = full.point(vb);
-    const double len = (b - a).norm();
-    if (len <= 4.0 * m) {
-      square(0.5 * (a + b), m + len);
-      continue;
+    if (!cutEdge(e)) continue;
+    cut_edges.push_back(static_cast<std::uint32_t>(e));
+    ++at[full.source(2 * e)];
+    ++at[full.target(2 * e)];
+  }
+  // link[e][k]: the cut edge that continues e straight on through its end k (0: source).
+  std::vector<std::array<std::uint32_t, 2>> link(full.edgeCount(), {kNone, kNone});
+  std::vector<char> inner(full.vertexCount(), 0);  // inside a run
+  for (const std::uint32_t e : cut_edges)
+    for (int k = 0; k < 2; ++k) {
+      const std::size_t v = k ? full.target(2 * e) : full.source(2 * e);
+      if (at[v] != 2 || !bad(v)) continue;
+      const std::size_t arriving = k ? 2 * e : 2 * e + 1;
+      for (const std::uint32_t h : full.outgoing(v))
+        if (h / 2 != e && cutEdge(h / 2) && full.turn(arriving, h) == 0) {
+          link[e][k] = h / 2;
+          inner[v] = 1;
+        }
     }
-    const Vec2 u = (b - a) / len, n = rotateCcw90(u) * m;
-    // Tapers over at most 0.4 of the edge each, so the two middle corners stay apart.
-    const double taper = std::min(0.4 * len, 1e3 * m);
-    std::vector<Vec2> ring;
-    const bool good_a = !to_bad[graph.vertex(va)], good_b = !to_bad[graph.vertex(vb)];
-    // Counter-clockwise: along −n from a to b, back along +n.
-    if (good_a) ring.push_back(a);
-    else ring.push_back(a - n);
-    if (good_a) ring.push_back(a + taper * u - n);
-    if (good_b) ring.push_back(b - taper * u - n);
-    ring.push_back(good_b ? b : b - n);
-    if (!good_b) ring.push_back(b + n);
-    if (good_b) ring.push_back(b - taper * u + n);
-    if (good_a) ring.push_back(a + taper * u + n);
-    else ring.push_back(a + n);
-    cuts.push_back(Polygon::anyOrientation(std::move(ring), "closure cut"));
+  std::vector<char> done(full.edgeCount(), 0);
+  for (const std::uint32_t e : cut_edges) {
+    if (done[e] || (link[e][0] != kNone && link[e][1] != kNone)) continue;  // not a run's end
+    // Walk the run from e's free end.
+    std::size_t from = link[e][0] == kNone ? full.source(2 * e) : full.target(2 * e);
+    const std::size_t start = from;
+    for (std::uint32_t cur = e; cur != kNone;) {
+      done[cur] = 1;
+      const int k = full.source(2 * cur) == from ? 1 : 0;  // the end we leave by
+      from = k ? full.target(2 * cur) : full.source(2 * cur);
+      cur = link[cur][k];
+    }
+    bandCut(full.point(start), full.point(from), !bad(start), !bad(from), m, cuts);
   }
   for (std::size_t v = 0; v < full.vertexCount(); ++v)
-    if (to_bad[graph.vertex(v)] && onClosure(v)) square(full.point(v), m);
+    if (bad(v) && !inner[v] && onClosure(v)) square(full.point(v), m);
   return cuts;
 }
 

@@ -1,6 +1,7 @@
 // Pieces of segments: clipping to a region, total length, thin rectangles (planner helpers).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -34,7 +35,16 @@ namespace {
 PolygonSet exactSensingRegion(const PolygonSet& region) {
   if (region.empty()) return region;
   const Box box = region.boundingBox();
-  return region.eroded(1e-7 * (box.hi() - box.lo()).norm(), 4);
+  // Rounding Q's vertices to doubles moves them by far less than δ: Q stays inside P.
+  return region.eroded(1e-7 * (box.hi() - box.lo()).norm(), 4).roundedToDoubles();
+}
+
+// More than the distance by which rounding the vertices of a set in `box` to the nearest
+// doubles can move a point (half a unit in the last place of each coordinate).
+double roundingMargin(const Box& box) {
+  const double m = std::max({std::abs(box.lo().x()), std::abs(box.lo().y()), std::abs(box.hi().x()),
+                             std::abs(box.hi().y())});
+  return 4.0 * std::numeric_limits<double>::epsilon() * m;
 }
 
 // The watched region's erosion radius: the 32-gon that erodes P circumscribes the disc of
@@ -57,12 +67,17 @@ PositionSubgoal positionSubgoal(const PolygonSet& region, double epsilon) {
 }
 
 // (P ⊖ A) ⊖ D = P ⊖ (A ⊕ D). A (the watched region's 32-gon, inradius ε' = watchedRadius)
-// ⊕ the disc of radius ε lies in the aligned 32-gon of inradius ε' + ε, so eroding P once by
-// that polygon (inflated by 1e-12 against the rounding of its vertices) gives a set every
-// point of which has its whole ε-disc of sensed positions in the watched region.
+// ⊕ the disc of radius ε lies in the aligned 32-gon C of inradius ε' + ε, so eroding P once
+// by C (inflated by 1e-12 against the rounding of its vertices) gives a set every point of
+// which has its whole ε-disc of sensed positions in the watched region.
+// The goal is then rounded to doubles, so that its backprojections compare doubles instead
+// of the erosion's exact vertices (half their cost). Eroding by C ⊕ D_μ first, μ the rounding
+// margin, keeps that sound: (P ⊖ (C ⊕ D_μ)) ⊕ D_μ ⊆ P ⊖ C, and rounding moves no point by μ.
 PolygonSet positionGoal(const PolygonSet& region, double epsilon) {
   if (epsilon <= 0.0) return exactSensingRegion(region);
-  return region.eroded((watchedRadius(epsilon) + epsilon) * (1.0 + 1e-12));
+  if (region.empty()) return region;
+  const double r = (watchedRadius(epsilon) + epsilon) * (1.0 + 1e-12);
+  return region.eroded(r + roundingMargin(region.boundingBox().expanded(r))).roundedToDoubles();
 }
 
 Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double theta,
