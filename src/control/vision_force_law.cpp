@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "viscon/common/check.h"
@@ -118,6 +119,54 @@ LawCommand VisionForceLaw::command(const ServoInput& input) {
     cmd.qdot.setZero();
   }
   return cmd;
+}
+
+bool PlanarVisionForceOptions::isValid(std::string* why) const {
+  const auto fail = [why](const char* text) {
+    if (why) *why = text;
+    return false;
+  };
+  if (!(std::isfinite(gain) && gain > 0))
+    return fail("PlanarVisionForceOptions.gain: expected a finite number > 0 (1/s)");
+  if (!(std::isfinite(max_speed) && max_speed > 0))
+    return fail("PlanarVisionForceOptions.max_speed: expected a finite number > 0");
+  if (!(std::isfinite(push_speed) && push_speed >= 0))
+    return fail("PlanarVisionForceOptions.push_speed: expected a finite number >= 0");
+  if (!(tilt >= 0 && tilt < 0.5 * std::numbers::pi))
+    return fail("PlanarVisionForceOptions.tilt: expected radians in [0, pi/2)");
+  if (!(std::isfinite(tolerance) && tolerance >= 0))
+    return fail("PlanarVisionForceOptions.tolerance: expected a finite number >= 0");
+  return true;
+}
+
+PlanarVisionForceLaw::PlanarVisionForceLaw(const PlanarVisionForceOptions& options)
+    : options_(options) {
+  std::string why;
+  if (!options_.isValid(&why)) throw InputError(why);
+}
+
+PlanarVisionForceCommand PlanarVisionForceLaw::command(const Vec2& normal, double error,
+                                                       double image_rate) const {
+  PlanarVisionForceCommand c;
+  const Vec2 t = rotateCcw90(normal);
+  c.converged = std::abs(error) < options_.tolerance;
+  if (!c.converged && std::abs(image_rate) > 1e-12)
+    c.tangential =
+        std::clamp(options_.gain * error / image_rate, -options_.max_speed, options_.max_speed);
+  const double alpha = options_.tilt;
+  const Vec2 push = -rotated(normal, c.tangential >= 0 ? -alpha : alpha);
+  c.velocity = options_.push_speed * push + c.tangential * t;
+  return c;
+}
+
+int PlanarVisionForceLaw::slideSense(double error, double image_rate) {
+  const double s = error * image_rate;
+  if (!std::isfinite(s)) return 0;
+  return s > 0 ? 1 : (s < 0 ? -1 : 0);
+}
+
+bool PlanarVisionForceLaw::sticksAtOnce(double angle, double friction) {
+  return angle >= 0.5 * std::numbers::pi - std::atan(friction);
 }
 
 }  // namespace viscon

@@ -9,4 +9,4 @@ viscon_add_module(sim
           monte_carlo.cpp
           results_json.cpp
   PUBLIC_DEPS viscon::planning
-  PRIVATE_DEPS TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS viscon::control TBB::tbb nlohmann_json::nlohmann_json)

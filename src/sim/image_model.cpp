@@ -52,6 +52,12 @@ double ImageModel::image(const Vec2& q) const {
   return p.ok() ? p.image.xi : std::numeric_limits<double>::quiet_NaN();
 }
 
+double ImageModel::imageRate(const Vec2& q, const Vec2& d) const {
+  const Vec2 P = q + p_hat_;
+  if (!camera_.inFieldOfView(P)) return std::numeric_limits<double>::quiet_NaN();
+  return (camera_.imageJacobian(P) * d)(0, 0);
+}
+
 Vec2 ImageModel::rayDirection(int feature, double offset_px) const {
   return camera_.rayDirection(image_[static_cast<std::size_t>(feature)] +
                               offset_px * camera_.sensor().pixel_width);

@@ -29,6 +29,9 @@ class ImageModel {
   double offsetPx(int feature, const Vec2& q) const;
   /// X'_I(q + p̂) in metres on the image line; NaN unless q + p̂ is in the field of view.
   double image(const Vec2& q) const;
+  /// dX'_I/ds of q + p̂ + s d at s = 0 (metres on the image line per configuration unit);
+  /// NaN unless q + p̂ is in the field of view.
+  double imageRate(const Vec2& q, const Vec2& d) const;
   /// One pixel on the image line, metres.
   double pixel() const { return camera_.sensor().pixel_width; }
   /// Unit direction, away from the camera, of the projection ray of image coordinate xi.

@@ -1,5 +1,6 @@
-// Internal: goal-driven vision + force (paper §5) in the model world — keep the contact and
-// slide along the contact edges toward the goal's image until the sensed image error of P̂
+// Internal: goal-driven vision + force (paper §5) in the model world — control/'s
+// PlanarVisionForceLaw integrated exactly: keep the contact and slide along the contact
+// edges in the law's sense toward the goal's image until the sensed image error of P̂
 // vanishes (the motion stops: the stick predicate fires).
 #pragma once
 
@@ -30,7 +31,7 @@ struct ServoOutcome {
 /// stops where the true image is the target's minus that error, on the chain of edges
 /// joined by concave corners. The force controller commands the edge's tangent tilted into
 /// the edge by `tilt` radians (a control error): with Coulomb friction μ it sticks where it
-/// starts when the tilt reaches 90° − atan μ.
+/// starts when the tilt reaches 90° − atan μ (PlanarVisionForceLaw::sticksAtOnce).
 ServoOutcome runVisionForce(const ModelWorld& world, const ImageModel& image, const Vec2& target,
                             const Vec2& start, const Contact& contact, double eta_px, double tilt,
                             double friction, bool record);

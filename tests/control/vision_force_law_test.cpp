@@ -1,12 +1,18 @@
 // Goal-driven vision + force on a table (paper §5): from 50 random starts on the table,
 // with a wrong model and nominal velocities that often point away from the goal, P̂
-// converges to Ĝ; a table plane through the camera centre is reported as degenerate.
+// converges to Ĝ; a table plane through the camera centre is reported as degenerate. The
+// planar law (a robot sliding along contact edges, seen by a 1-D camera) against finite
+// differences of the camera's image and the friction cone.
 #include "viscon/control/vision_force_law.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
+
+#include "viscon/camera/camera2d.h"
 
 #include "control/servo_scene.h"
 #include "viscon/common/error.h"
@@ -131,6 +137,97 @@ TEST(VisionForceLaw, InvalidOptionsThrow) {
   EXPECT_THROW(VisionForceLaw(controllerStep(0), kTable, Vec2(320, 240), bad), InputError);
   EXPECT_THROW(VisionForceLaw(controllerStep(0), ContactPlane{Vec3(0, 0, 2), 0}, Vec2(320, 240)),
                InputError);
+}
+
+
+// A 1-D camera 2 m above the ground looking down, and image coordinates by projection.
+Camera2D planarCamera() {
+  return Camera2D::fromCentre(Vec2(0.0, 2.0), Vec2(0.0, -1.0), 0.05, LineSensor::fromSize(0.04, 400));
+}
+double imageOf(const Camera2D& cam, const Vec2& p) {
+  return cam.project(p).image.xi;
+}
+
+TEST(PlanarVisionForceLaw, SlideSenseDecreasesTheImageErrorAlongAnyLineInFront) {
+  const Camera2D cam = planarCamera();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> x(-1.0, 1.0), y(0.0, 1.5), angle(0.0, 2 * std::numbers::pi);
+  int moves = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 p(x(rng), y(rng)), t(std::cos(angle(rng)), std::sin(angle(rng)));
+    const Vec2 unit = t.normalized();
+    const double goal = imageOf(cam, Vec2(x(rng), y(rng)));
+    const double error = goal - imageOf(cam, p);
+    // The analytic image rate against a central difference of the projection.
+    const double rate = (cam.imageJacobian(p) * unit)(0, 0);
+    const double h = 1e-6;
+    const double fd = (imageOf(cam, p + h * unit) - imageOf(cam, p - h * unit)) / (2 * h);
+    ASSERT_NEAR(rate, fd, 1e-6 * std::abs(fd) + 1e-12);
+    const int sense = PlanarVisionForceLaw::slideSense(error, rate);
+    if (sense == 0) continue;
+    ++moves;
+    const double step = 1e-4 * std::min(1.0, std::abs(error / rate));
+    EXPECT_LT(std::abs(goal - imageOf(cam, p + step * sense * unit)), std::abs(error)) << k;
+    EXPECT_GT(std::abs(goal - imageOf(cam, p - step * sense * unit)), std::abs(error)) << k;
+  }
+  EXPECT_GT(moves, 1900);
+  EXPECT_EQ(PlanarVisionForceLaw::slideSense(0.0, 1.0), 0);
+  EXPECT_EQ(PlanarVisionForceLaw::slideSense(1.0, 0.0), 0);
+  EXPECT_EQ(PlanarVisionForceLaw::slideSense(std::nan(""), 1.0), 0);
+}
+
+TEST(PlanarVisionForceLaw, CommandServoesTheErrorAndPushesIntoTheContact) {
+  PlanarVisionForceOptions o;
+  o.gain = 4.0;
+  o.max_speed = 0.2;
+  o.push_speed = 0.1;
+  o.tilt = 0.1;
+  o.tolerance = 1e-5;
+  const PlanarVisionForceLaw law(o);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), u(-1.0, 1.0);
+  for (int k = 0; k < 500; ++k) {
+    const double a = angle(rng);
+    const Vec2 n(std::cos(a), std::sin(a)), t(-n.y(), n.x());
+    const double error = 1e-3 * u(rng), rate = 0.05 * u(rng);
+    const PlanarVisionForceCommand c = law.command(n, error, rate);
+    const bool converged = std::abs(error) < o.tolerance;
+    EXPECT_EQ(c.converged, converged);
+    const double expected =
+        converged ? 0.0 : std::clamp(o.gain * error / rate, -o.max_speed, o.max_speed);
+    EXPECT_NEAR(c.tangential, expected, 1e-15);
+    // What is left is the push: |v_push| long, at the tilt from −n, turned toward the
+    // sliding sense.
+    const Vec2 push = c.velocity - c.tangential * t;
+    EXPECT_NEAR(push.norm(), o.push_speed, 1e-15);
+    EXPECT_NEAR(push.dot(-n), o.push_speed * std::cos(o.tilt), 1e-15);
+    EXPECT_GT(push.dot(t) * (c.tangential >= 0 ? 1.0 : -1.0), 0.0);
+  }
+  // No image rate: no tangential command.
+  EXPECT_EQ(law.command(Vec2(0, 1), 1e-3, 1e-13).tangential, 0.0);
+}
+
+TEST(PlanarVisionForceLaw, SticksAtOnceInsideTheFrictionCone) {
+  // A command along the tangent t turned into the edge by α: (cos α) t + (sin α)(−n). It
+  // slides iff its tangential part exceeds μ times its normal part (Coulomb).
+  for (const double mu : {0.0, 0.2, 1.0, 3.0})
+    for (int k = 0; k < 900; ++k) {
+      const double alpha = (k + 0.5) * (0.5 * std::numbers::pi) / 900.0;
+      const bool slides = std::cos(alpha) > mu * std::sin(alpha);
+      EXPECT_EQ(PlanarVisionForceLaw::sticksAtOnce(alpha, mu), !slides) << mu << " " << alpha;
+    }
+}
+
+TEST(PlanarVisionForceLaw, InvalidOptionsThrow) {
+  PlanarVisionForceOptions o;
+  o.gain = 0;
+  EXPECT_THROW(PlanarVisionForceLaw{o}, InputError);
+  o = {};
+  o.tilt = 2.0;
+  EXPECT_THROW(PlanarVisionForceLaw{o}, InputError);
+  o = {};
+  o.push_speed = -1;
+  EXPECT_THROW(PlanarVisionForceLaw{o}, InputError);
 }
 
 }  // namespace

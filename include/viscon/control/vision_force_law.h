@@ -1,4 +1,6 @@
-// Goal-driven motion with vision and force on a plane (paper §5).
+// Goal-driven motion with vision and force (paper §5): on a plane in space, seen by the
+// PUMA's camera (VisionForceLaw), and along the contact edges of a planar world, seen by a
+// 1-D camera (PlanarVisionForceLaw: the model world's and the physics worlds' law).
 #pragma once
 
 #include <string>
@@ -66,6 +68,65 @@ class VisionForceLaw final : public ServoLaw {
   VisionForceOptions options_;
   int converged_count_ = 0;
   long last_frame_ = -1;
+};
+
+/// Gains and bounds of PlanarVisionForceLaw.
+struct PlanarVisionForceOptions {
+  double gain = 1.0;       ///< k, 1/s (> 0): tangential speed per unit of image error, over
+                           ///< the image rate
+  double max_speed = 1.0;  ///< |v_t| ≤ this, configuration units per second (> 0)
+  double push_speed = 0.0;  ///< |v_n|: the push into the contact (≥ 0)
+  double tilt = 0.0;        ///< the force controller's error: the push turned by this into
+                            ///< the direction of sliding, radians, in [0, π/2)
+  double tolerance = 0.0;   ///< converged when |error| < this (the error's unit, ≥ 0)
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// One command of PlanarVisionForceLaw.
+struct PlanarVisionForceCommand {
+  Vec2 velocity = Vec2::Zero();  ///< v = v_n + v_t t, configuration units per second
+  double tangential = 0.0;       ///< v_t along t = R(+90°) n
+  bool converged = false;        ///< |error| < tolerance: v_t = 0, the motion sticks
+};
+
+/// Goal-driven vision + force in a planar world (paper §5; DESIGN §4, §7): the robot keeps
+/// its contact and slides along the contact edges, across concave corners, until the
+/// sensed image of P̂ reaches the goal's image. With n the sensed contact normal (unit, into
+/// free space), t = R(+90°) n its tangent, e = x_goal − x the image error and j = dx/ds the
+/// image Jacobian of P̂ along t (e and j in one image unit, metres or pixels):
+///   v_t = clamp(k e / j, −v_max, v_max),  v_t = 0 when |e| < tolerance or |j| ≤ 1e-12
+///   v_n = −v_push R(−α σ) n,  σ = +1 for v_t ≥ 0, −1 otherwise (α: the tilt)
+///   v   = v_n + v_t t.
+/// Along a line in front of the camera the image is monotone (j keeps its sign: dx/ds ∝
+/// t × (P̂ − c)), so |e| decreases exactly in the sense sign(e j) (slideSense), and the law
+/// stops only where e vanishes, at a convex corner (contact lost) or on sticking. The model
+/// world's force controller commands the edge's tangent turned into the edge by its control
+/// error; with Coulomb friction μ that sticks at once when the angle reaches 90° − atan μ
+/// (sticksAtOnce).
+/// The model world integrates the law exactly (event by event along the edges); the
+/// physics worlds command v at every control tick.
+class PlanarVisionForceLaw {
+ public:
+  /// Throws InputError on invalid options.
+  explicit PlanarVisionForceLaw(const PlanarVisionForceOptions& options = {});
+
+  /// The command at sensed normal `normal` (unit), image error `error` and image rate
+  /// `image_rate` along t = R(+90°) normal.
+  PlanarVisionForceCommand command(const Vec2& normal, double error, double image_rate) const;
+
+  /// The sense along a tangent in which |error| decreases, given the image rate along it:
+  /// +1, −1, or 0 when either is 0 or not finite.
+  static int slideSense(double error, double image_rate);
+  /// Whether a command along the edge's tangent turned into the edge by `angle` radians
+  /// sticks under Coulomb friction μ = `friction`: its tangential part cos(angle) is at most
+  /// μ times its normal part sin(angle), i.e. angle ≥ 90° − atan μ.
+  static bool sticksAtOnce(double angle, double friction);
+
+  const PlanarVisionForceOptions& options() const { return options_; }
+
+ private:
+  PlanarVisionForceOptions options_;
 };
 
 }  // namespace viscon
