@@ -3,7 +3,7 @@
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 viscon_add_module(sim
-  SOURCES model_world.cpp motion_task.cpp velocity_policy.cpp adversary.cpp
+  SOURCES model_world.cpp motion_task.cpp velocity_policy.cpp cone_policy.cpp adversary.cpp
           watch_geometry.cpp image_model.cpp line_image.cpp trial_errors.cpp vision_force.cpp prepared_plan.cpp
           executor.cpp
           monte_carlo.cpp

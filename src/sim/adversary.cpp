@@ -21,12 +21,10 @@ enum Choice : char { kLeft, kRight, kPush };
 // normal of what the point touches (the centre in free space).
 class TreePolicy final : public VelocityPolicy {
  public:
-  // Keeps the world (which outlives every run) and a copy of the motion, so a kept
-  // counterexample replays after the task that found it is gone.
-  TreePolicy(const ModelWorld& world, const MotionModel& motion, std::vector<Choice> choices,
-             std::vector<double> times)
-      : world_(&world),
-        unit_velocity_(motion.unitVelocity()),
+  // Keeps a copy of the motion, so a kept counterexample replays after the task that found
+  // it is gone.
+  TreePolicy(const MotionModel& motion, std::vector<Choice> choices, std::vector<double> times)
+      : unit_velocity_(motion.unitVelocity()),
         theta_(motion.cone_half_angle),
         choices_(std::move(choices)),
         times_(std::move(times)) {}
@@ -66,20 +64,13 @@ class TreePolicy final : public VelocityPolicy {
   const std::vector<Choice>& choices() const { return choices_; }
 
  private:
+  // The cone direction nearest the inward normal of what is touched; the centre in free
+  // space.
   double push(const PolicyEvent& event) const {
-    if (event.edge < 0 || theta_ == 0.0) return 0.0;
-    const auto& edges = world_->edges();
-    Vec2 target = -edges[static_cast<std::size_t>(event.edge)].normal;
-    if (event.next_edge >= 0) {
-      const Vec2 both = target - edges[static_cast<std::size_t>(event.next_edge)].normal;
-      if (both.norm() > 1e-9) target = both.normalized();
-    }
-    const Vec2& v = unit_velocity_;
-    const double alpha = std::atan2(cross2(v, target), v.dot(target));
-    return std::clamp(alpha / theta_, -1.0, 1.0);
+    if (event.inward.isZero()) return 0.0;
+    return coneCoordinateToward(unit_velocity_, theta_, event.inward);
   }
 
-  const ModelWorld* world_;
   Vec2 unit_velocity_;
   double theta_;
   std::vector<Choice> choices_;
@@ -201,7 +192,7 @@ std::optional<Counterexample> findFailure(const MotionTask& task, const Vec2& st
   if (options.tree_depth > 0)
     for (const Choice c : {kLeft, kRight, kPush}) queue.push_back({c});
   while (!queue.empty()) {
-    TreePolicy policy(task.world(), task.motion(), std::move(queue.front()), tree_times);
+    TreePolicy policy(task.motion(), std::move(queue.front()), tree_times);
     queue.pop_front();
     if (search.attempt(policy)) return search.take();
     const std::size_t depth = policy.choices().size();

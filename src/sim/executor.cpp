@@ -8,6 +8,7 @@
 #include "trial_errors.h"
 #include "viscon/common/check.h"
 #include "viscon/common/error.h"
+#include "viscon/sim/cone_policy.h"
 #include "vision_force.h"
 
 namespace viscon {
@@ -68,7 +69,7 @@ struct Executor::Impl {
   // The errors of step p, drawn from the trial's generator in a fixed order (position, then
   // the step kind's own); the policy and the sensor they point to live in `policy`, `sensor`.
   StepErrors drawErrors(SplitMix64& rng, const PreparedStep& p,
-                        std::optional<sim_detail::TrialPolicy>& policy,
+                        std::optional<ConePolicy>& policy,
                         std::optional<sim_detail::TrialNormalSensor>& sensor) const;
   // Runs one step from x with the given errors; false (r marked failed) when it fails.
   bool runStep(const PreparedStep& p, const Vec2& x, const std::optional<Contact>& contact,
@@ -186,7 +187,7 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
                     "the start " + format(x) + ", drawn in the start ball of radius " +
                         format(start_radius) + ", is not in free space");
   for (const PreparedStep& p : prepared.steps()) {
-    std::optional<sim_detail::TrialPolicy> policy;
+    std::optional<ConePolicy> policy;
     std::optional<sim_detail::TrialNormalSensor> sensor;
     const StepErrors errors = drawErrors(rng, p, policy, sensor);
     Outcome out;
@@ -205,7 +206,7 @@ TrialResult Executor::Impl::run(std::uint64_t seed, bool record) const {
 }
 
 StepErrors Executor::Impl::drawErrors(SplitMix64& rng, const PreparedStep& p,
-                                      std::optional<sim_detail::TrialPolicy>& policy,
+                                      std::optional<ConePolicy>& policy,
                                       std::optional<sim_detail::TrialNormalSensor>& sensor) const {
   const TrialErrorBounds& bounds = prepared.errors();
   const double diagonal = prepared.diagonal();
@@ -217,12 +218,12 @@ StepErrors Executor::Impl::drawErrors(SplitMix64& rng, const PreparedStep& p,
     case StepKind::kStick:
     case StepKind::kRegion:
     case StepKind::kRelease:
-      policy.emplace(rng, world, p.motion.unitVelocity(), p.motion.cone_half_angle, diagonal);
+      policy.emplace(rng, p.motion.unitVelocity(), p.motion.cone_half_angle, diagonal);
       sensor.emplace(rng.next(), bounds.normal);
       errors.normal_sensor = &*sensor;
       break;
     case StepKind::kCrossing:
-      policy.emplace(rng, world, p.motion.unitVelocity(), p.motion.cone_half_angle, diagonal);
+      policy.emplace(rng, p.motion.unitVelocity(), p.motion.cone_half_angle, diagonal);
       errors.image_px = rng.symmetric(bounds.visual_px, 0.3);
       break;
     case StepKind::kAlong:

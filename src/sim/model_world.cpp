@@ -111,6 +111,16 @@ bool ModelWorld::touchesBounds(const Contact& c) const {
          (c.atVertex() && edges_[static_cast<std::size_t>(c.next)].kind == BoundaryEdge::kBounds);
 }
 
+Vec2 ModelWorld::inwardNormal(const Contact& c) const {
+  if (c.edge < 0) return Vec2::Zero();
+  Vec2 inward = -edges_[static_cast<std::size_t>(c.edge)].normal;
+  if (c.next >= 0) {
+    const Vec2 both = inward - edges_[static_cast<std::size_t>(c.next)].normal;
+    if (both.norm() > 1e-9) inward = both.normalized();
+  }
+  return inward;
+}
+
 bool ModelWorld::touchesObstacle(const Contact& c) const {
   if (c.free()) return false;
   return edges_[static_cast<std::size_t>(c.edge)].kind == BoundaryEdge::kObstacle ||

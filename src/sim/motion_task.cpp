@@ -213,6 +213,7 @@ class Runner {
     event.position = x_;
     event.edge = contact_.edge;
     event.next_edge = contact_.next;
+    event.inward = world_.inwardNormal(contact_);
     event.decision = out_.decisions++;
     const double s = policy_.choose(event);
     if (!(s >= -1.0 && s <= 1.0))

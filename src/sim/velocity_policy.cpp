@@ -41,6 +41,12 @@ std::string join(const std::vector<double>& values) {
 
 }  // namespace
 
+double coneCoordinateToward(const Vec2& v, double theta, const Vec2& target) {
+  if (theta == 0.0) return 0.0;
+  const double alpha = std::atan2(cross2(v, target), v.dot(target));
+  return std::clamp(alpha / theta, -1.0, 1.0);
+}
+
 double nextTimeAfter(const std::vector<double>& times, double time) {
   const auto it = std::upper_bound(times.begin(), times.end(), time);
   return it == times.end() ? kInf : *it;

@@ -712,5 +712,15 @@ TEST(MotionTask, ShiftedWatchMovesTheWatchedSetOnly) {
   EXPECT_NEAR(line.shiftedWatch({0, 1}).run({5, 9}, down).point.y(), 6.0, 1e-12);
 }
 
+TEST(ModelWorld, InwardNormalPointsIntoWhatIsTouched) {
+  const BlockScene s;
+  EXPECT_EQ(s.world.inwardNormal({}), Vec2::Zero());
+  const Vec2 on_top = s.world.inwardNormal({s.top, -1});
+  EXPECT_NEAR((on_top - Vec2(0, -1)).norm(), 0.0, 1e-15);
+  // The convex corner (8, 3) between the top and the right side: the bisector into the block.
+  const Vec2 corner = s.world.inwardNormal({s.top, s.right});
+  EXPECT_NEAR((corner - Vec2(-1, -1).normalized()).norm(), 0.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace viscon

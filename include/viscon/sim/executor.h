@@ -113,10 +113,11 @@ struct StepErrors {
 /// Error models, all drawn from one generator seeded per trial (DESIGN §7), each bound
 /// multiplied by K = options.inflate:
 /// - start: uniform in the disc of radius Kρ around c*_init (20 % on its rim);
-/// - control (kMove steps): a policy inside the cone Kθ per step — a constant direction,
-///   a cone extreme, a switching adversary between the extremes (1–4 switches), random
-///   piecewise-constant directions, or a reactive adversary that pushes into every contact
-///   (it sticks wherever sticking is possible);
+/// - control (kMove steps): a ConePolicy inside the cone Kθ per step (sim/cone_policy.h,
+///   its mix: a constant direction, a cone extreme, a switching adversary between the
+///   extremes (1–4 switches), random piecewise-constant directions, or a reactive adversary
+///   that pushes into every contact: it sticks wherever sticking is possible), over the
+///   length scale of the bounds' diagonal;
 /// - position sensing (StopOn::kRegion): sensed = true + e, e uniform in the disc of radius
 ///   Kε (30 % on its rim), constant over the step; the predicate "sensed ∈ Q" is watched
 ///   exactly as "true ∈ Q − e";

@@ -76,6 +76,9 @@ class ModelWorld {
   bool touchesBounds(const Contact& c) const;
   /// Does the contact touch a kObstacle edge?
   bool touchesObstacle(const Contact& c) const;
+  /// What pushing into the contact means: −n of its edge, at a vertex −(n_A + n_B)
+  /// normalized (−n_A where they cancel); zero in free space.
+  Vec2 inwardNormal(const Contact& c) const;
 
   /// The first boundary point met by the free flight q + t d, t > 0.
   struct Hit {

@@ -27,6 +27,9 @@ struct PolicyEvent {
   /// free space, and at a vertex the edge starting there (else −1): Contact's fields.
   int edge = -1;
   int next_edge = -1;
+  /// The inward normal of what is touched (ModelWorld::inwardNormal of that contact; zero in
+  /// free space): the direction a reactive policy pushes toward.
+  Vec2 inward = Vec2::Zero();
   int decision = 0;  ///< number of decisions made before this one in the run
 };
 
@@ -144,6 +147,11 @@ class ChoiceSequencePolicy final : public VelocityPolicy {
   std::vector<double> times_;
   int decisions_ = 0;
 };
+
+/// The cone coordinate s ∈ [−1, 1] of the direction inside the cone θ around the unit
+/// direction `v` nearest to `target` (θ = 0: 0): the angle from v to target over θ,
+/// clamped. A reactive policy pushing toward an inward normal answers this.
+double coneCoordinateToward(const Vec2& v, double theta, const Vec2& target);
 
 /// The first of the strictly increasing `times` that is > time, or +∞.
 double nextTimeAfter(const std::vector<double>& times, double time);
