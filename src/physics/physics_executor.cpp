@@ -612,6 +612,10 @@ class PhysicsTrial {
     Vec2 n, at;  // the contact's normal and where the reading was last corrected along it
   };
   std::vector<Calibration> calibrations_;  // at most two, their normals over 30° apart
+  double contact_since_ = std::nan("");    // when the contact sensed now began
+  // When the force frame's calibration last turned it by a noticeable amount (over 0.1°).
+  double frame_turned_at_ = -std::numeric_limits<double>::infinity();
+  double frame_turn_ = 0.0;  // the force frame's calibration so far (within ±3°)
 };
 
 PhysicsTrial::PhysicsTrial(const PhysicsExecutor::Impl& m, ExecutionWorld& w, std::uint64_t seed,
@@ -666,6 +670,8 @@ void PhysicsTrial::sense() {
 void PhysicsTrial::advance() {
   w_.step(1);
   sense();
+  if (!inContact()) contact_since_ = std::nan("");
+  else if (std::isnan(contact_since_)) contact_since_ = w_.time();
   if (position_bound_ > 0 && inContact()) calibratePosition();
   ++ticks_;
   if (record_ && ticks_ % record_every_ == 0) r_.path.push_back(w_.position());
@@ -684,7 +690,23 @@ Vec2 PhysicsTrial::filteredForce() const {
 // frictionless contact lies along it; 3° for the sensor frame's error) and whose segment
 // passes within the error bound of the calibrated reading; where edges of different lines
 // qualify (a corner, faces closer together than the bound), nothing is corrected. The
-// offset's component along the edge is kept.
+// offset's component along the edge is kept. On a frictionless edge the same contact
+// calibrates the force sensor's frame (the force lies along the normal: the angle between
+// them is the frame's error, as calibrateOnContact at a contact step's end), once the contact
+// has lasted twice the force filter's window (the impact's spike is over) and until twice
+// the world's response time, a fiftieth of the angle a step (the filtered force holds the
+// last 10 ms of readings, turned by the earlier corrections), ±3° in all. Not later: sliding
+// into a corner at sin(0.5°) of |v*|, the corner's second edge pushes so gently at first
+// that the force turns from the first edge's normal by hundredths of a degree per second,
+// and a calibration that followed it turned fig3's frame by 90° (the arm climbed the
+// block's side). While it turns the frame by more than 0.1° the admittance's answer is
+// changing, and sticking is not sensed (as after a new command). Sliding along the edge,
+// the command's tangential part is what moves the robot, and a sensor frame turned by ψ
+// adds |v*| sin ψ to it through the admittance (the arm's wrong Jacobian turns the command
+// and the admittance's answer alike, and the surface takes the normal part: to first order
+// only ψ is left): fig3's force-only slide toward the block at 0.5° (the planner's margin)
+// ran the wrong way where ψ exceeded 0.5° (trials 5 and 14: 0.79° and 0.94°), and stopped
+// as stuck where it nearly cancelled it (trial 9: 0.41°).
 void PhysicsTrial::calibratePosition() {
   const Vec2 f = filteredForce().normalized();
   const double cos_tol = std::cos(3.0 * std::numbers::pi / 180.0 + friction_angle_);
@@ -705,6 +727,15 @@ void PhysicsTrial::calibratePosition() {
     gap = g;
   }
   if (!found) return;
+  const double turn = std::atan2(cross2(found->n, f), found->n.dot(f));
+  const double age = w_.time() - contact_since_, max_turn = 3.0 * std::numbers::pi / 180.0;
+  if (scene_.uncertainty.friction == 0.0 && age >= 2 * window_ * h_ &&
+      age <= 2 * w_.responseTime() && std::abs(turn) < max_turn) {
+    const double step = std::clamp(0.02 * turn, -max_turn - frame_turn_, max_turn - frame_turn_);
+    w_.calibrateForceFrame(step);
+    frame_turn_ += step;
+    if (std::abs(turn) > 0.1 * std::numbers::pi / 180.0) frame_turned_at_ = w_.time();
+  }
   // Corrected along n, keeping the component measured along another normal, if any.
   const double cos30 = std::cos(std::numbers::pi / 6);
   Vec2 change = gap * found->n;
@@ -930,7 +961,8 @@ bool PhysicsTrial::moveStops(const PlanStep& s, MoveState& st, double t) {
       // rebound of landing on a surface to the slide along it, is not sticking (an arm
       // takes w.responseTime() to get there).
       return inContact() && stuck() && st.policy.sinceChange(t) >= w_.responseTime() &&
-             w_.time() - st.contact_since >= w_.responseTime();
+             w_.time() - st.contact_since >= w_.responseTime() &&
+             w_.time() - frame_turned_at_ >= w_.responseTime();
     case StopOn::kRegion:
       return ticks_ % 4 == 0 && inRegion(s, sensed());
     case StopOn::kRelease:
@@ -1037,6 +1069,64 @@ bool PhysicsTrial::localiseCrossing(MoveState& st, bool frame_crossed) {
   return frame_crossed;
 }
 
+// Where P̂ is across a Type II step's target ray (the ray of the pixel the servo holds P̂'s
+// image at), reckoned from the joints between fixes of P̂ on a known ray: the crossing that
+// started the step (P̂ on the feature's ray), or a frame that saw P̂ (on its pixel's ray, at
+// the exposure's instant, whose reading is kept for a second). Over the centimetres between
+// fixes the reading's error changes by its growth (5 % on the arm) of the distance, where
+// its absolute error (centimetres on the arm) would swamp the offset. A frame late, or with
+// P̂ hidden behind the feature's corner right after the crossing (the arm carries on along
+// the crossing step's direction for its response time: 0.009 across friction_vision's ray),
+// the image says nothing; the joints still do.
+namespace {
+class CrossTrack {
+ public:
+  // The target ray is that of target_px; the feature's own ray, that of base_px, lies on
+  // the hidden side of it.
+  CrossTrack(const Camera2D& cam, double target_px, double base_px)
+      : cam_(cam), direction_(cam.rayDirection(cam.fromPixel(target_px))),
+        normal_(rotateCcw90(direction_)) {
+    if (normal_.dot(cam.rayDirection(cam.fromPixel(base_px))) > 0) normal_ = -normal_;
+  }
+  // The unit normal of the target ray toward the clear side: the error's direction.
+  const Vec2& normal() const { return normal_; }
+  void record(double t, const Vec2& p) {
+    history_.emplace_back(t, p);
+    while (history_.front().first < t - 1.0) history_.pop_front();
+  }
+  // What the joints read at time t (the history's last reading by then).
+  std::optional<Vec2> at(double t) const {
+    for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+      if (it->first <= t + 1e-9) return it->second;
+    return std::nullopt;
+  }
+  // P̂ on the ray of pixel `px` at time t, where the joints read `p` (at t from the history
+  // when not given).
+  void fix(double t, double px, std::optional<Vec2> p = std::nullopt) {
+    if (!p) p = at(t);
+    if (!p) return;
+    anchor_ = *p;
+    anchor_error_ = offset(px, *p);
+  }
+  // The signed distance from the target ray, at p's depth, of the ray of pixel px.
+  double offset(double px, const Vec2& p) const {
+    return (p - cam_.centre()).norm() * normal_.dot(cam_.rayDirection(cam_.fromPixel(px)));
+  }
+  // The signed distance of P̂ from the target ray along normal() where the joints read p.
+  std::optional<double> error(const Vec2& p) const {
+    if (!anchor_) return std::nullopt;
+    return anchor_error_ + normal_.dot(p - *anchor_);
+  }
+
+ private:
+  const Camera2D& cam_;
+  Vec2 direction_, normal_;
+  std::deque<std::pair<double, Vec2>> history_;
+  std::optional<Vec2> anchor_;
+  double anchor_error_ = 0.0;
+};
+}  // namespace
+
 // Type II: hold P̂'s image at the feature's image while moving along the ray.
 StepEnd PhysicsTrial::alongSurface(const PlanStep& s) {
   const int feature = featureIndex(scene_, s.surface);
@@ -1058,9 +1148,15 @@ StepEnd PhysicsTrial::alongSurface(const PlanStep& s) {
       reach(base_px + side) >= reach(base_px - side) ? base_px + side : base_px - side;
   Vec2 correction = Vec2::Zero();
   MarkerTrack track;
+  CrossTrack across(cam, target_px, base_px);
+  const bool lags = w_.responseTime() > 0;
+  const std::size_t k = static_cast<std::size_t>(running_ - 1);
+  if (k > 0 && m_.plan.steps[k - 1].stop == StopOn::kCrossing && m_.plan.steps[k - 1].stop_surface == s.surface)
+    across.fix(w_.time(), base_px, calibrated() + scene_.robot.point);  // P̂ on the feature's ray
   StepEnd end;
   while (!end.done) {
     if (overBudget(end)) break;
+    if (lags) across.record(w_.time(), calibrated() + scene_.robot.point);
     if (ticks_ % frame_steps_ == 0) {
       if (!readMarker(track, eta)) {
         end.reason = FailureReason::kOutOfView;
@@ -1074,8 +1170,24 @@ StepEnd PhysicsTrial::alongSurface(const PlanStep& s) {
         const Projection pr = cam.project(sensed);
         const double err = cam.fromPixel(target_px) - cam.fromPixel(*track.px);
         correction = pr.ok() ? cam.correction(pr.image, err, m_.options.servo_gain) : Vec2::Zero();
+        across.fix(exposure_, *track.px);
+      } else if (const auto p = across.at(exposure_); p && lags) {
+        // Not seen where the joints put P̂ clear of the feature's ray: it is behind it.
+        if (const auto e = across.error(*p); e && *e > across.offset(base_px, *p))
+          across.fix(exposure_, base_px);
       }
     }
+    // P̂ hidden (behind the feature's corner, on the side the servo keeps it off): its
+    // offset from the target ray reckoned from the joints since the last fix, nulled by a
+    // PD law on the world's response time T (a world that lags: the arm): k_p = 4 / T, and
+    // the sensed velocity across the ray cancelled (k_d = 1). Through the arm's 30 ms command
+    // filter τ the error's poles are then real, τ s² + 2 s + k_p = 0: −12 and −54 /s,
+    // where the image servo's 4 /s (held down by the camera's latency) took 0.3 s, the ten
+    // frames P̂ may stay hidden, to bring it back from friction_vision's 0.009.
+    if (!track.px && lags)
+      if (const auto e = across.error(calibrated() + scene_.robot.point))
+        correction = -(4.0 / w_.responseTime() * *e + across.normal().dot(w_.sensedVelocity())) *
+                     across.normal();
     Vec2 dir = cam.rayDirection(cam.fromPixel(target_px));
     if (s.toward_camera) dir = -dir;
     w_.command(speed_ * dir + correction);

@@ -29,8 +29,12 @@ struct PhysicsOptions {
   double camera_rate = 100.0;  ///< frames per simulated second (> 0)
   /// Servo gain of Type II and of vision + force, 1/s.
   double servo_gain = 40.0;
-  /// Safety cap on simulated time per step, in units of diagonal / speed.
-  double max_time = 20.0;
+  /// Safety cap on simulated time per step, in units of diagonal / speed: 120 covers the
+  /// slowest motion a plan relies on, sin(0.5°) of |v*| (the planner's default robust
+  /// margin: a slide at the cone's extreme) across the bounds' diagonal (115). At 20,
+  /// fig3's force-only slide along the table to the block, landing up to 0.6 from it, ran
+  /// out of time on the arm once its force frame was calibrated (263 s at 0.87 % of |v*|).
+  double max_time = 120.0;
   /// Pixels of the world's 1-D image (ExecutionWorld::linePixels); 0: the scene camera's.
   /// The executor's camera model keeps the scene camera's width and focal length, so its
   /// field of view, with this many pixels; visual_px stays in the scene camera's pixels.
