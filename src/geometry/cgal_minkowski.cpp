@@ -69,6 +69,34 @@ cg::PolygonWithHoles cObstaclePiece(const Polygon& obstacle, const std::optional
   return CGAL::minkowski_sum_2(cg::toCgal(obstacle), cg::toCgal(robot->reflected()));
 }
 
+// A simple polygon p less the disc: the holes of (B \ p) ⊕ (−D), B a box around p reaching
+// beyond it by more than the disc's size; those holes are the points whose translate of D
+// lies in p. One Minkowski sum instead of it and two Boolean operations (eroded's general
+// way): the planner erodes every kept preimage.
+PolygonSet erodedPolygon(const cg::Polygon& p, const Box& bounds, const cg::Polygon& reflected) {
+  cg::Polygon hole = p;
+  if (hole.orientation() == CGAL::COUNTERCLOCKWISE) hole.reverse_orientation();
+  cg::Polygon outer = cg::toCgal(Polygon::rectangle(bounds));
+  if (outer.orientation() == CGAL::CLOCKWISE) outer.reverse_orientation();
+  cg::PolygonWithHoles outside(outer);
+  outside.add_hole(hole);
+  const cg::PolygonWithHoles sum = CGAL::minkowski_sum_2(withoutSmallHoles(outside, reflected), reflected);
+  std::vector<cg::Polygon> pieces;
+  for (auto h = sum.holes_begin(); h != sum.holes_end(); ++h) {
+    // The convolution leaves collinear vertices; the Boolean operations would drop them.
+    const std::vector<cg::Point> ring(h->vertices_begin(), h->vertices_end());
+    cg::Polygon piece;
+    const std::size_t n = ring.size();
+    for (std::size_t i = n; i-- > 0;)
+      if (CGAL::orientation(ring[(i + 1) % n], ring[i], ring[(i + n - 1) % n]) != CGAL::COLLINEAR)
+        piece.push_back(ring[i]);
+    pieces.push_back(std::move(piece));
+  }
+  auto set = newSet();
+  set->set.join(pieces.begin(), pieces.end());
+  return wrap(std::move(set));
+}
+
 }  // namespace
 
 PolygonSet minkowskiSum(const Polygon& a, const Polygon& b) {
@@ -107,6 +135,10 @@ PolygonSet PolygonSet::eroded(double r, int sides) const {
   if (std::min(box.width(), box.height()) + 2.0 * slack < 2.0 * r) return PolygonSet();
   const cg::Polygon reflected = circumscribedDisc(r, sides, true);
   const double reach = 2.0 * r / std::cos(std::numbers::pi / sides);
+  std::vector<cg::PolygonWithHoles> in;
+  impl_->set.polygons_with_holes(std::back_inserter(in));
+  if (in.size() == 1 && !in.front().has_holes())
+    return erodedPolygon(in.front().outer_boundary(), box.expanded(reach), reflected);
   const PolygonSet outside = complement(box.expanded(reach));
   const std::shared_ptr<const PolygonSet::Impl> grown = sumSet(outside.impl().set, reflected);
   auto set = newSet(impl_->set);

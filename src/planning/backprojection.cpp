@@ -787,17 +787,19 @@ void bandCut(const Vec2& a, const Vec2& b, bool good_a, bool good_b, double m,
   const Vec2 u = (b - a) / len, n = rotateCcw90(u) * m;
   // Tapers over at most 0.4 of the edge each, so the two middle corners stay apart.
   const double taper = std::min(0.4 * len, 1e3 * m);
+  // A bad end is passed by m, so that the band also covers the disc of radius m around it.
+  const Vec2 a0 = a - m * u, b0 = b + m * u;
   std::vector<Vec2> ring;
   // Counter-clockwise: along −n from a to b, back along +n.
   if (good_a) ring.push_back(a);
-  else ring.push_back(a - n);
+  else ring.push_back(a0 - n);
   if (good_a) ring.push_back(a + taper * u - n);
   if (good_b) ring.push_back(b - taper * u - n);
-  ring.push_back(good_b ? b : b - n);
-  if (!good_b) ring.push_back(b + n);
+  ring.push_back(good_b ? b : Vec2(b0 - n));
+  if (!good_b) ring.push_back(b0 + n);
   if (good_b) ring.push_back(b - taper * u + n);
   if (good_a) ring.push_back(a + taper * u + n);
-  else ring.push_back(a + n);
+  else ring.push_back(a0 + n);
   cuts.push_back(Polygon::anyOrientation(std::move(ring), "closure cut"));
 }
 
@@ -806,10 +808,11 @@ void bandCut(const Vec2& a, const Vec2& b, bool good_a, bool good_b, double m,
 // motion fails, bad edges between two good faces): a closed set every point of which
 // succeeds. A straight run of bad edges, through bad vertices where no other bad edge of the
 // closure meets them (the rays and region edges split an obstacle's side into many), is
-// covered by one band (bandCut), which covers the disc of radius m = options_.closure_margin
-// around each of those vertices; any other bad vertex by the square of half-side m. One band
+// covered by one band (bandCut) of half-width m = options_.closure_margin, which covers the
+// disc of radius m around each of those vertices and, passing them by m, around its bad
+// ends; a bad vertex on no bad edge of the closure by the square of half-side m. One band
 // instead of a band per edge and a square per vertex makes the cuts' union and difference
-// cheaper (about a fifth of fig3's force-only planning before).
+// cheaper (they took about a fifth of fig3's force-only planning).
 std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGraph& graph,
                                          const std::vector<char>& to_bad,
                                          const std::vector<char>& strong) const {
@@ -840,17 +843,13 @@ std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGra
   }
   // link[e][k]: the cut edge that continues e straight on through its end k (0: source).
   std::vector<std::array<std::uint32_t, 2>> link(full.edgeCount(), {kNone, kNone});
-  std::vector<char> inner(full.vertexCount(), 0);  // inside a run
   for (const std::uint32_t e : cut_edges)
     for (int k = 0; k < 2; ++k) {
       const std::size_t v = k ? full.target(2 * e) : full.source(2 * e);
       if (at[v] != 2 || !bad(v)) continue;
       const std::size_t arriving = k ? 2 * e : 2 * e + 1;
       for (const std::uint32_t h : full.outgoing(v))
-        if (h / 2 != e && cutEdge(h / 2) && full.turn(arriving, h) == 0) {
-          link[e][k] = h / 2;
-          inner[v] = 1;
-        }
+        if (h / 2 != e && cutEdge(h / 2) && full.turn(arriving, h) == 0) link[e][k] = h / 2;
     }
   std::vector<char> done(full.edgeCount(), 0);
   for (const std::uint32_t e : cut_edges) {
@@ -866,8 +865,9 @@ std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGra
     }
     bandCut(full.point(start), full.point(from), !bad(start), !bad(from), m, cuts);
   }
+  // A bad vertex on a cut edge is covered by that edge's band.
   for (std::size_t v = 0; v < full.vertexCount(); ++v)
-    if (bad(v) && !inner[v] && onClosure(v)) square(full.point(v), m);
+    if (bad(v) && at[v] == 0 && onClosure(v)) square(full.point(v), m);
   return cuts;
 }
 

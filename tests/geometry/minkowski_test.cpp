@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 
 #include "geometry/random_polygons.h"
@@ -181,6 +183,31 @@ TEST(Minkowski, ErosionAndDilationWithManySmallPieces) {
   ASSERT_EQ(holed.polygons().front().holes().size(), 4u);
   const PolygonSet grown = holed.dilated(r), solid = PolygonSet(big).dilated(r);
   EXPECT_LE(grown.difference(solid).area() + solid.difference(grown).area(), 1e-12);
+}
+
+// A dumbbell whose neck is narrower than 2r erodes into two pieces. A simple polygon takes
+// eroded()'s one-sum way (the holes of its complement's sum); with a far square beside it the
+// general way (complement, sum, difference): the same set, and by the distance oracle.
+TEST(Minkowski, ErosionOfASimplePolygonIntoTwoPiecesAgreesWithTheGeneralWay) {
+  const std::vector<Vec2> ring{{0, 0}, {1, 0}, {1, 0.45}, {2, 0.45}, {2, 0}, {3, 0},
+                               {3, 1}, {2, 1}, {2, 0.55}, {1, 0.55}, {1, 1}, {0, 1}};
+  const Polygon dumbbell(ring);
+  const double r = 0.1;
+  const PolygonSet simple = PolygonSet(dumbbell).eroded(r);
+  ASSERT_EQ(simple.size(), 2u);
+  const Polygon far({{10, 10}, {11, 10}, {11, 11}, {10, 11}});
+  const PolygonSet general = PolygonSet::unionOf(std::vector<Polygon>{dumbbell, far}).eroded(r)
+                                 .intersection(PolygonSet(Box(Vec2(-1, -1), Vec2(4, 2))));
+  EXPECT_LE(simple.difference(general).area() + general.difference(simple).area(), 1e-12);
+  const double big = r / std::cos(std::numbers::pi / 32);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.2, 3.2);
+  for (int k = 0; k < 4000; ++k) {
+    const Vec2 q(u(rng), u(rng) / 3.0);
+    const double dist = dumbbell.contains(q) ? test::distanceToBoundary(ring, q) : -1.0;
+    if (dist < r) EXPECT_FALSE(simple.contains(q)) << format(q);
+    if (dist > big * (1 + 1e-9)) EXPECT_TRUE(simple.contains(q)) << format(q);
+  }
 }
 
 }  // namespace
