@@ -9,6 +9,7 @@ find_library(VISCON_EGL_LIBRARY NAMES EGL REQUIRED DOC "EGL library (full path)"
 find_path(VISCON_EGL_INCLUDE_DIR EGL/egl.h REQUIRED DOC "EGL headers")
 viscon_add_module(physics
   SOURCES mujoco_simulation.cpp offscreen_renderer.cpp planar_world.cpp physics_executor.cpp
+          physics_trial.cpp
           release_detector.cpp puma_world.cpp
   PUBLIC_DEPS viscon::common viscon::sim
   PRIVATE_DEPS mujoco::mujoco ${VISCON_EGL_LIBRARY} TBB::tbb)
