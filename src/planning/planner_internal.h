@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ PolygonSet positionGoal(const PolygonSet& region, double epsilon);
 /// two boundary directions (it contains every such sector). A thin polygon around a point
 /// when travel is 0.
 Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double theta, double travel);
+/// A convex polygon that contains releaseWidening(pts, d, θ, travel) for every d in `dirs`:
+/// the hull of the points and their offsets over the arc of directions the cones span (a
+/// test of it stands for all of theirs). Nothing when the arc reaches 0.9π.
+std::optional<Polygon> releaseFan(const std::vector<Vec2>& pts, const std::vector<Vec2>& dirs,
+                                  double theta, double travel);
 
 /// The commanded directions tried for a goal: `uniform` evenly spaced ones, plus at most
 /// `critical_cap` (an even subsample) of the scene's edge-critical directions, each taken

@@ -10,7 +10,6 @@
 #include <optional>
 #include <set>
 #include <sstream>
-#include <unordered_map>
 
 #include "planner_internal.h"
 #include "viscon/common/check.h"
@@ -173,17 +172,23 @@ class Search {
     Segment piece;          // a contact piece, or the point piece.a when `vertex`
     bool vertex;
     Polygon widening;
-    std::string key;        // the piece and direction, for the free-space cache
+    std::size_t source;     // which piece or vertex of the parent (contacts first)
   };
   std::vector<ReleaseCandidate> releaseCandidates(const Node& parent,
                                                   const std::vector<Vec2>& dirs) const;
-  // Does the direction u at the boundary point q point into free space (or along the
-  // boundary)? From the C-obstacle edges through q: one edge, or a corner of two.
-  bool leavesInto(const Vec2& q, const Vec2& u) const;
+  // The C-obstacle edges through a boundary point q: one edge, or a corner of two.
+  struct BoundaryCorner {
+    std::size_t edges = 0;
+    const BoundaryEdge* in = nullptr;   // the edge (ending at q, at a corner)
+    const BoundaryEdge* out = nullptr;  // the edge starting at q, at a corner
+  };
+  BoundaryCorner cornerAt(const Vec2& q) const;
+  // Does the direction u at the corner's point point into free space (or along the
+  // boundary)?
+  static bool leavesInto(const BoundaryCorner& c, const Vec2& u);
+  std::vector<char> widenedInside(const std::vector<ReleaseCandidate>& cands,
+                                  const std::vector<Vec2>& dirs, const RegionProbe& r) const;
   std::map<std::string, std::vector<BoundaryGoal>> boundary_goals_;
-  // Release widenings: whether a lift-off set's widening along a direction is free.
-  std::optional<RegionProbe> free_probe_;
-  std::unordered_map<std::string, bool> free_widening_;
   bool dominated(const Node& n) const;
   std::optional<std::pair<PlanStatus, std::string>> invalidStartOrGoal() const;
   void firstLevel(std::vector<Node>& level);
@@ -216,11 +221,6 @@ class Search {
   bool pruned_ = false;
   bool found_ = false;  // a preimage of the level being built contains the start
 };
-
-void appendBytes(std::string& key, const Vec2& v) {
-  const double xy[2] = {v.x() + 0.0, v.y() + 0.0};  // + 0.0: −0 and 0 give one key
-  key.append(reinterpret_cast<const char*>(xy), sizeof xy);
-}
 
 std::string key(const char* kind, int surface, const std::vector<Segment>& segs, double area) {
   std::ostringstream k;
@@ -751,37 +751,25 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
   std::vector<Segment> id = parent.good_contacts;
   for (const Vec2& v : parent.good_vertices) id.push_back(Segment{v, v});
   if (!fresh(key("release", -1, id, 0.0))) return;
-  if (!free_probe_) free_probe_.emplace(p_.cspace.free());
   Goal all;
   all.segments = parent.good_contacts;
   all.points = parent.good_vertices;
   const std::vector<Vec2> dirs = directions(parent.good_contacts, centre(all));
   std::vector<ReleaseCandidate> cands = releaseCandidates(parent, dirs);
-  // Exact tests, batched: the widening in P, then in free space (cached across nodes).
-  std::vector<const Polygon*> ws;
-  for (const ReleaseCandidate& c : cands) ws.push_back(&c.widening);
-  const std::vector<char> in_pre = convexInsideAll(ws, RegionProbe(parent.step.preimage));
-  std::vector<const Polygon*> unknown;
-  std::vector<const std::string*> unknown_keys;
-  std::set<std::string> asked;
-  for (std::size_t i = 0; i < cands.size(); ++i)
-    if (in_pre[i] && !free_widening_.count(cands[i].key) && asked.insert(cands[i].key).second) {
-      unknown.push_back(&cands[i].widening);
-      unknown_keys.push_back(&cands[i].key);
-    }
-  const std::vector<char> in_free = convexInsideAll(unknown, *free_probe_);
-  for (std::size_t u = 0; u < unknown_keys.size(); ++u) free_widening_[*unknown_keys[u]] = in_free[u];
+  // The widening in P, exactly, batched (P lies in free space: so does a widening in it).
+  const std::vector<char> in_pre = widenedInside(cands, dirs, RegionProbe(parent.step.preimage));
   const double tol = 1e-9 * scale_;
   Termination term;
   term.on = StopOn::kRelease;
+  std::size_t i = 0;  // candidates come by direction
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     if (timedOut() || found_) return;
     Goal goal;
     goal.closed = false;
     std::vector<Polygon> widened;
-    for (std::size_t i = 0; i < cands.size(); ++i) {
+    for (; i < cands.size() && cands[i].direction == k; ++i) {
       const ReleaseCandidate& c = cands[i];
-      if (c.direction != k || !in_pre[i] || !free_widening_[c.key]) continue;
+      if (!in_pre[i]) continue;
       if (c.vertex) {
         bool covered = false;
         for (const Segment& g : goal.segments) covered = covered || distanceToSegment(c.piece.a, g) <= tol;
@@ -811,41 +799,89 @@ std::vector<Search::ReleaseCandidate> Search::releaseCandidates(const Node& pare
                                                                 const std::vector<Vec2>& dirs) const {
   const double theta = p_.motion.cone_half_angle, travel = kReleaseTravelFraction * scale_;
   std::vector<ReleaseCandidate> out;
-  const auto add = [&](std::size_t k, const Segment& piece, bool vertex) {
+  const auto add = [&](std::size_t k, const Segment& piece, bool vertex, std::size_t source) {
     std::vector<Vec2> pts{piece.a};
     if (!vertex) pts.push_back(piece.b);
-    ReleaseCandidate c{k, piece, vertex, releaseWidening(pts, dirs[k], theta, travel), {}};
-    // The key: the exact bytes of the points and the direction (no text formatting).
-    for (const Vec2& q : pts) appendBytes(c.key, q);
-    appendBytes(c.key, dirs[k]);
-    out.push_back(std::move(c));
+    out.push_back({k, piece, vertex, releaseWidening(pts, dirs[k], theta, travel), source});
   };
+  std::vector<BoundaryCorner> corners;
+  for (const Vec2& v : parent.good_vertices) corners.push_back(cornerAt(v));
+  const std::size_t contacts = parent.good_contacts.size();
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     const Vec2 dl = rotated(dirs[k], theta), dr = rotated(dirs[k], -theta);
-    for (const Segment& c : parent.good_contacts) {
+    for (std::size_t i = 0; i < contacts; ++i) {
+      const Segment& c = parent.good_contacts[i];
       const Vec2 n = rotateCcw90((c.b - c.a).normalized());  // free space on the left
-      if (dl.dot(n) >= -1e-12 && dr.dot(n) >= -1e-12) add(k, c, false);
+      if (dl.dot(n) >= -1e-12 && dr.dot(n) >= -1e-12) add(k, c, false, i);
     }
-    for (const Vec2& v : parent.good_vertices)
-      if (leavesInto(v, dl) && leavesInto(v, dr)) add(k, Segment{v, v}, true);
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      if (leavesInto(corners[i], dl) && leavesInto(corners[i], dr))
+        add(k, Segment{parent.good_vertices[i], parent.good_vertices[i]}, true, contacts + i);
   }
   return out;
 }
 
-bool Search::leavesInto(const Vec2& q, const Vec2& u) const {
-  const double tol = 1e-9 * scale_, slack = 1e-12;
+// Whether each candidate's widening lies in the region: one test of a piece's fan over all
+// its directions stands for theirs when the fan lies in it; the others are tested one by one.
+std::vector<char> Search::widenedInside(const std::vector<ReleaseCandidate>& cands,
+                                        const std::vector<Vec2>& dirs, const RegionProbe& r) const {
+  const double theta = p_.motion.cone_half_angle, travel = kReleaseTravelFraction * scale_;
+  std::map<std::size_t, std::vector<std::size_t>> by_source;
+  for (std::size_t i = 0; i < cands.size(); ++i) by_source[cands[i].source].push_back(i);
+  std::vector<Polygon> fans;
+  std::vector<std::size_t> fan_source;
+  for (const auto& [source, members] : by_source) {
+    if (members.size() < 2) continue;
+    const ReleaseCandidate& c = cands[members.front()];
+    std::vector<Vec2> pts{c.piece.a}, ds;
+    if (!c.vertex) pts.push_back(c.piece.b);
+    for (const std::size_t i : members) ds.push_back(dirs[cands[i].direction]);
+    if (std::optional<Polygon> fan = releaseFan(pts, ds, theta, travel)) {
+      fans.push_back(std::move(*fan));
+      fan_source.push_back(source);
+    }
+  }
+  std::vector<const Polygon*> fan_ptrs;
+  for (const Polygon& f : fans) fan_ptrs.push_back(&f);
+  const std::vector<char> fan_in = convexInsideAll(fan_ptrs, r);
+  std::vector<char> out(cands.size(), 0);
+  for (std::size_t j = 0; j < fans.size(); ++j)
+    if (fan_in[j])
+      for (const std::size_t i : by_source[fan_source[j]]) out[i] = 1;
+  std::vector<const Polygon*> rest;
+  std::vector<std::size_t> rest_of;
+  for (std::size_t i = 0; i < cands.size(); ++i)
+    if (!out[i]) {
+      rest.push_back(&cands[i].widening);
+      rest_of.push_back(i);
+    }
+  const std::vector<char> rest_in = convexInsideAll(rest, r);
+  for (std::size_t j = 0; j < rest.size(); ++j) out[rest_of[j]] = rest_in[j];
+  return out;
+}
+
+Search::BoundaryCorner Search::cornerAt(const Vec2& q) const {
+  const double tol = 1e-9 * scale_;
+  BoundaryCorner c;
   std::vector<const BoundaryEdge*> at;
   for (const BoundaryEdge& e : p_.cspace.boundaryEdges())
     if (e.kind == BoundaryEdge::kObstacle && distanceToSegment(q, Segment{e.a, e.b}) <= tol)
       at.push_back(&e);
-  if (at.empty()) return true;
-  if (at.size() == 1) return u.dot(at[0]->normal) >= -slack;
-  if (at.size() > 2) return true;  // a pinch: leave it to the exact test
-  // A corner: the edge ending at q, then the one starting there.
-  const BoundaryEdge* in = (at[0]->b - q).norm() <= tol ? at[0] : at[1];
-  const BoundaryEdge* out = in == at[0] ? at[1] : at[0];
-  const bool convex = cross2(in->tangent, out->tangent) < 0.0;  // free space on the left
-  const bool ok_in = u.dot(in->normal) >= -slack, ok_out = u.dot(out->normal) >= -slack;
+  c.edges = at.size();
+  if (at.size() == 1) c.in = at[0];
+  if (at.size() == 2) {  // a corner: the edge ending at q, then the one starting there
+    c.in = (at[0]->b - q).norm() <= tol ? at[0] : at[1];
+    c.out = c.in == at[0] ? at[1] : at[0];
+  }
+  return c;
+}
+
+bool Search::leavesInto(const BoundaryCorner& c, const Vec2& u) {
+  const double slack = 1e-12;
+  if (c.edges == 0 || c.edges > 2) return true;  // > 2, a pinch: leave it to the exact test
+  if (c.edges == 1) return u.dot(c.in->normal) >= -slack;
+  const bool convex = cross2(c.in->tangent, c.out->tangent) < 0.0;  // free space on the left
+  const bool ok_in = u.dot(c.in->normal) >= -slack, ok_out = u.dot(c.out->normal) >= -slack;
   return convex ? ok_in || ok_out : ok_in && ok_out;
 }
 

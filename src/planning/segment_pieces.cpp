@@ -80,14 +80,11 @@ PolygonSet positionGoal(const PolygonSet& region, double epsilon) {
   return region.eroded(r + roundingMargin(region.boundingBox().expanded(r))).roundedToDoubles();
 }
 
-Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double theta,
-                         double travel) {
-  const Vec2 u = d.normalized();
-  const double len = std::max(travel, 1e-12) / std::cos(theta);
-  const Vec2 left = rotated(u, theta) * len, right = rotated(u, -theta) * len;
-  std::vector<Vec2> cloud;
-  for (const Vec2& p : pts) cloud.insert(cloud.end(), {p, Vec2(p + left), Vec2(p + right)});
-  // Andrew's monotone chain: the hull counter-clockwise, collinear points dropped.
+namespace {
+
+// Andrew's monotone chain: the convex hull counter-clockwise, collinear points dropped; its
+// vertices are points of the cloud (nothing constructed).
+Polygon hullOf(std::vector<Vec2> cloud, const char* what) {
   std::sort(cloud.begin(), cloud.end(), [](const Vec2& a, const Vec2& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
@@ -103,7 +100,48 @@ Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double thet
     --k;  // the last point starts the other chain
   }
   hull.resize(k);
-  return Polygon(hull, "release widening");
+  return Polygon(hull, what);
+}
+
+double widenedReach(double travel, double theta) { return std::max(travel, 1e-12) / std::cos(theta); }
+
+}  // namespace
+
+Polygon releaseWidening(const std::vector<Vec2>& pts, const Vec2& d, double theta,
+                        double travel) {
+  const Vec2 u = d.normalized();
+  const double len = widenedReach(travel, theta);
+  const Vec2 left = rotated(u, theta) * len, right = rotated(u, -theta) * len;
+  std::vector<Vec2> cloud;
+  for (const Vec2& p : pts) cloud.insert(cloud.end(), {p, Vec2(p + left), Vec2(p + right)});
+  return hullOf(std::move(cloud), "release widening");
+}
+
+std::optional<Polygon> releaseFan(const std::vector<Vec2>& pts, const std::vector<Vec2>& dirs,
+                                  double theta, double travel) {
+  if (dirs.empty()) return std::nullopt;
+  const Vec2 ref = dirs.front().normalized();
+  double lo = 0.0, hi = 0.0;
+  for (const Vec2& d : dirs) {
+    const double a = std::atan2(cross2(ref, d), ref.dot(d));
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+  // The cones' boundary directions, and a microradian more, so that each widening's outer
+  // vertices lie strictly inside the fan.
+  lo -= theta + 1e-6;
+  hi += theta + 1e-6;
+  if (hi - lo >= 0.9 * std::numbers::pi) return std::nullopt;
+  const int steps = static_cast<int>(std::ceil((hi - lo) / (std::numbers::pi / 12)));
+  const double step = (hi - lo) / steps;
+  // Chords between offsets at reach / cos(step / 2) stay beyond the arc of radius reach.
+  const double reach = widenedReach(travel, theta) / std::cos(0.5 * step);
+  std::vector<Vec2> cloud;
+  for (const Vec2& p : pts) {
+    cloud.push_back(p);
+    for (int j = 0; j <= steps; ++j) cloud.push_back(p + rotated(ref, lo + j * step) * reach);
+  }
+  return hullOf(std::move(cloud), "release fan");
 }
 
 }  // namespace viscon::planning_detail

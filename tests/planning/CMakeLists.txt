@@ -17,3 +17,4 @@ viscon_add_test(planning_preimage_exact_test SOURCES preimage_exact_test.cpp
 target_compile_definitions(planning_preimage_exact_test PRIVATE
   VISCON_PLANNING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VISCON_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+viscon_add_test(planning_release_fan_test SOURCES release_fan_test.cpp LIBS viscon::planning)
