@@ -367,33 +367,33 @@ bool Executor::Impl::check(const PreparedStep& p, const StepRun& s, const Vec2& 
     r.failed(p.number, why, out.point, sensed, p.name + what + seen());
     return false;
   };
-  const std::string at = format(out.point);
+  const auto at = [&] { return format(out.point); };  // failures only: formatting costs
   using Servo = sim_detail::ServoOutcome;
   if (s.servo == Servo::kNotInContact)
     return fail(FailureReason::kLostContact,
-                " started in free space at " + at + ": there is no contact to keep");
+                " started in free space at " + at() + ": there is no contact to keep");
   if (s.servo == Servo::kLostContact)
     return fail(FailureReason::kLostContact,
-                " reached the convex corner " + at + ", where it would lose contact");
+                " reached the convex corner " + at() + ", where it would lose contact");
   if (s.servo == Servo::kOutOfView)
-    return fail(FailureReason::kOutOfView, ": P̂ left the field of view at " + at);
+    return fail(FailureReason::kOutOfView, ": P̂ left the field of view at " + at());
   switch (out.status) {
     case RunStatus::kGoal:
     case RunStatus::kOutsideGoal:
       break;
     case RunStatus::kBounds:
-      return fail(FailureReason::kBounds, " touched the workspace bounds at " + at);
+      return fail(FailureReason::kBounds, " touched the workspace bounds at " + at());
     case RunStatus::kStuck:
-      return fail(FailureReason::kStuck, " stuck at " + at);
+      return fail(FailureReason::kStuck, " stuck at " + at());
     case RunStatus::kBudget:
-      return fail(FailureReason::kBudget, " ran out of its event budget at " + at);
+      return fail(FailureReason::kBudget, " ran out of its event budget at " + at());
     case RunStatus::kInvalidStart:
-      return fail(FailureReason::kStartNotFree, " started outside free space at " + at);
+      return fail(FailureReason::kStartNotFree, " started outside free space at " + at());
   }
   const int index = p.number - 1;
   if (!prepared.inTerminalSet(index, out.point))
     return fail(FailureReason::kOutsideExpected,
-                " ended at " + at + ", " + format(prepared.distanceToTerminalSet(index, out.point)) +
+                " ended at " + at() + ", " + format(prepared.distanceToTerminalSet(index, out.point)) +
                     " from its expected set");
   return true;
 }

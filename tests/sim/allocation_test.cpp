@@ -7,6 +7,7 @@
 
 #include "common/counting_allocator.h"
 #include "sim/sim_scenes.h"
+#include "viscon/sim/cone_policy.h"
 #include "viscon/sim/model_world.h"
 
 namespace viscon {
@@ -44,6 +45,16 @@ TEST(SimAllocation, RunsWithoutAPathAreAllocationFree) {
   EXPECT_EQ(stick.run({3, 8}, random).status, RunStatus::kGoal);
   EXPECT_EQ(release.run({2.5, 4.0}, random).status, RunStatus::kGoal);
   EXPECT_GT(sink, 0u);
+  // The trial's cone policies, every kind of the mix drawn and run, touch no heap either.
+  const long drawn = countAllocations([&] {
+    for (std::uint64_t k = 0; k < 200; ++k) {
+      SplitMix64 rng(k);
+      ConePolicy policy(rng, Vec2(0.2, -1).normalized(), 0.3, 14.0);
+      sink += stick.run(Vec2(3.0 + 0.01 * k, 8.0), policy).events +
+              release.run(Vec2(2.5 + 0.005 * k, 4.0), policy).events;
+    }
+  });
+  EXPECT_EQ(drawn, 0) << "heap allocations with ConePolicy";
   // Recording the path does allocate (the counter sees it).
   RunOptions record;
   record.record_path = true;
