@@ -150,14 +150,9 @@ struct StepErrors {
 ///   contact makes it stick wherever sticking is possible (a failure: the step never ends).
 /// Sticking, contact and its loss are sensed exactly (the force sensor sees them).
 ///
-/// The check after each step is the simulator's ground truth (the true configuration),
-/// against the terminal set the planner proved: within 1e-7 × the bounds' diagonal of the
-/// step's expected segments for steps that end on contact or stick (Type II and vision +
-/// force included); for visual steps within 2 w
-/// (w: the surface's band half-width at K = 1) of the expected segments along and across
-/// them, or in the next step's preimage; for position steps in the expected region or
-/// within ε of the sensed region Q; for release steps in the expected region (within
-/// 1e-7 × the diagonal). The last step must also end in the scene goal.
+/// The check after each step is the simulator's ground truth (the true configuration)
+/// against the terminal set the planner proved for the step (PreparedPlan::inTerminalSet);
+/// the last step must also end in the scene goal.
 class Executor {
  public:
   /// Throws InputError on invalid options or when the plan cannot run against this scene
@@ -187,7 +182,7 @@ class Executor {
   static std::uint64_t trialSeed(std::uint64_t seed, std::uint64_t trial);
 
   /// The checks runTrial applies (prepared()'s, here for executors in other worlds):
-  /// is x in the terminal set of step `step` (0-based) as described above, with every
+  /// is x in the terminal set of step `step` (0-based; PreparedPlan), with every
   /// tolerance widened by `slack` metres? Its distance from that set; is x in the scene goal?
   bool inTerminalSet(int step, const Vec2& x, double slack = 0.0) const;
   double distanceToTerminalSet(int step, const Vec2& x) const;
