@@ -50,10 +50,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool usesImages(StepKind kind) {
-  return kind == StepKind::kCrossing || kind == StepKind::kAlong || kind == StepKind::kVisionForce;
-}
-
 // How one step's run ended, before the check against its terminal set.
 struct StepRun {
   Outcome out;

@@ -46,6 +46,10 @@ std::string describeTermination(const PlanStep& s) {
   return "?";
 }
 
+bool usesImages(StepKind kind) {
+  return kind == StepKind::kCrossing || kind == StepKind::kAlong || kind == StepKind::kVisionForce;
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -62,6 +62,9 @@ TEST(PreparedPlan, StepsAreClassifiedAndDescribedAsThePlanLists) {
   EXPECT_FALSE(p.steps()[1].toward_camera);
   EXPECT_GT(p.steps()[0].band, 0.0);
   EXPECT_EQ(p.steps()[2].termination.on, StopOn::kStick);
+  EXPECT_TRUE(usesImages(p.steps()[0].kind));
+  EXPECT_TRUE(usesImages(p.steps()[1].kind));
+  EXPECT_FALSE(usesImages(p.steps()[2].kind));
 }
 
 TEST(PreparedPlan, ErrorBoundsAreTheScenesTimesTheInflation) {

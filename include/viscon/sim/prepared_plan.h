@@ -35,6 +35,9 @@ enum class StepKind {
   kVisionForce,  ///< goal-driven vision + force, until sticking at the goal's image
 };
 
+/// Whether a step of this kind senses images (a crossing, Type II, vision + force).
+bool usesImages(StepKind kind);
+
 /// A trial's error bounds: the scene's, each multiplied by the inflation K.
 struct TrialErrorBounds {
   double inflate = 1.0;          ///< K
