@@ -222,9 +222,31 @@ class Search {
   bool found_ = false;  // a preimage of the level being built contains the start
 };
 
+// The boundary of a set as segments, ring by ring (for its key).
+std::vector<Segment> ringEdges(const PolygonSet& set) {
+  std::vector<Segment> out;
+  const auto ring = [&](const Polygon& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) out.push_back({r.vertex(i), r.vertex(i + 1)});
+  };
+  for (const PolygonWithHoles& p : set.polygons()) {
+    ring(p.outer());
+    for (const Polygon& h : p.holes()) ring(h);
+  }
+  return out;
+}
+
+bool sameGoal(const Goal& a, const Goal& b) {
+  const auto same = [](const Segment& x, const Segment& y) { return x.a == y.a && x.b == y.b; };
+  return a.closed == b.closed && a.points == b.points &&
+         std::equal(a.segments.begin(), a.segments.end(), b.segments.begin(), b.segments.end(), same);
+}
+
+// A subgoal's key: its kind and its pieces' coordinates, to the last bit (17 digits), so that
+// two subgoals share a key only when they are the same (a key by area alone would merge a
+// region with its mirror image).
 std::string key(const char* kind, int surface, const std::vector<Segment>& segs, double area) {
   std::ostringstream k;
-  k.precision(9);
+  k.precision(17);
   k << kind << ':' << surface << ':' << area;
   for (const Segment& s : segs) k << ';' << s.a.x() << ',' << s.a.y() << ',' << s.b.x() << ',' << s.b.y();
   return k.str();
@@ -685,7 +707,7 @@ void Search::expandOther(int index, std::vector<Node>& out) {
   // (c) Position: Q = P ⊖ ε is watched; the predicate is certain to fire in Q ⊖ ε.
   if (position_ && !regionSubsumed(index)) {
     const PolygonSet goal = positionGoal(pre, p_.position_sensing);
-    if (!goal.empty() && fresh(key("region", -1, {}, goal.area()))) positionNodes(index, depth, goal, out);
+    if (!goal.empty() && fresh(key("region", -1, ringEdges(goal), 0.0))) positionNodes(index, depth, goal, out);
   }
 }
 
@@ -762,6 +784,8 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
   Termination term;
   term.on = StopOn::kRelease;
   std::size_t i = 0;  // candidates come by direction
+  std::optional<BackprojectionSetup> prepared;
+  Goal prepared_goal;
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     if (timedOut() || found_) return;
     Goal goal;
@@ -786,8 +810,12 @@ void Search::releaseNodes(int index, std::vector<Node>& out) {
     proto.stop = StopOn::kRelease;
     proto.stop_travel = kReleaseTravelFraction * scale_;
     const std::size_t before = out.size();
-    if (const std::optional<BackprojectionSetup> prepared = setup(term, goal, {}))
-      backprojectOne(index, parent.depth + 1, *prepared, {}, proto, dirs[k], out);
+    // Neighbouring directions often lift off the same pieces: one set-up serves them.
+    if (!prepared || !sameGoal(prepared_goal, goal)) {
+      prepared = setup(term, goal, {});
+      prepared_goal = goal;
+    }
+    if (prepared) backprojectOne(index, parent.depth + 1, *prepared, {}, proto, dirs[k], out);
     if (out.size() > before) out.back().release_widenings = std::move(widened);
   }
 }
