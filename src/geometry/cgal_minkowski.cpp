@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "cgal_bridge.h"
@@ -72,15 +73,18 @@ cg::PolygonWithHoles cObstaclePiece(const Polygon& obstacle, const std::optional
 // A simple polygon p less the disc: the holes of (B \ p) ⊕ (−D), B a box around p reaching
 // beyond it by more than the disc's size; those holes are the points whose translate of D
 // lies in p. One Minkowski sum instead of it and two Boolean operations (eroded's general
-// way): the planner erodes every kept preimage.
-PolygonSet erodedPolygon(const cg::Polygon& p, const Box& bounds, const cg::Polygon& reflected) {
+// way): the planner erodes every kept preimage. Nothing where a hole is not a simple ring
+// (pieces of the erosion that touch), which the general way handles.
+std::optional<PolygonSet> erodedPolygon(const cg::Polygon& p, const Box& bounds,
+                                        const cg::Polygon& reflected) {
   cg::Polygon hole = p;
   if (hole.orientation() == CGAL::COUNTERCLOCKWISE) hole.reverse_orientation();
   cg::Polygon outer = cg::toCgal(Polygon::rectangle(bounds));
   if (outer.orientation() == CGAL::CLOCKWISE) outer.reverse_orientation();
   cg::PolygonWithHoles outside(outer);
   outside.add_hole(hole);
-  const cg::PolygonWithHoles sum = CGAL::minkowski_sum_2(withoutSmallHoles(outside, reflected), reflected);
+  const cg::PolygonWithHoles sum =
+      CGAL::minkowski_sum_2(withoutSmallHoles(outside, reflected), reflected);
   std::vector<cg::Polygon> pieces;
   for (auto h = sum.holes_begin(); h != sum.holes_end(); ++h) {
     // The convolution leaves collinear vertices; the Boolean operations would drop them.
@@ -90,6 +94,8 @@ PolygonSet erodedPolygon(const cg::Polygon& p, const Box& bounds, const cg::Poly
     for (std::size_t i = n; i-- > 0;)
       if (CGAL::orientation(ring[(i + 1) % n], ring[i], ring[(i + n - 1) % n]) != CGAL::COLLINEAR)
         piece.push_back(ring[i]);
+    if (piece.size() < 3 || !piece.is_simple() || piece.orientation() != CGAL::COUNTERCLOCKWISE)
+      return std::nullopt;
     pieces.push_back(std::move(piece));
   }
   auto set = newSet();
@@ -137,8 +143,11 @@ PolygonSet PolygonSet::eroded(double r, int sides) const {
   const double reach = 2.0 * r / std::cos(std::numbers::pi / sides);
   std::vector<cg::PolygonWithHoles> in;
   impl_->set.polygons_with_holes(std::back_inserter(in));
-  if (in.size() == 1 && !in.front().has_holes())
-    return erodedPolygon(in.front().outer_boundary(), box.expanded(reach), reflected);
+  if (in.size() == 1 && !in.front().has_holes()) {
+    const Box around = box.expanded(reach);
+    if (std::optional<PolygonSet> out = erodedPolygon(in.front().outer_boundary(), around, reflected))
+      return *out;
+  }
   const PolygonSet outside = complement(box.expanded(reach));
   const std::shared_ptr<const PolygonSet::Impl> grown = sumSet(outside.impl().set, reflected);
   auto set = newSet(impl_->set);
