@@ -850,32 +850,60 @@ std::vector<Search::ReleaseCandidate> Search::releaseCandidates(const Node& pare
 }
 
 // Whether each candidate's widening lies in the region: one test of a piece's fan over all
-// its directions stands for theirs when the fan lies in it; the others are tested one by one.
+// its directions stands for theirs when the fan lies in it; where it does not, the fans of
+// the two halves of its directions (in angle) are tried, twice more, and what is left is
+// tested one by one. Each round's tests are batched.
 std::vector<char> Search::widenedInside(const std::vector<ReleaseCandidate>& cands,
                                         const std::vector<Vec2>& dirs, const RegionProbe& r) const {
   const double theta = p_.motion.cone_half_angle, travel = kReleaseTravelFraction * scale_;
   std::map<std::size_t, std::vector<std::size_t>> by_source;
   for (std::size_t i = 0; i < cands.size(); ++i) by_source[cands[i].source].push_back(i);
-  std::vector<Polygon> fans;
-  std::vector<std::size_t> fan_source;
-  for (const auto& [source, members] : by_source) {
+  std::vector<std::vector<std::size_t>> ranges;  // a piece's candidates, by angle
+  for (auto& [source, members] : by_source) {
     if (members.size() < 2) continue;
-    const ReleaseCandidate& c = cands[members.front()];
-    std::vector<Vec2> pts{c.piece.a}, ds;
-    if (!c.vertex) pts.push_back(c.piece.b);
-    for (const std::size_t i : members) ds.push_back(dirs[cands[i].direction]);
-    if (std::optional<Polygon> fan = releaseFan(pts, ds, theta, travel)) {
-      fans.push_back(std::move(*fan));
-      fan_source.push_back(source);
-    }
+    const Vec2 ref = dirs[cands[members.front()].direction];
+    const auto angle = [&](std::size_t i) {
+      const Vec2& d = dirs[cands[i].direction];
+      return std::atan2(cross2(ref, d), ref.dot(d));
+    };
+    std::sort(members.begin(), members.end(),
+              [&](std::size_t x, std::size_t y) { return angle(x) < angle(y); });
+    ranges.push_back(members);
   }
-  std::vector<const Polygon*> fan_ptrs;
-  for (const Polygon& f : fans) fan_ptrs.push_back(&f);
-  const std::vector<char> fan_in = convexInsideAll(fan_ptrs, r);
+  const auto halve = [](const std::vector<std::size_t>& m, std::vector<std::vector<std::size_t>>& to) {
+    const auto mid = m.begin() + static_cast<std::ptrdiff_t>(m.size() / 2);
+    to.emplace_back(m.begin(), mid);
+    to.emplace_back(mid, m.end());
+  };
   std::vector<char> out(cands.size(), 0);
-  for (std::size_t j = 0; j < fans.size(); ++j)
-    if (fan_in[j])
-      for (const std::size_t i : by_source[fan_source[j]]) out[i] = 1;
+  for (int round = 0; round < 3 && !ranges.empty(); ++round) {
+    std::vector<Polygon> fans;
+    std::vector<std::vector<std::size_t>> tested, next;
+    for (std::vector<std::size_t>& m : ranges) {
+      const ReleaseCandidate& c = cands[m.front()];
+      std::vector<Vec2> pts{c.piece.a}, ds;
+      if (!c.vertex) pts.push_back(c.piece.b);
+      for (const std::size_t i : m) ds.push_back(dirs[cands[i].direction]);
+      if (std::optional<Polygon> fan = releaseFan(pts, ds, theta, travel)) {
+        fans.push_back(std::move(*fan));
+        tested.push_back(std::move(m));
+      } else if (m.size() >= 4) {
+        halve(m, next);
+      }
+    }
+    std::vector<const Polygon*> fan_ptrs;
+    for (const Polygon& f : fans) fan_ptrs.push_back(&f);
+    const std::vector<char> fan_in = convexInsideAll(fan_ptrs, r);
+    for (std::size_t j = 0; j < fans.size(); ++j) {
+      const std::vector<std::size_t>& m = tested[j];
+      if (fan_in[j]) {
+        for (const std::size_t i : m) out[i] = 1;
+      } else if (m.size() >= 4) {
+        halve(m, next);
+      }
+    }
+    ranges = std::move(next);
+  }
   std::vector<const Polygon*> rest;
   std::vector<std::size_t> rest_of;
   for (std::size_t i = 0; i < cands.size(); ++i)
