@@ -325,6 +325,8 @@ class EdgeGrid {
   mutable std::uint32_t query_ = 0;
 };
 
+std::optional<bool> insideByParity(const EdgeGrid& grid, const cg::Point& p);
+
 namespace {
 
 const EdgeGrid& edgeGridOf(const PolygonSet::Impl& impl) {
@@ -364,6 +366,23 @@ std::vector<CGAL::Oriented_side> sidesOf(const cg::Set& set, const std::vector<c
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto at = std::lower_bound(unique.begin(), unique.end(), points[i], exactLess);
     out[i] = side[static_cast<std::size_t>(at - unique.begin())];
+  }
+  return out;
+}
+
+
+// The same, each point by the exact parity of the set's edges right of it (about √n of the n
+// edges each) where that is cheaper than the sweep, as for a few points near a small set.
+std::vector<CGAL::Oriented_side> sidesOf(const cg::Set& set, const EdgeGrid& grid,
+                                         const std::vector<cg::Point>& points) {
+  const double n = static_cast<double>(grid.edges().size()), m = static_cast<double>(points.size());
+  if (set.is_empty() || m * (std::sqrt(n) + 4.0) > 16.0 * (n + m)) return sidesOf(set, points);
+  std::vector<CGAL::Oriented_side> out;
+  out.reserve(points.size());
+  for (const cg::Point& p : points) {
+    const std::optional<bool> in = insideByParity(grid, p);
+    out.push_back(!in ? CGAL::ON_ORIENTED_BOUNDARY
+                      : *in ? CGAL::ON_POSITIVE_SIDE : CGAL::ON_NEGATIVE_SIDE);
   }
   return out;
 }
@@ -419,7 +438,7 @@ std::vector<SegmentPlacement> placeSegments(const cg::Set& set, const EdgeGrid& 
     }
     probes[i].count = points.size() - probes[i].first;
   }
-  const std::vector<CGAL::Oriented_side> sides = sidesOf(set, points);
+  const std::vector<CGAL::Oriented_side> sides = sidesOf(set, grid, points);
   std::vector<SegmentPlacement> out;
   out.reserve(segments.size());
   for (const Probe& pr : probes) {
@@ -444,7 +463,7 @@ std::vector<std::pair<Vec2, Vec2>> PolygonSet::clipSegment(const Vec2& a, const 
   const std::vector<cg::Point> cuts = segmentCuts(grid, pa, pb);
   std::vector<cg::Point> mids;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) mids.push_back(CGAL::midpoint(cuts[k], cuts[k + 1]));
-  const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, mids);
+  const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, grid, mids);
   // Consecutive inside pieces join into one (they meet at a boundary point, in the set).
   std::vector<std::pair<cg::Point, cg::Point>> exact;
   for (std::size_t k = 0; k < mids.size(); ++k) {
@@ -489,7 +508,7 @@ std::vector<Containment> PolygonSet::locateAll(std::span<const Vec2> points) con
     requireFinite(p, "point");
     q.push_back(cg::toCgal(p));
   }
-  const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, q);
+  const std::vector<CGAL::Oriented_side> sides = sidesOf(impl_->set, edgeGridOf(*impl_), q);
   std::vector<Containment> out;
   out.reserve(sides.size());
   for (CGAL::Oriented_side s : sides)
