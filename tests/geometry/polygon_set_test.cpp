@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 #include <random>
+#include <span>
 
 #include "geometry/random_polygons.h"
 #include "viscon/common/check.h"
@@ -285,6 +286,11 @@ TEST(PolygonSet, BatchedQueriesMatchPointLocation) {
     boundary += where[i] == Containment::kBoundary;
   }
   EXPECT_GT(boundary, 100);  // vertices and edges are exercised
+  // A few points at a time are located by edge parity instead of the sweep: the same.
+  for (std::size_t i = 0; i + 6 <= points.size(); i += 6) {
+    const std::vector<Containment> few = set.locateAll(std::span<const Vec2>(points).subspan(i, 6));
+    for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(few[k], where[i + k]) << format(points[i + k]);
+  }
   const Vec2 dirs[] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
   std::vector<std::pair<Vec2, Vec2>> segments;
   std::vector<SegmentPlacement> want;
@@ -310,6 +316,12 @@ TEST(PolygonSet, BatchedQueriesMatchPointLocation) {
     EXPECT_EQ(got[i], want[i]) << format(segments[i].first) << " to " << format(segments[i].second);
     if (i % 50 == 0) {
       EXPECT_EQ(set.classifySegment(segments[i].first, segments[i].second), want[i]);
+    }
+    if (i % 3 == 0 && i + 3 <= segments.size()) {  // a few at a time: by edge parity
+      const std::vector<std::pair<Vec2, Vec2>> few(segments.begin() + static_cast<std::ptrdiff_t>(i),
+                                                   segments.begin() + static_cast<std::ptrdiff_t>(i + 3));
+      const std::vector<SegmentPlacement> placed = set.classifySegments(few);
+      for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(placed[k], want[i + k]) << i + k;
     }
   }
   for (int c : count) EXPECT_GT(c, 100);  // every answer is exercised
