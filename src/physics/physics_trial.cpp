@@ -166,6 +166,7 @@ struct MoveState {
   bool was_visible = false;               // P̂ seen in the previous frame
   double last_halfwidth = 0.0;
   double contact_since = std::nan("");    // when the contact sensed now began
+  double stuck_since = std::nan("");      // when the speed last fell under the threshold
 };
 
 int featureIndex(const Scene& scene, const std::string& name) {
@@ -600,14 +601,23 @@ bool PhysicsTrial::moveStops(const PlanStep& s, MoveState& st, double t) {
       const double angle = std::acos(std::clamp(n.dot(s.stop_normal.normalized()), -1.0, 1.0));
       return angle <= s.stop_normal_cone;
     }
-    case StopOn::kStick:
+    case StopOn::kStick: {
       // Not while the robot's velocity is still settling on a new direction: a speed
       // passing through zero on its way from the last command to this one, or from the
       // rebound of landing on a surface to the slide along it, is not sticking (an arm
-      // takes w.responseTime() to get there).
-      return inContact() && stuck() && st.policy.sinceChange(t) >= w_.responseTime() &&
+      // takes w.responseTime() to get there). And sticking lasts: the speed stays under the
+      // threshold for the response time too. On the arm, a switch from the cone's far
+      // extreme (a slide at 36 % of |v*|) to its near one (0.87 %) rings: the slide reversed
+      // to +5 %, then −2.8 %, and passed through zero 0.2 s after the switch, where fig3's
+      // force-only step 3 stopped on the table (trials 16, 36, 43 of seed 1).
+      const bool now = inContact() && stuck();
+      if (!now) st.stuck_since = std::nan("");
+      else if (std::isnan(st.stuck_since)) st.stuck_since = w_.time();
+      return now && st.policy.sinceChange(t) >= w_.responseTime() &&
              w_.time() - st.contact_since >= w_.responseTime() &&
-             w_.time() - frame_turned_at_ >= w_.responseTime();
+             w_.time() - frame_turned_at_ >= w_.responseTime() &&
+             w_.time() - st.stuck_since >= w_.responseTime();
+    }
     case StopOn::kRegion:
       return ticks_ % 4 == 0 && inRegion(s, sensed());
     case StopOn::kRelease:
