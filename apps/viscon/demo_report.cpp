@@ -265,15 +265,19 @@ std::string reportHtml(const DemoResults& r) {
       page.paragraph("No vision + force plan: " + statusText(p->plan));
     }
   }
-  if (const DemoPlanRun* p = r.find("fig3.force"))
+  addFigure(page, r, "fig3");
+  addFigure(page, r, "fig3_trials");
+  // The force-only plan beside it (paper §6: force alone needs more steps).
+  if (const DemoPlanRun* p = r.find("fig3.force")) {
     page.paragraph(
         "Force only: " +
         (p->plan.status == PlanStatus::kFound ? count(p->plan.steps.size()) + " step(s)"
                                               : statusText(p->plan)) +
         " (" + seconds(p->plan.planning_ms) + ", " + count(p->plan.backprojections) +
         " backprojections). The paper argues a force-only strategy needs at least five steps.");
-  addFigure(page, r, "fig3");
-  addFigure(page, r, "fig3_trials");
+    if (p->plan.status == PlanStatus::kFound) page.table(stepsTable(*p));
+  }
+  addFigure(page, r, "fig3_force");
 
   // Fig. 4.
   page.heading("Fig. 4: vision + force enlarges the preimage", 2, "fig4-section");

@@ -26,7 +26,7 @@ if(NOT out MATCHES "scene +sensing +status +steps" OR NOT out MATCHES "fig3 +vis
 endif()
 
 # The figures: PNG files of a real size (2 pixels per point, pages >= 640 points wide).
-set(figures fig1 fig2 fig3 fig3_trials fig4_without fig4_with fig4_plan)
+set(figures fig1 fig2 fig3 fig3_trials fig3_force fig4_without fig4_with fig4_plan)
 # With the PUMA's trials: their paths in the plane (a figure file) and the strip of camera
 # views (inlined only).
 set(inline_only "")
@@ -126,6 +126,14 @@ string(JSON force_steps LENGTH "${force_plan}" steps)
 if(force_steps LESS vision_steps)
   message(FATAL_ERROR "fig3: force only ${force_steps} steps, fewer than vision's ${vision_steps}")
 endif()
+# Both plans' steps are tabled in the report (its last step's row: every row is there).
+foreach(run vision force)
+  string(JSON n LENGTH "${${run}_plan}" steps)
+  report_cell(step.fig3.${run}.${n}.action text value)
+  if(text STREQUAL "")
+    message(FATAL_ERROR "report.html tables no step ${n} of fig3's ${run} plan")
+  endif()
+endforeach()
 
 # Fig. 4: the same areas as `viscon plan --vision-force`.
 execute_process(COMMAND ${EXE} plan ${EXAMPLES}/fig4.yaml -q --vision-force
