@@ -495,9 +495,10 @@ TEST_P(PreimageExact, EveryPreimagePointReachesTheExpectedSet) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
-      "[ %s %s ] %zu steps, %zu points, %zu runs, %zu failure groups, %.2f s (planning %.2f s)\n",
+      "[ %s %s ] %zu steps, %zu points (%zu off the model world's free space), %zu runs, "
+      "%zu failure groups, %.2f s (planning %.2f s)\n",
       c.scene.c_str(), c.force_only ? "force-only" : "vision", plan.steps.size(), points_total,
-      runs, failures.size(), seconds, plan.planning_ms / 1000.0);
+      skipped_total, runs, failures.size(), seconds, plan.planning_ms / 1000.0);
   EXPECT_GT(runs, 0u);
 }
 
