@@ -772,6 +772,11 @@ void Builder::boundaryCells(const Subdivision& full, const CellGraph& graph,
   std::sort(out.good_vertices.begin(), out.good_vertices.end(), lexLess);
 }
 
+// The cut of the axis-aligned square of half-side h about c.
+void squareCut(const Vec2& c, double h, std::vector<Polygon>& cuts) {
+  cuts.push_back(Polygon::rectangle(Box(c - Vec2(h, h), c + Vec2(h, h))));
+}
+
 // The cut along a bad segment [a, b] on the closure: the band of half-width m, tapered to a
 // point at a good end (the taper's half-angle is about 1e-3 rad) so that a good corner stays
 // in the set, reached through the set's wedge there; a square around a short segment.
@@ -779,9 +784,7 @@ void bandCut(const Vec2& a, const Vec2& b, bool good_a, bool good_b, double m,
              std::vector<Polygon>& cuts) {
   const double len = (b - a).norm();
   if (len <= 4.0 * m) {
-    const double h = m + len;
-    const Vec2 c = 0.5 * (a + b);
-    cuts.push_back(Polygon::rectangle(Box(c - Vec2(h, h), c + Vec2(h, h))));
+    squareCut(0.5 * (a + b), m + len, cuts);
     return;
   }
   const Vec2 u = (b - a) / len, n = rotateCcw90(u) * m;
@@ -818,17 +821,14 @@ std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGra
                                          const std::vector<char>& strong) const {
   const double m = options_.closure_margin;
   std::vector<Polygon> cuts;
-  const auto square = [&](const Vec2& c, double h) {
-    cuts.push_back(Polygon::rectangle(Box(c - Vec2(h, h), c + Vec2(h, h))));
-  };
   const auto onClosure = [&](std::size_t v) {
     const auto out = full.outgoing(v);
     return std::any_of(out.begin(), out.end(), [&](std::uint32_t h) { return strong[full.face(h)] != 0; });
   };
   const auto bad = [&](std::size_t v) { return to_bad[graph.vertex(v)] != 0; };
-  // The bad edges on the closure, as half-edges; a bad vertex where exactly two of them meet
-  // in one straight line lies inside the band of the run they make, which replaces its
-  // square and the two bands.
+  // The bad edges on the closure (cut edges) and how many meet at each vertex: a bad vertex
+  // where exactly two of them meet in one straight line lies inside the band of the run
+  // they make.
   const auto cutEdge = [&](std::size_t e) {
     return (strong[full.face(2 * e)] || strong[full.face(2 * e + 1)]) && to_bad[graph.edge(e)];
   };
@@ -867,7 +867,7 @@ std::vector<Polygon> Builder::closureCuts(const Subdivision& full, const CellGra
   }
   // A bad vertex on a cut edge is covered by that edge's band.
   for (std::size_t v = 0; v < full.vertexCount(); ++v)
-    if (bad(v) && at[v] == 0 && onClosure(v)) square(full.point(v), m);
+    if (bad(v) && at[v] == 0 && onClosure(v)) squareCut(full.point(v), m, cuts);
   return cuts;
 }
 

@@ -235,6 +235,12 @@ std::vector<Segment> ringEdges(const PolygonSet& set) {
   return out;
 }
 
+// A release candidate's lift-off points: the point, or the piece's two ends.
+std::vector<Vec2> liftOffPoints(const Segment& piece, bool vertex) {
+  if (vertex) return {piece.a};
+  return {piece.a, piece.b};
+}
+
 bool sameGoal(const Goal& a, const Goal& b) {
   const auto same = [](const Segment& x, const Segment& y) { return x.a == y.a && x.b == y.b; };
   return a.closed == b.closed && a.points == b.points &&
@@ -828,9 +834,8 @@ std::vector<Search::ReleaseCandidate> Search::releaseCandidates(const Node& pare
   const double theta = p_.motion.cone_half_angle, travel = kReleaseTravelFraction * scale_;
   std::vector<ReleaseCandidate> out;
   const auto add = [&](std::size_t k, const Segment& piece, bool vertex, std::size_t source) {
-    std::vector<Vec2> pts{piece.a};
-    if (!vertex) pts.push_back(piece.b);
-    out.push_back({k, piece, vertex, releaseWidening(pts, dirs[k], theta, travel), source});
+    Polygon widening = releaseWidening(liftOffPoints(piece, vertex), dirs[k], theta, travel);
+    out.push_back({k, piece, vertex, std::move(widening), source});
   };
   std::vector<BoundaryCorner> corners;
   for (const Vec2& v : parent.good_vertices) corners.push_back(cornerAt(v));
@@ -881,9 +886,9 @@ std::vector<char> Search::widenedInside(const std::vector<ReleaseCandidate>& can
     std::vector<std::vector<std::size_t>> tested, next;
     for (std::vector<std::size_t>& m : ranges) {
       const ReleaseCandidate& c = cands[m.front()];
-      std::vector<Vec2> pts{c.piece.a}, ds;
-      if (!c.vertex) pts.push_back(c.piece.b);
+      std::vector<Vec2> ds;
       for (const std::size_t i : m) ds.push_back(dirs[cands[i].direction]);
+      const std::vector<Vec2> pts = liftOffPoints(c.piece, c.vertex);
       if (std::optional<Polygon> fan = releaseFan(pts, ds, theta, travel)) {
         fans.push_back(std::move(*fan));
         tested.push_back(std::move(m));
