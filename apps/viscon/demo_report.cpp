@@ -175,19 +175,10 @@ const DemoPlanRun* DemoResults::find(const std::string& key) const {
   return nullptr;
 }
 
-std::string reportHtml(const DemoResults& r) {
-  HtmlReport page("viscon demo: visual constraints in robot motion planning");
-  page.heading("viscon demo: visual and physical constraints in motion planning", 1);
-  page.paragraph(
-      "The experiments of Hutchinson, \u201cExploiting Visual Constraints in Robot Motion "
-      "Planning\u201d, run end to end by viscon " +
-      std::string(VISCON_VERSION) +
-      ": every figure and number on this page was computed by the run described here.");
-  page.paragraph("Command: " + r.command + ". Machine: " + r.machine + ". Total wall time " +
-                 fmt("%.1f s", r.total_s) + ". Model-world trials per plan: " + count(r.trials) +
-                 ", seed " + std::to_string(r.seed) + ".");
+namespace {
 
-  // The comparison.
+// The comparison table of every plan run.
+void comparisonSection(HtmlReport& page, const DemoResults& r) {
   page.heading("Vision + force against force only", 2, "comparison");
   HtmlTable cmp;
   cmp.header = {"scene",
@@ -230,8 +221,10 @@ std::string reportHtml(const DemoResults& r) {
       "Force only is the same planner with sensing [force, position] (no visual surfaces). "
       "The planner searches breadth first, so a found plan has the fewest steps within its "
       "action set and search limits; a status other than found names why there is none.");
+}
 
-  // Figs. 1 and 2.
+// Figs. 1 and 2.
+void paperFigures12Section(HtmlReport& page, const DemoResults& r) {
   page.heading("Fig. 1: a visual constraint surface", 2, "fig1-section");
   addFigure(page, r, "fig1");
   page.heading("Fig. 2: image displacement and world correction", 2, "fig2-section");
@@ -249,8 +242,10 @@ std::string reportHtml(const DemoResults& r) {
        HtmlCell(fmt("%.2e m", r.fig2.residual), "fig2.residual", full(r.fig2.residual))}};
   page.table(f2);
   addFigure(page, r, "fig2");
+}
 
-  // Fig. 3.
+// Fig. 3: both plans, vision + force and force only.
+void fig3Section(HtmlReport& page, const DemoResults& r) {
   page.heading("Fig. 3: a plan with a visual constraint surface", 2, "fig3-section");
   if (const DemoPlanRun* p = r.find("fig3.vision")) {
     if (p->plan.status == PlanStatus::kFound) {
@@ -278,8 +273,10 @@ std::string reportHtml(const DemoResults& r) {
     if (p->plan.status == PlanStatus::kFound) page.table(stepsTable(*p));
   }
   addFigure(page, r, "fig3_force");
+}
 
-  // Fig. 4.
+// Fig. 4: the preimage with and without vision + force.
+void fig4Section(HtmlReport& page, const DemoResults& r) {
   page.heading("Fig. 4: vision + force enlarges the preimage", 2, "fig4-section");
   if (r.fig4) {
     const VisionForcePreimage& v = *r.fig4;
@@ -309,8 +306,10 @@ std::string reportHtml(const DemoResults& r) {
                                                          : statusText(p->plan)) +
                    " (" + seconds(p->plan.planning_ms) + ").");
   addFigure(page, r, "fig4_plan");
+}
 
-  // Simulation.
+// Execution: the Monte Carlo trials of every plan.
+void simulationSection(HtmlReport& page, const DemoResults& r) {
   page.heading("Execution: Monte Carlo trials", 2, "simulation");
   HtmlTable mc;
   mc.header = {"plan",
@@ -355,10 +354,10 @@ std::string reportHtml(const DemoResults& r) {
   if (!physics_note.empty())
     page.rawHtml("<p class=\"viscon-note\" id=\"physics-world\">physics world: not run \u2014 " +
                  escapeHtml(physics_note) + ".</p>");
+}
 
-  pumaSection(page, r);
-
-  // Servo examples.
+// The PUMA 560 visual servo examples.
+void servoSection(HtmlReport& page, const DemoResults& r) {
   page.heading("PUMA 560 visual servo examples", 2, "servo");
   if (r.servo) {
     HtmlTable t;
@@ -377,10 +376,10 @@ std::string reportHtml(const DemoResults& r) {
         "\u2014 " +
         escapeHtml(r.servo_note) + ".</p>");
   }
+}
 
-  studySection(page);
-
-  // Timings and files.
+// Timings and the files written.
+void timingsSection(HtmlReport& page, const DemoResults& r) {
   page.heading("Timings", 2, "timings");
   HtmlTable tt;
   tt.header = {"phase", "wall time"};
@@ -401,6 +400,31 @@ std::string reportHtml(const DemoResults& r) {
     for (const std::string& f : r.puma->frames) files += ", " + f;
   }
   page.paragraph("Files next to this report: " + files + ".");
+}
+
+}  // namespace
+
+std::string reportHtml(const DemoResults& r) {
+  HtmlReport page("viscon demo: visual constraints in robot motion planning");
+  page.heading("viscon demo: visual and physical constraints in motion planning", 1);
+  page.paragraph(
+      "The experiments of Hutchinson, \u201cExploiting Visual Constraints in Robot Motion "
+      "Planning\u201d, run end to end by viscon " +
+      std::string(VISCON_VERSION) +
+      ": every figure and number on this page was computed by the run described here.");
+  page.paragraph("Command: " + r.command + ". Machine: " + r.machine + ". Total wall time " +
+                 fmt("%.1f s", r.total_s) + ". Model-world trials per plan: " + count(r.trials) +
+                 ", seed " + std::to_string(r.seed) + ".");
+
+  comparisonSection(page, r);
+  paperFigures12Section(page, r);
+  fig3Section(page, r);
+  fig4Section(page, r);
+  simulationSection(page, r);
+  pumaSection(page, r);
+  servoSection(page, r);
+  studySection(page);
+  timingsSection(page, r);
   return page.html();
 }
 
